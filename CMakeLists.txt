@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.20)
+project(partsynth VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(PARTSYNTH_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(PARTSYNTH_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(PARTSYNTH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+include(cmake/dependencies.cmake)
+include(cmake/stages.cmake)
+
+# Library stages, in dependency order (imports go one way: core <- io/store/... <- apps).
+partsynth_stage(core     DEPS Eigen3::Eigen)
+partsynth_stage(geometry DEPS partsynth_core)
+partsynth_stage(io       DEPS partsynth_core partsynth_geometry tinyobjloader::tinyobjloader_double TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+partsynth_stage(store    DEPS partsynth_core SQLite::SQLite3)
+partsynth_stage(sample   DEPS partsynth_core partsynth_geometry)
+partsynth_stage(graph    DEPS partsynth_core partsynth_geometry TBB::tbb)
+partsynth_stage(param    DEPS partsynth_graph)
+partsynth_stage(explore  DEPS partsynth_param nanoflann::nanoflann)
+partsynth_stage(synth    DEPS partsynth_explore partsynth_io)
+
+add_subdirectory(apps/partsynth)
+
+if(PARTSYNTH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(PARTSYNTH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

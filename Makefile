@@ -1,0 +1,31 @@
+# partsynth — two commands: `make demo` and `make test`. Both install what is missing first.
+BUILD  ?= build
+JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
+WERROR ?= OFF
+SERVE  ?= 1
+CMAKE_FLAGS ?=
+
+.PHONY: all deps configure build test demo bench clean
+
+all: build
+
+deps:
+	@bash tools/install-deps.sh
+
+configure: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPARTSYNTH_WERROR=$(WERROR) $(CMAKE_FLAGS)
+
+build: configure
+	cmake --build $(BUILD) -j$(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) --timeout 900
+
+demo: build
+	@SERVE=$(SERVE) BUILD=$(BUILD) bash tools/demo.sh
+
+bench: build
+	@BUILD=$(BUILD) bash tools/bench.sh
+
+clean:
+	rm -rf $(BUILD)

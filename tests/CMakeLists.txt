@@ -1,0 +1,35 @@
+# One GoogleTest program per stage folder: tests/NAME/*_test.cpp -> test_NAME.
+# Real data is looked up at ../shared/datasets relative to the project root (PARTSYNTH_DATASETS
+# overrides); tests that need it skip with a message when it is absent.
+set(PARTSYNTH_DATASETS "${PROJECT_SOURCE_DIR}/../shared/datasets" CACHE PATH "Real test datasets")
+
+add_library(partsynth_testing INTERFACE)
+target_include_directories(partsynth_testing INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(partsynth_testing INTERFACE
+  PARTSYNTH_DATASETS_DEFAULT="${PARTSYNTH_DATASETS}"
+  PARTSYNTH_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  PARTSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+function(partsynth_test_suite name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(test_${name} ${sources})
+  target_link_libraries(test_${name} PRIVATE ${ARG_DEPS} partsynth_testing partsynth_warnings
+                        GTest::gtest_main GTest::gmock)
+  gtest_discover_tests(test_${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+                       DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+partsynth_test_suite(core     DEPS partsynth_core)
+partsynth_test_suite(geometry DEPS partsynth_geometry)
+partsynth_test_suite(io       DEPS partsynth_io)
+partsynth_test_suite(store    DEPS partsynth_store partsynth_io)
+partsynth_test_suite(sample   DEPS partsynth_sample partsynth_io)
+partsynth_test_suite(graph    DEPS partsynth_graph partsynth_io partsynth_sample)
+partsynth_test_suite(param    DEPS partsynth_param partsynth_io partsynth_sample)
+partsynth_test_suite(explore  DEPS partsynth_explore partsynth_io partsynth_sample)
+partsynth_test_suite(synth    DEPS partsynth_synth partsynth_sample)
+partsynth_test_suite(cli      DEPS partsynth_core)

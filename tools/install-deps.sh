@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Install what partsynth needs and is missing: Debian packages (apt, sudo when not root), then npm
+# packages from package-lock.json. Idempotent and quiet when everything is present.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(cmake g++ make pkg-config libeigen3-dev libtbb-dev libsqlite3-dev nlohmann-json3-dev
+  libcli11-dev libtinyobjloader-dev libtinygltf-dev libnanoflann-dev libcpp-httplib-dev
+  libspectra-dev libembree-dev libcgal-dev libsuitesparse-dev libgtest-dev libgmock-dev
+  libbenchmark-dev)
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  case "$status" in *"install ok installed"*) ;; *) missing+=("$p") ;; esac
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "install-deps: installing ${missing[*]}"
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# npm packages (the glTF validator for tests; the viewer's three.js once it exists).
+if [ -f package-lock.json ]; then
+  stamp=node_modules/.partsynth-lock
+  if [ ! -f "$stamp" ] || ! cmp -s package-lock.json "$stamp"; then
+    echo "install-deps: npm ci"
+    npm ci --no-audit --no-fund --loglevel=error
+    cp package-lock.json "$stamp"
+  fi
+fi
