@@ -32,4 +32,7 @@ partsynth_test_suite(graph    DEPS partsynth_graph partsynth_io partsynth_sample
 partsynth_test_suite(param    DEPS partsynth_param partsynth_io partsynth_sample)
 partsynth_test_suite(explore  DEPS partsynth_explore partsynth_io partsynth_sample)
 partsynth_test_suite(synth    DEPS partsynth_synth partsynth_sample)
-partsynth_test_suite(cli      DEPS partsynth_core)
+partsynth_test_suite(cli      DEPS partsynth_core partsynth_io nlohmann_json::nlohmann_json)
+if(TARGET test_cli)
+  add_dependencies(test_cli partsynth)
+endif()

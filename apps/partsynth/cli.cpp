@@ -1,22 +1,56 @@
 #include "partsynth/cli.h"
 
-#include <CLI/CLI.hpp>
 #include <cstdio>
+#include <exception>
 
+#include <CLI/CLI.hpp>
+
+#include "partsynth/commands.h"
 #include "partsynth/core/error.h"
+#include "partsynth/core/progress.h"
 
 namespace partsynth::cli {
 
 int run(int argc, char** argv) {
-  CLI::App app{"partsynth: co-analysis, parameterization, exploration and synthesis of 3D shape collections"};
+  CLI::App app{
+      "partsynth: co-analysis, parameterization, exploration and synthesis of 3D shape "
+      "collections (Leimer 2016)"};
   app.require_subcommand(1);
+  app.fallthrough();
+  GlobalOptions global;
+  app.add_flag("-q,--quiet", global.quiet, "No progress bars or notices on stderr");
+  app.set_version_flag("--version", "partsynth 0.1.0");
+
+  Action action;
+  add_sample_command(app, global, action);
+  add_import_command(app, global, action);
+  add_info_command(app, global, action);
+  add_export_command(app, global, action);
+  add_analyze_command(app, global, action);
+  add_relations_command(app, global, action);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    int rc = app.exit(e);
+    const int rc = app.exit(e);
     return rc == 0 ? k_ok : k_usage_error;
   }
-  return k_ok;
+  set_progress_enabled(!global.quiet);
+  try {
+    return action ? action() : k_usage_error;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return k_input_error;
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return k_usage_error;
+  } catch (const StoreError& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return k_store_error;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "internal error: %s\n", e.what());
+    return k_internal_error;
+  }
 }
 
 int run(const std::vector<std::string>& args) {

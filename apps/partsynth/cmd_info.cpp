@@ -1,0 +1,119 @@
+// `partsynth info DB`: what a collection database holds — shapes, faces, labels, parts per label.
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "partsynth/cli.h"
+#include "partsynth/commands.h"
+#include "partsynth/core/progress.h"
+#include "partsynth/graph/parts.h"
+#include "partsynth/store/database.h"
+
+namespace partsynth::cli {
+namespace {
+
+struct InfoSettings {
+  std::filesystem::path db;
+  bool json = false;
+  bool per_shape = false;
+};
+
+struct LabelStats {
+  long shapes = 0, faces = 0, parts = 0;
+};
+
+int run_info(const InfoSettings& s) {
+  Database db = Database::open(s.db);
+  const LabelSet labels = db.labels();
+  const auto rows = db.list_shapes();
+  std::vector<LabelStats> stats(labels.size());
+  long total_faces = 0, total_vertices = 0, unlabeled_faces = 0;
+  nlohmann::json shapes_json = nlohmann::json::array();
+  Progress progress("info", static_cast<long>(rows.size()));
+  for (const auto& row : rows) {
+    const Shape shape = db.load_shape(row.name);
+    total_faces += shape.num_faces();
+    total_vertices += shape.mesh.num_vertices();
+    const std::vector<Part> parts = find_parts(shape);
+    std::vector<long> faces_of(labels.size(), 0), parts_of(labels.size(), 0);
+    for (const Part& p : parts) {
+      if (p.label < 0 || p.label >= labels.size()) {
+        unlabeled_faces += static_cast<long>(p.faces.size());
+        continue;
+      }
+      faces_of[p.label] += static_cast<long>(p.faces.size());
+      parts_of[p.label] += 1;
+    }
+    nlohmann::json parts_json = nlohmann::json::object();
+    for (int l = 0; l < labels.size(); ++l) {
+      if (parts_of[l] == 0) continue;
+      stats[l].shapes += 1;
+      stats[l].faces += faces_of[l];
+      stats[l].parts += parts_of[l];
+      parts_json[labels.names[l]] = parts_of[l];
+    }
+    shapes_json.push_back({{"name", row.name},
+                           {"source", row.source_path},
+                           {"faces", shape.num_faces()},
+                           {"vertices", shape.mesh.num_vertices()},
+                           {"components", shape.num_components()},
+                           {"parts", static_cast<long>(parts.size())},
+                           {"parts_per_label", parts_json}});
+    progress.tick();
+  }
+  progress.done();
+
+  nlohmann::json labels_json = nlohmann::json::array();
+  for (int l = 0; l < labels.size(); ++l)
+    labels_json.push_back({{"name", labels.names[l]},
+                           {"color", labels.colors[l]},
+                           {"shapes", stats[l].shapes},
+                           {"faces", stats[l].faces},
+                           {"parts", stats[l].parts}});
+  if (s.json) {
+    nlohmann::json j = {{"database", s.db.string()},
+                        {"schema_version", Database::k_schema_version},
+                        {"family", db.meta("family").value_or("")},
+                        {"shapes", rows.size()},
+                        {"faces", total_faces},
+                        {"vertices", total_vertices},
+                        {"unlabeled_faces", unlabeled_faces},
+                        {"labels", labels_json}};
+    if (s.per_shape) j["per_shape"] = shapes_json;
+    std::printf("%s\n", j.dump(2).c_str());
+    return k_ok;
+  }
+  std::printf("%s: %zu shapes, %ld faces, %ld vertices", s.db.string().c_str(), rows.size(),
+              total_faces, total_vertices);
+  if (auto fam = db.meta("family")) std::printf(", family %s", fam->c_str());
+  std::printf("\n\n%-16s %8s %10s %8s %12s\n", "label", "shapes", "faces", "parts",
+              "parts/shape");
+  for (int l = 0; l < labels.size(); ++l)
+    std::printf("%-16s %8ld %10ld %8ld %12.2f\n", labels.names[l].c_str(), stats[l].shapes,
+                stats[l].faces, stats[l].parts,
+                stats[l].shapes ? double(stats[l].parts) / double(stats[l].shapes) : 0.0);
+  if (unlabeled_faces) std::printf("(%ld unlabeled faces)\n", unlabeled_faces);
+  if (s.per_shape) {
+    std::printf("\n%-24s %9s %9s %6s %6s\n", "shape", "faces", "vertices", "comps", "parts");
+    for (const auto& j : shapes_json)
+      std::printf("%-24s %9d %9d %6d %6ld\n", j["name"].get<std::string>().c_str(),
+                  j["faces"].get<int>(), j["vertices"].get<int>(), j["components"].get<int>(),
+                  j["parts"].get<long>());
+  }
+  return k_ok;
+}
+
+}  // namespace
+
+void add_info_command(CLI::App& root, const GlobalOptions&, Action& action) {
+  auto s = std::make_shared<InfoSettings>();
+  CLI::App* cmd = root.add_subcommand("info", "Summarize a collection database");
+  cmd->add_option("db", s->db, "Collection database")->required();
+  cmd->add_flag("--json", s->json, "Report as JSON");
+  cmd->add_flag("--shapes", s->per_shape, "Also list every shape");
+  cmd->callback([s, &action] { action = [s] { return run_info(*s); }; });
+}
+
+}  // namespace partsynth::cli

@@ -1,0 +1,79 @@
+// `partsynth sample`: write a built-in sample collection (sample/) as a collection folder.
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "partsynth/cli.h"
+#include "partsynth/collection_folder.h"
+#include "partsynth/commands.h"
+#include "partsynth/core/error.h"
+#include "partsynth/core/progress.h"
+#include "partsynth/sample/generate.h"
+
+namespace partsynth::cli {
+namespace {
+
+struct SampleSettings {
+  std::string family = "chairs";
+  int count = -1;
+  uint64_t seed = 1;
+  int resolution = 24;
+  std::filesystem::path out;
+  bool force = false;
+  bool json = false;
+};
+
+int run_sample(const SampleSettings& s) {
+  auto family = sample::parse_family(s.family);
+  if (!family)
+    throw UsageError("unknown family '" + s.family +
+                     "' (expected chairs, vases, candelabra or airplanes)");
+  if (s.count == 0 || s.count < -1) throw UsageError("--count must be positive");
+  if (s.resolution < 6 || s.resolution > 256)
+    throw UsageError("--resolution must be between 6 and 256");
+  sample::SampleOptions opt;
+  opt.count = s.count;
+  opt.seed = s.seed;
+  opt.resolution = s.resolution;
+  Collection c = sample::generate_collection(*family, opt);
+  Progress progress("write", static_cast<long>(c.shapes.size()));
+  write_collection_folder(s.out, c, s.force, &progress);
+  progress.done();
+  long faces = 0;
+  for (const Shape& sh : c.shapes) faces += sh.num_faces();
+  if (s.json) {
+    nlohmann::json j = {{"family", c.family},   {"shapes", c.shapes.size()},
+                        {"faces", faces},       {"labels", c.labels.names},
+                        {"seed", s.seed},       {"output", s.out.string()}};
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("wrote %zu %s (%ld faces, labels:", c.shapes.size(), c.family.c_str(), faces);
+    for (const auto& n : c.labels.names) std::printf(" %s", n.c_str());
+    std::printf(") to %s\n", s.out.string().c_str());
+  }
+  return k_ok;
+}
+
+}  // namespace
+
+void add_sample_command(CLI::App& root, const GlobalOptions&, Action& action) {
+  auto s = std::make_shared<SampleSettings>();
+  CLI::App* cmd = root.add_subcommand(
+      "sample", "Write a built-in procedural sample collection (chairs, vases, candelabra, airplanes)");
+  cmd->add_option("-f,--family", s->family, "chairs | vases | candelabra | airplanes")
+      ->capture_default_str();
+  cmd->add_option("-n,--count", s->count,
+                  "Number of shapes (default: the thesis's size: 400 chairs, 300 vases, 28 "
+                  "candelabra, 15 airplanes)");
+  cmd->add_option("--seed", s->seed, "Random seed (same seed, same collection)")
+      ->capture_default_str();
+  cmd->add_option("--resolution", s->resolution, "Segments around curved parts")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", s->out, "Output collection folder")->required();
+  cmd->add_flag("--force", s->force, "Replace the output folder if it exists");
+  cmd->add_flag("--json", s->json, "Report as JSON");
+  cmd->callback([s, &action] { action = [s] { return run_sample(*s); }; });
+}
+
+}  // namespace partsynth::cli

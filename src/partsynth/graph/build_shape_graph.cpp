@@ -1,0 +1,56 @@
+#include "partsynth/graph/build_shape_graph.h"
+
+#include "partsynth/core/mesh_check.h"
+#include "partsynth/geometry/mesh_measures.h"
+#include "partsynth/geometry/obb.h"
+#include "partsynth/graph/find_adjacency.h"
+#include "partsynth/graph/find_symmetry.h"
+#include "partsynth/graph/merge_parts.h"
+#include "partsynth/graph/part_trees.h"
+#include "partsynth/graph/parts.h"
+
+namespace partsynth {
+
+ShapeGraph build_shape_graph(const Shape& shape, const GraphOptions& options,
+                             Eigen::VectorXi* part_of_face_out) {
+  ShapeGraph g;
+  if (shape.num_faces() == 0) {
+    g.notes.push_back("shape has no faces");
+    if (part_of_face_out) part_of_face_out->resize(0);
+    return g;
+  }
+  const MeshCheck check = check_mesh(shape.mesh);
+  if (!check.degenerate_faces.empty())
+    g.notes.push_back(std::to_string(check.degenerate_faces.size()) +
+                      " degenerate face(s) left out of the parts");
+  if (!check.duplicate_faces.empty())
+    g.notes.push_back(std::to_string(check.duplicate_faces.size()) +
+                      " duplicate face(s) left out of the parts");
+  Eigen::VectorXi part_of_face;
+  const std::vector<Part> found = find_parts(shape, &check.usable, &part_of_face);
+  g.shape_diagonal = shape.mesh.num_vertices() > 0 ? bounding_box_diagonal(shape.mesh.V) : 0.0;
+  for (const Part& p : found) {
+    PartNode node;
+    node.label = p.label;
+    node.component = p.component;
+    node.faces = p.faces;
+    node.obb = obb_from_faces(shape.mesh.V, shape.mesh.F, node.faces);
+    g.parts.push_back(std::move(node));
+  }
+  PartTrees trees(shape.mesh, g.parts);
+  if (options.merge_intersecting_parts) {
+    const int merges = merge_intersecting_parts(shape.mesh, g.parts, part_of_face, trees);
+    if (merges > 0)
+      g.notes.push_back("merged " + std::to_string(merges) +
+                        " intersecting same-label part pair(s)");
+  }
+  g.adjacency = find_adjacency(shape, g.parts, part_of_face, trees, g.shape_diagonal, options,
+                               g.notes);
+  g.symmetry = find_symmetry(shape.mesh, g.parts, g.shape_diagonal, options);
+  if (g.labels_present().size() < 2) g.notes.push_back("fewer than two labels: no adjacency");
+  else if (g.adjacency.empty()) g.notes.push_back("no adjacent parts found");
+  if (part_of_face_out) *part_of_face_out = std::move(part_of_face);
+  return g;
+}
+
+}  // namespace partsynth

@@ -1,0 +1,276 @@
+#include "partsynth/io/collection_reader.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+
+#include "partsynth/core/error.h"
+#include "partsynth/core/mesh_check.h"
+#include "partsynth/io/file_bytes.h"
+#include "partsynth/io/label_csv.h"
+#include "partsynth/io/mesh_file.h"
+#include "partsynth/io/seg_file.h"
+
+namespace partsynth {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct CollectionSource {
+  std::vector<CollectionEntry> entries;
+  std::string family;
+  LabelSet manifest_labels;
+  bool has_manifest_labels = false;
+  fs::path csv;
+};
+
+bool all_digits(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+/// Numeric stems first (by value, compared as digit strings so any length works), then by name.
+bool entry_less(const CollectionEntry& a, const CollectionEntry& b) {
+  const bool na = all_digits(a.name), nb = all_digits(b.name);
+  if (na != nb) return na;
+  if (na) {
+    auto strip = [](const std::string& s) {
+      size_t i = s.find_first_not_of('0');
+      return i == std::string::npos ? std::string("0") : s.substr(i);
+    };
+    const std::string sa = strip(a.name), sb = strip(b.name);
+    if (sa.size() != sb.size()) return sa.size() < sb.size();
+    if (sa != sb) return sa < sb;
+  }
+  return a.name < b.name;
+}
+
+void check_unique_names(const std::string& file, const std::vector<CollectionEntry>& entries,
+                        bool manifest) {
+  std::map<std::string, size_t> seen;
+  for (size_t i = 0; i < entries.size(); ++i) {
+    auto [it, inserted] = seen.emplace(entries[i].name, i);
+    if (!inserted) {
+      if (manifest)
+        throw InputError(file, "shapes[" + std::to_string(i) + "]",
+                         "duplicate shape name '" + entries[i].name + "' (also shapes[" +
+                             std::to_string(it->second) + "])");
+      throw InputError(file, "",
+                       "two mesh files for shape '" + entries[i].name +
+                           "': " + entries[it->second].mesh.filename().string() + " and " +
+                           entries[i].mesh.filename().string() + " (shape names must be unique)");
+    }
+  }
+}
+
+CollectionSource scan_folder(const fs::path& dir) {
+  CollectionSource src;
+  src.family =
+      dir.filename().empty() ? dir.parent_path().filename().string() : dir.filename().string();
+  fs::path mesh_dir = dir, label_dir = dir;
+  std::error_code ec;
+  if (fs::is_directory(dir / "shapes", ec)) {
+    mesh_dir = dir / "shapes";
+    label_dir = dir / "gt";
+  }
+  fs::directory_iterator it(mesh_dir, ec), end;
+  if (ec) throw InputError(mesh_dir.string(), "", "cannot open folder: " + ec.message());
+  for (; it != end; it.increment(ec)) {
+    if (ec) throw InputError(mesh_dir.string(), "", "cannot list folder: " + ec.message());
+    const fs::path p = it->path();
+    if (p.filename().string().front() == '.' || !is_mesh_file(p)) continue;
+    std::error_code ec2;
+    if (!fs::is_regular_file(p, ec2)) continue;
+    CollectionEntry e;
+    e.mesh = p;
+    e.name = p.stem().string();
+    for (const fs::path& cand : {label_dir / (e.name + ".seg"), mesh_dir / (e.name + ".seg")})
+      if (fs::is_regular_file(cand, ec2)) {
+        e.labels = cand;
+        break;
+      }
+    src.entries.push_back(std::move(e));
+  }
+  if (src.entries.empty())
+    throw InputError(mesh_dir.string(), "", "no mesh files (.off, .obj, .ply, .glb, .gltf) found");
+  std::sort(src.entries.begin(), src.entries.end(), entry_less);
+  check_unique_names(mesh_dir.string(), src.entries, false);
+  return src;
+}
+
+Color parse_color(const std::string& file, const std::string& el, const json& c) {
+  if (!c.is_array() || c.size() != 3)
+    throw InputError(file, el, "color must be an array [r, g, b] of numbers in [0, 1]");
+  Color out{};
+  for (size_t k = 0; k < 3; ++k) {
+    if (!c[k].is_number() || c[k].get<double>() < 0 || c[k].get<double>() > 1)
+      throw InputError(file, el, "color must be an array [r, g, b] of numbers in [0, 1]");
+    out[k] = c[k].get<float>();
+  }
+  return out;
+}
+
+CollectionSource read_manifest(const fs::path& manifest) {
+  const std::string file = manifest.string();
+  const std::string text = read_file_bytes(manifest);
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    long line = 1;
+    for (size_t i = 0; i < std::min(e.byte, text.size()); ++i) line += text[i] == '\n';
+    throw InputError(file, "line " + std::to_string(line),
+                     std::string("invalid JSON: ") + e.what());
+  }
+  if (!j.is_object()) throw InputError(file, "", "the manifest must be a JSON object");
+  const fs::path base = manifest.parent_path();
+  auto resolve = [&](const std::string& p) {
+    return fs::path(p).is_absolute() ? fs::path(p) : base / p;
+  };
+  CollectionSource src;
+  src.family = base.filename().string();
+  if (j.contains("family")) {
+    if (!j["family"].is_string()) throw InputError(file, "family", "must be a string");
+    src.family = j["family"];
+  }
+  if (j.contains("label_names_csv")) {
+    if (!j["label_names_csv"].is_string())
+      throw InputError(file, "label_names_csv", "must be a string");
+    src.csv = resolve(j["label_names_csv"]);
+  }
+  if (j.contains("labels")) {
+    const json& labels = j["labels"];
+    if (!labels.is_array())
+      throw InputError(file, "labels", "must be an array of {\"name\": ..., \"color\": [r, g, b]}");
+    src.has_manifest_labels = true;
+    for (size_t i = 0; i < labels.size(); ++i) {
+      const std::string el = "labels[" + std::to_string(i) + "]";
+      const json& l = labels[i];
+      std::string name;
+      std::optional<Color> color;
+      if (l.is_string()) {
+        name = l;
+      } else if (l.is_object() && l.contains("name") && l["name"].is_string()) {
+        name = l["name"];
+        if (l.contains("color")) color = parse_color(file, el, l["color"]);
+      } else {
+        throw InputError(file, el,
+                         "must be {\"name\": \"...\", \"color\": [r, g, b]} or a name string");
+      }
+      if (name.empty()) throw InputError(file, el, "empty label name");
+      if (src.manifest_labels.find(name))
+        throw InputError(file, el, "duplicate label name '" + name + "'");
+      src.manifest_labels.add(name);
+      if (color) src.manifest_labels.colors.back() = *color;
+    }
+  }
+  if (!j.contains("shapes") || !j["shapes"].is_array() || j["shapes"].empty())
+    throw InputError(file, "shapes", "the manifest needs a non-empty array \"shapes\"");
+  const json& shapes = j["shapes"];
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    const std::string el = "shapes[" + std::to_string(i) + "]";
+    const json& s = shapes[i];
+    if (!s.is_object())
+      throw InputError(file, el, "must be an object {\"name\", \"mesh\", \"labels\"}");
+    if (!s.contains("mesh") || !s["mesh"].is_string() || s["mesh"].get<std::string>().empty())
+      throw InputError(file, el, "missing \"mesh\" (path of the mesh file)");
+    CollectionEntry e;
+    e.mesh = resolve(s["mesh"]);
+    e.name = e.mesh.stem().string();
+    if (s.contains("name")) {
+      if (!s["name"].is_string() || s["name"].get<std::string>().empty())
+        throw InputError(file, el, "\"name\" must be a non-empty string");
+      e.name = s["name"];
+    }
+    if (s.contains("labels")) {
+      if (!s["labels"].is_string())
+        throw InputError(file, el, "\"labels\" must be the path of a .seg file");
+      e.labels = resolve(s["labels"]);
+    }
+    src.entries.push_back(std::move(e));
+  }
+  check_unique_names(file, src.entries, true);
+  return src;
+}
+
+CollectionSource open_source(const fs::path& p) {
+  std::error_code ec;
+  if (fs::is_directory(p, ec)) {
+    if (fs::is_regular_file(p / "manifest.json", ec)) return read_manifest(p / "manifest.json");
+    return scan_folder(p);
+  }
+  if (!fs::exists(p, ec))
+    throw InputError(p.string(), "", std::string("cannot open file: ") + std::strerror(ENOENT));
+  return read_manifest(p);
+}
+
+}  // namespace
+
+std::vector<CollectionEntry> list_collection(const std::filesystem::path& dir_or_manifest) {
+  return open_source(dir_or_manifest).entries;
+}
+
+Collection read_collection(const std::filesystem::path& dir_or_manifest,
+                           const ImportOptions& options, Progress* progress) {
+  CollectionSource src = open_source(dir_or_manifest);
+  std::optional<LabelNameTable> csv;
+  const fs::path csv_path = options.label_names_csv.empty() ? src.csv : options.label_names_csv;
+  if (!csv_path.empty()) csv = read_label_csv(csv_path);
+
+  Collection c;
+  c.family = src.family;
+  c.labels = src.manifest_labels;
+  for (const CollectionEntry& e : src.entries) {
+    MeshFile mf = read_mesh_file(e.mesh);
+    Shape& shape = mf.shape;
+    shape.name = e.name;
+    const int nf = shape.num_faces();
+    Eigen::VectorXi raw = shape.labels;
+    const bool from_seg = !e.labels.empty();
+    if (from_seg) raw = read_seg(e.labels, nf);
+    const std::string label_file = from_seg ? e.labels.string() : e.mesh.string();
+
+    std::map<int, int> count;
+    for (int f = 0; f < nf; ++f)
+      if (raw[f] >= 0) ++count[raw[f]];
+    std::map<int, int> mapped;
+    for (const auto& [r, n] : count) {
+      std::string name;
+      if (csv) {
+        const std::string* found = csv->find(shape.name, r);
+        if (!found)
+          throw InputError(csv->file, "shape '" + shape.name + "' label " + std::to_string(r),
+                           "no row for this label, which " + std::to_string(n) + " faces of " +
+                               label_file + " use (every raw label of every shape needs a row)");
+        name = *found;
+      } else if (!from_seg && r < static_cast<int>(mf.raw_label_names.size()) &&
+                 !mf.raw_label_names[static_cast<size_t>(r)].empty()) {
+        name = mf.raw_label_names[static_cast<size_t>(r)];
+      } else if (src.has_manifest_labels) {
+        if (r >= src.manifest_labels.size())
+          throw InputError(label_file, "",
+                           "raw label " + std::to_string(r) + " (" + std::to_string(n) +
+                               " faces) but the manifest lists only " +
+                               std::to_string(src.manifest_labels.size()) +
+                               " labels (raw label k means labels[k], 0-based)");
+        name = src.manifest_labels.names[static_cast<size_t>(r)];
+      } else {
+        name = std::to_string(r);
+      }
+      mapped[r] = c.labels.add(name);
+    }
+    shape.labels.resize(nf);
+    for (int f = 0; f < nf; ++f) shape.labels[f] = raw[f] >= 0 ? mapped[raw[f]] : -1;
+
+    warn_mesh_check(e.mesh.string(), check_mesh(shape.mesh));
+    c.shapes.push_back(std::move(shape));
+    if (progress) progress->tick();
+  }
+  return c;
+}
+
+}  // namespace partsynth

@@ -1,0 +1,62 @@
+#pragma once
+/// Importing a collection of labeled shapes from a folder or a JSON manifest.
+///
+/// Folder layouts (mesh files: .off .obj .ply .glb .gltf, any case); a folder that holds a
+/// "manifest.json" is read through that manifest instead:
+///   DIR/shapes/<n>.<ext> with labels DIR/gt/<n>.seg (or DIR/shapes/<n>.seg), or
+///   DIR/<n>.<ext> with labels DIR/<n>.seg side by side.
+/// A mesh without .seg keeps the labels stored in the mesh file, if any.
+///
+/// Manifest (a .json file; paths relative to the manifest's folder; see docs/FORMATS.md):
+///   {"family": "chairs",                                   // optional, default: folder name
+///    "labels": [{"name": "seat", "color": [r, g, b]}, ...], // optional; colors in [0,1] optional
+///    "label_names_csv": "labels.csv",                       // optional, like ImportOptions
+///    "shapes": [{"name": "1", "mesh": "shapes/1.obj", "labels": "gt/1.seg"}, ...]}
+///   "name" defaults to the mesh file's stem, "labels" (a .seg file) is optional.
+///
+/// Raw label r of a shape gets its name from, in this order: the CSV row (shape, r) when a CSV
+/// is given (a missing row is an error); for labels stored in the mesh file, the name the file
+/// records (MeshFile::raw_label_names); the manifest's labels[r] (0-based; r beyond the list is
+/// an error); else the number itself ("1", "2", ...). Names are added to the collection's
+/// LabelSet in shape order, raw labels ascending; manifest labels come first, in their order.
+/// Raw label -1 stays unlabeled.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "partsynth/core/collection.h"
+#include "partsynth/core/progress.h"
+
+namespace partsynth {
+
+struct ImportOptions {
+  /// Optional CSV "shape,label,name" (header line required) naming every raw label of every
+  /// shape; overrides the manifest's "label_names_csv".
+  std::filesystem::path label_names_csv;
+};
+
+/// One shape of a collection folder or manifest.
+struct CollectionEntry {
+  std::filesystem::path mesh;
+  std::filesystem::path labels;  ///< .seg file, empty when none
+  std::string name;              ///< unique shape name (file stem, or the manifest's "name")
+};
+
+/// The mesh files a collection folder or manifest refers to, with their label files.
+/// Folder entries are sorted by stem: numeric stems first in numeric order, then the others by
+/// name; manifest entries keep the manifest's order.
+/// Throws InputError(path, element, problem) for a missing path, a folder without mesh files,
+/// two mesh files with the same stem, invalid manifest JSON ("line N") or structure
+/// ("shapes[3]"), and duplicate shape names.
+std::vector<CollectionEntry> list_collection(const std::filesystem::path& dir_or_manifest);
+
+/// Read every shape of a collection folder or manifest (see the file comment for layouts and
+/// how raw labels become one collection-wide LabelSet). Runs check_mesh on every mesh and
+/// reports problems through warn_mesh_check (warnings, not errors). Ticks `progress` once per
+/// shape when given.
+/// Throws InputError for any bad mesh, .seg, manifest or CSV input (see list_collection,
+/// read_mesh_file, read_seg, read_label_csv), and for raw labels the CSV or manifest cannot name.
+Collection read_collection(const std::filesystem::path& dir_or_manifest,
+                           const ImportOptions& options = {}, Progress* progress = nullptr);
+
+}  // namespace partsynth

@@ -1,0 +1,101 @@
+#include "partsynth/io/label_csv.h"
+
+#include <cctype>
+#include <vector>
+
+#include "partsynth/core/error.h"
+#include "partsynth/io/file_bytes.h"
+#include "partsynth/io/text_scan.h"
+
+namespace partsynth {
+namespace {
+
+/// Split one CSV line into fields; false on an unterminated quote.
+bool split_csv(std::string_view line, std::vector<std::string>& fields) {
+  fields.clear();
+  std::string cur;
+  bool quoted = false, was_quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"') {
+        if (i + 1 < line.size() && line[i + 1] == '"') {
+          cur += '"';
+          ++i;
+        } else {
+          quoted = false;
+        }
+      } else {
+        cur += c;
+      }
+    } else if (c == '"' && text::trim(cur).empty()) {
+      quoted = true;
+      was_quoted = true;
+      cur.clear();
+    } else if (c == ',') {
+      fields.push_back(was_quoted ? cur : std::string(text::trim(cur)));
+      cur.clear();
+      was_quoted = false;
+    } else if (!(was_quoted && text::is_blank(c))) {
+      cur += c;
+    }
+  }
+  if (quoted) return false;
+  fields.push_back(was_quoted ? cur : std::string(text::trim(cur)));
+  return true;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+}  // namespace
+
+const std::string* LabelNameTable::find(const std::string& shape, int label) const {
+  auto it = rows.find({shape, label});
+  return it == rows.end() ? nullptr : &it->second.first;
+}
+
+LabelNameTable read_label_csv(const std::filesystem::path& csv) {
+  LabelNameTable table;
+  table.file = csv.string();
+  const std::string data = read_file_bytes(csv);
+  text::LineReader lines(data);
+  std::string_view line;
+  std::vector<std::string> fields;
+  bool have_header = false;
+  while (lines.next(line)) {
+    if (lines.line_no() == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+    if (text::trim(line).empty()) continue;
+    auto fail = [&](const std::string& problem) {
+      throw InputError(table.file, "line " + std::to_string(lines.line_no()), problem);
+    };
+    if (!split_csv(line, fields)) fail("unterminated double quote");
+    if (!have_header) {
+      if (fields.size() != 3 || lower(fields[0]) != "shape" || lower(fields[1]) != "label" ||
+          lower(fields[2]) != "name")
+        fail("expected the header line 'shape,label,name', got " + text::quoted(text::trim(line)));
+      have_header = true;
+      continue;
+    }
+    if (fields.size() != 3)
+      fail("expected 3 fields 'shape,label,name', got " + std::to_string(fields.size()));
+    int label;
+    if (fields[0].empty()) fail("empty shape name");
+    if (!text::parse_int(std::string_view(fields[1]), label) || label < 0)
+      fail("label " + text::quoted(fields[1]) + " is not a non-negative integer");
+    if (fields[2].empty()) fail("empty label name");
+    auto [it, inserted] = table.rows.emplace(std::make_pair(fields[0], label),
+                                             std::make_pair(fields[2], lines.line_no()));
+    if (!inserted && it->second.first != fields[2])
+      fail("shape '" + fields[0] + "' label " + std::to_string(label) + " is named '" + fields[2] +
+           "' here but '" + it->second.first + "' at line " + std::to_string(it->second.second));
+  }
+  if (!have_header)
+    throw InputError(table.file, "line 1",
+                     "empty file (expected the header line 'shape,label,name')");
+  return table;
+}
+
+}  // namespace partsynth

@@ -1,0 +1,29 @@
+#pragma once
+/// Label-name tables: CSV files "shape,label,name" giving the name of every raw label of every
+/// shape (e.g. coseg-chairs/labels.csv), used to merge inconsistent numberings into one LabelSet.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
+
+namespace partsynth {
+
+struct LabelNameTable {
+  std::string file;  ///< the CSV path, for messages
+  /// (shape name, raw label) -> (label name, line number in the CSV)
+  std::map<std::pair<std::string, int>, std::pair<std::string, long>> rows;
+
+  /// The name of raw label `label` of shape `shape`, or nullptr when the CSV has no such row.
+  const std::string* find(const std::string& shape, int label) const;
+};
+
+/// Read a label-name CSV. The first non-blank line must be the header "shape,label,name"
+/// (case-insensitive, blanks around fields ignored); every other non-blank line has exactly three
+/// fields (double quotes allow commas inside a field): a non-empty shape name, an integer raw
+/// label >= 0 and a non-empty label name. The same (shape, label) twice with different names is
+/// an error, with the same name it is ignored.
+/// Throws InputError(csv, "line N", problem) on any violation, InputError(csv, "", "cannot open
+/// file: ...") when unreadable.
+LabelNameTable read_label_csv(const std::filesystem::path& csv);
+
+}  // namespace partsynth

@@ -1,0 +1,80 @@
+#include "partsynth/io/mesh_file.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "partsynth/core/error.h"
+#include "partsynth/io/gltf_reader.h"
+#include "partsynth/io/obj_reader.h"
+#include "partsynth/io/off_reader.h"
+#include "partsynth/io/ply_reader.h"
+
+namespace partsynth {
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+bool is_mesh_file(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".glb" || ext == ".gltf";
+}
+
+MeshFile read_mesh_file(const std::filesystem::path& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".off") return read_off(path);
+  if (ext == ".obj") return read_obj(path);
+  if (ext == ".ply") return read_ply(path);
+  if (ext == ".glb" || ext == ".gltf") return read_gltf(path);
+  throw InputError(path.string(), "",
+                   "unknown mesh format '" + path.extension().string() +
+                       "' (expected .off, .obj, .ply, .glb, .gltf)");
+}
+
+void finish_mesh_file(MeshFile& file, const std::filesystem::path& path) {
+  const std::string fname = path.string();
+  Shape& s = file.shape;
+  s.name = path.stem().string();
+  s.source_path = fname;
+  const Mesh& m = s.mesh;
+  const int nf = m.num_faces(), nv = m.num_vertices();
+  if (nf == 0) throw InputError(fname, "", "the mesh has no faces");
+  if (m.F.cols() != 3 || m.V.cols() != 3)
+    throw InputError(fname, "", "internal error: mesh matrices must have 3 columns");
+  for (int v = 0; v < nv; ++v)
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(m.V(v, k)))
+        throw InputError(fname, "vertex " + std::to_string(v),
+                         "non-finite coordinate (" + std::to_string(m.V(v, k)) + ")");
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k)
+      if (m.F(f, k) < 0 || m.F(f, k) >= nv)
+        throw InputError(fname, "face " + std::to_string(f),
+                         "vertex index " + std::to_string(m.F(f, k)) + " out of range [0, " +
+                             std::to_string(nv) + ")");
+  if (s.labels.size() == 0) s.labels = Eigen::VectorXi::Constant(nf, -1);
+  if (s.labels.size() != nf)
+    throw InputError(fname, "",
+                     "internal error: " + std::to_string(s.labels.size()) + " labels for " +
+                         std::to_string(nf) + " faces");
+  for (int f = 0; f < nf; ++f)
+    if (s.labels[f] < -1)
+      throw InputError(fname, "face " + std::to_string(f),
+                       "label " + std::to_string(s.labels[f]) +
+                           " is invalid (labels are >= 0, or -1 for unlabeled)");
+  if (s.components.size() == 0) s.components = Eigen::VectorXi::Zero(nf);
+  if (s.components.size() != nf)
+    throw InputError(fname, "",
+                     "internal error: " + std::to_string(s.components.size()) +
+                         " component ids for " + std::to_string(nf) + " faces");
+  for (int f = 0; f < nf; ++f)
+    if (s.components[f] < 0)
+      throw InputError(fname, "face " + std::to_string(f),
+                       "component " + std::to_string(s.components[f]) + " is negative");
+}
+
+}  // namespace partsynth

@@ -1,0 +1,33 @@
+#pragma once
+/// `analyze` over a collection database: per-shape graphs and features (cached by content hash and
+/// settings), then the relations of the whole collection (thesis §4.3), stored transactionally.
+#include <string>
+#include <vector>
+
+#include "partsynth/core/progress.h"
+#include "partsynth/param/collection_analysis.h"
+#include "partsynth/store/database.h"
+
+namespace partsynth {
+
+struct AnalyzeReport {
+  int computed = 0;  ///< shapes whose graph was (re)computed
+  int reused = 0;    ///< shapes whose stored graph was still valid
+  std::vector<std::string> notes;  ///< "shape: note" for everything skipped or degenerate
+};
+
+/// Compute (in parallel over shapes) every shape graph that is missing or stale, store them in
+/// batches, then fit and store the relations. Shapes that are not fully labeled are analyzed with
+/// their labeled faces only and reported. Interrupting leaves finished batches stored.
+AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options,
+                               Progress* progress = nullptr);
+
+/// Load the stored analysis (graphs, features, relations) of a database.
+/// @throws UsageError when the database has not been analyzed (or is stale: shapes changed since).
+CollectionAnalysis load_analysis(const Database& db);
+
+/// Stage names in the result table.
+inline constexpr const char* k_graph_stage = "graph";
+inline constexpr const char* k_relations_stage = "relations";
+
+}  // namespace partsynth

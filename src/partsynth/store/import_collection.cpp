@@ -1,0 +1,88 @@
+#include "partsynth/store/import_collection.h"
+
+#include <algorithm>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "partsynth/core/error.h"
+
+namespace partsynth {
+namespace {
+
+/// Merge `incoming` into `stored` by name; returns incoming index -> merged index.
+std::vector<int> merge_labels(LabelSet& stored, const LabelSet& incoming) {
+  std::vector<int> map(incoming.names.size());
+  for (int i = 0; i < incoming.size(); ++i) {
+    if (auto j = stored.find(incoming.names[i])) {
+      map[i] = *j;
+      continue;
+    }
+    stored.names.push_back(incoming.names[i]);
+    stored.colors.push_back(i < static_cast<int>(incoming.colors.size())
+                                ? incoming.colors[i]
+                                : palette_color(stored.size() - 1));
+    map[i] = stored.size() - 1;
+  }
+  return map;
+}
+
+/// The shape with its labels mapped through `map` (identity maps reuse the shape as is).
+const Shape& reindexed(const Shape& s, const std::vector<int>& map, bool identity, Shape& scratch) {
+  const int n = static_cast<int>(map.size());
+  for (int f = 0; f < s.labels.size(); ++f)
+    if (s.labels[f] < -1 || s.labels[f] >= n)
+      throw InputError(s.name, "face " + std::to_string(f),
+                       "label " + std::to_string(s.labels[f]) +
+                           " out of range (the collection has " + std::to_string(n) + " labels)");
+  if (identity) return s;
+  scratch = s;
+  for (int f = 0; f < scratch.labels.size(); ++f)
+    if (scratch.labels[f] >= 0) scratch.labels[f] = map[scratch.labels[f]];
+  return scratch;
+}
+
+}  // namespace
+
+ImportReport import_collection(Database& db, const Collection& collection, Progress* progress) {
+  {
+    std::unordered_set<std::string> names;
+    for (const Shape& s : collection.shapes)
+      if (!names.insert(s.name).second)
+        throw UsageError("the collection has two shapes named " + s.name);
+  }
+  ImportReport report;
+  std::vector<int> map;
+  bool identity = true;
+  const size_t n = collection.shapes.size();
+  size_t next = 0;
+  Shape scratch;
+  bool first = true;
+  while (first || next < n) {
+    db.transaction([&] {
+      if (first) {
+        LabelSet merged = db.labels();
+        const int before = merged.size();
+        map = merge_labels(merged, collection.labels);
+        for (int i = 0; i < static_cast<int>(map.size()); ++i) identity = identity && map[i] == i;
+        if (merged.size() != before) db.put_labels(merged);
+        if (!collection.family.empty() && !db.meta("family"))
+          db.set_meta("family", collection.family);
+      }
+      const size_t end = std::min(n, next + k_import_batch_size);
+      for (size_t i = next; i < end; ++i) {
+        if (db.put_shape(reindexed(collection.shapes[i], map, identity, scratch)))
+          ++report.written;
+        else
+          ++report.skipped;
+        if (progress) progress->tick();
+      }
+    });
+    // Advance only after the batch committed.
+    first = false;
+    next = std::min(n, next + k_import_batch_size);
+  }
+  return report;
+}
+
+}  // namespace partsynth

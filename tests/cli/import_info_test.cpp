@@ -1,0 +1,103 @@
+// End-to-end: the CLI as a user runs it — sample, import, info, export — and its errors.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "run_cli.h"
+#include "test_data.h"
+
+namespace fs = std::filesystem;
+using partsynth::testing::run_cli;
+using partsynth::testing::scratch_dir;
+using partsynth::testing::shell_quote;
+
+namespace {
+std::string q(const fs::path& p) { return shell_quote(p.string()); }
+}  // namespace
+
+TEST(CliImport, RealCosegChairsThroughLabelCsv) {
+  const fs::path chairs = partsynth::testing::datasets_dir() / "coseg-chairs";
+  PARTSYNTH_REQUIRE_DATASET(chairs);
+  const fs::path dir = scratch_dir();
+  const fs::path db = dir / "chairs.psdb";
+  auto r = run_cli("import " + q(chairs) + " -o " + q(db) + " --label-names " +
+                       q(chairs / "labels.csv") + " --quiet",
+                   dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto info = run_cli("info " + q(db) + " --json", dir);
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  auto j = nlohmann::json::parse(info.out);
+  EXPECT_EQ(j["shapes"], 23);
+  std::set<std::string> names;
+  for (auto& l : j["labels"]) names.insert(l["name"].get<std::string>());
+  EXPECT_EQ(names, (std::set<std::string>{"back", "seat", "legs"}));
+  EXPECT_EQ(j["unlabeled_faces"], 0);
+  // Every chair has a seat and legs; 0.off and 22.off have no back (README of the dataset).
+  for (auto& l : j["labels"]) {
+    const int expected = l["name"] == "back" ? 21 : 23;
+    EXPECT_EQ(l["shapes"], expected) << l["name"];
+  }
+  // Re-import skips every unchanged shape.
+  auto again = run_cli("import " + q(chairs) + " -o " + q(db) + " --label-names " +
+                           q(chairs / "labels.csv") + " --json --quiet",
+                       dir);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  auto ja = nlohmann::json::parse(again.out);
+  EXPECT_EQ(ja["written"], 0);
+  EXPECT_EQ(ja["skipped"], 23);
+}
+
+TEST(CliSample, SampleImportInfoExportRoundTrip) {
+  const fs::path dir = scratch_dir();
+  auto s = run_cli("sample --family vases --count 12 --seed 7 -o " + q(dir / "vases") + " --quiet",
+                   dir);
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_TRUE(fs::exists(dir / "vases" / "manifest.json"));
+  auto imp = run_cli("import " + q(dir / "vases") + " -o " + q(dir / "v.psdb") + " --quiet", dir);
+  ASSERT_EQ(imp.exit_code, 0) << imp.err;
+  auto info = run_cli("info " + q(dir / "v.psdb") + " --json --shapes", dir);
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  auto j = nlohmann::json::parse(info.out);
+  EXPECT_EQ(j["shapes"], 12);
+  EXPECT_EQ(j["per_shape"].size(), 12u);
+  std::set<std::string> names;
+  for (auto& l : j["labels"]) names.insert(l["name"].get<std::string>());
+  EXPECT_TRUE(names.count("body") && names.count("neck") && names.count("base"));
+  const std::string first = j["per_shape"][0]["name"];
+  for (const char* ext : {".obj", ".ply", ".glb"}) {
+    const fs::path out = dir / (std::string("out") + ext);
+    auto e = run_cli("export " + q(dir / "v.psdb") + " --shape " + first + " -o " + q(out), dir);
+    ASSERT_EQ(e.exit_code, 0) << e.err;
+    EXPECT_GT(fs::file_size(out), 100u) << out;
+  }
+}
+
+TEST(CliErrors, DistinctExitCodesAndNoOutputLeft) {
+  const fs::path dir = scratch_dir();
+  // Usage: unknown subcommand, bad family.
+  EXPECT_EQ(run_cli("frobnicate", dir).exit_code, 2);
+  auto fam = run_cli("sample --family teapots -o " + q(dir / "x"), dir);
+  EXPECT_EQ(fam.exit_code, 2);
+  EXPECT_NE(fam.err.find("teapots"), std::string::npos) << fam.err;
+  EXPECT_FALSE(fs::exists(dir / "x"));
+  // Input: a collection with a truncated mesh -> exit 3, message names file and element, no DB.
+  fs::create_directories(dir / "bad");
+  std::ofstream(dir / "bad" / "1.off") << "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n";
+  auto bad = run_cli("import " + q(dir / "bad") + " -o " + q(dir / "bad.psdb"), dir);
+  EXPECT_EQ(bad.exit_code, 3) << bad.err;
+  EXPECT_NE(bad.err.find("1.off"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.psdb"));
+  // Missing input folder -> exit 3.
+  auto missing = run_cli("import " + q(dir / "nope") + " -o " + q(dir / "n.psdb"), dir);
+  EXPECT_EQ(missing.exit_code, 3) << missing.err;
+  EXPECT_FALSE(fs::exists(dir / "n.psdb"));
+  // A file that is not a database -> store error 4, nothing written.
+  std::ofstream(dir / "text.psdb") << "hello\n";
+  auto notdb = run_cli("info " + q(dir / "text.psdb"), dir);
+  EXPECT_EQ(notdb.exit_code, 4) << notdb.err;
+  // --help works everywhere.
+  for (const char* c : {"sample", "import", "info", "export"})
+    EXPECT_EQ(run_cli(std::string(c) + " --help", dir).exit_code, 0) << c;
+}
