@@ -59,8 +59,8 @@ TEST(AtomicWrite, MissingFolderIsInputError) {
 TEST(AtomicWrite, ParentIsAFileIsInputError) {
   auto dir = scratch_dir();
   testing::write_file(dir, "plain.txt", "x");
-  testing::expect_input_error([&] { write_file_atomically(dir / "plain.txt" / "out.obj", "x"); }, "out.obj", "",
-                              "cannot write file: Not a directory");
+  testing::expect_input_error([&] { write_file_atomically(dir / "plain.txt" / "out.obj", "x"); },
+                              "out.obj", "", "cannot write file: Not a directory");
   EXPECT_EQ(list_dir(dir), std::vector<std::string>{"plain.txt"});
 }
 

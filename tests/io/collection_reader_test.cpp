@@ -158,7 +158,8 @@ TEST(CollectionReader, FolderWithManifestJsonUsesIt) {
   fs::create_directories(dir / "gt");
   write_obj(dir / "shapes" / "s.obj", testing::two_tets(), testing::three_labels());
   write_file(dir / "gt", "s.seg", "0\n0\n1\n1\n2\n2\n2\n2\n");
-  write_file(dir, "manifest.json", R"({"generator": "test", "labels": [{"name": "back"}, {"name": "seat"},
+  write_file(dir, "manifest.json",
+             R"({"generator": "test", "labels": [{"name": "back"}, {"name": "seat"},
     {"name": "arm rest"}], "shapes": [{"name": "s", "mesh": "shapes/s.obj", "labels": "gt/s.seg"}]})");
   Collection c = read_collection(dir);
   EXPECT_EQ(c.family, "exported");

@@ -1,8 +1,8 @@
 #include "partsynth/io/text_scan.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace partsynth {
 namespace {

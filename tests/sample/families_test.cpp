@@ -1,13 +1,13 @@
 // Geometric validity of every generated family: closed outward parts, labels, ground contact,
 // documented size ranges and part contacts (docs/SAMPLE.md).
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <map>
 #include <set>
 #include <string>
 #include <utility>
-
-#include <gtest/gtest.h>
 
 #include "partsynth/sample/generate.h"
 #include "sample_checks.h"
@@ -26,10 +26,14 @@ struct Range {
 /// Documented bounding-box extents (x, y, z) per family (docs/SAMPLE.md).
 std::array<Range, 3> documented_extents(Family f) {
   switch (f) {
-    case Family::chairs: return {{{0.35, 1.85}, {0.35, 1.35}, {0.30, 1.05}}};
-    case Family::vases: return {{{0.14, 1.30}, {0.24, 1.40}, {0.14, 1.30}}};
-    case Family::candelabra: return {{{0.17, 0.60}, {0.20, 1.30}, {0.17, 0.60}}};
-    case Family::airplanes: return {{{0.38, 1.35}, {0.13, 0.40}, {1.00, 1.20}}};
+    case Family::chairs:
+      return {{{0.35, 1.85}, {0.35, 1.35}, {0.30, 1.05}}};
+    case Family::vases:
+      return {{{0.14, 1.30}, {0.24, 1.40}, {0.14, 1.30}}};
+    case Family::candelabra:
+      return {{{0.17, 0.60}, {0.20, 1.30}, {0.17, 0.60}}};
+    case Family::airplanes:
+      return {{{0.38, 1.35}, {0.13, 0.40}, {1.00, 1.20}}};
   }
   return {};
 }
@@ -38,14 +42,23 @@ std::array<Range, 3> documented_extents(Family f) {
 std::map<std::string, std::set<std::string>> allowed_names(Family f) {
   switch (f) {
     case Family::chairs:
-      return {{"back", {"back"}}, {"seat", {"seat"}}, {"legs", {"leg_", "pedestal"}}, {"arm", {"arm_"}}};
+      return {{"back", {"back"}},
+              {"seat", {"seat"}},
+              {"legs", {"leg_", "pedestal"}},
+              {"arm", {"arm_"}}};
     case Family::vases:
       return {{"body", {"body"}}, {"neck", {"neck"}}, {"base", {"base"}}, {"handle", {"handle_"}}};
     case Family::candelabra:
-      return {{"base", {"base"}}, {"candle", {"candle_"}}, {"flame", {"flame_"}}, {"handle", {"handle"}}};
+      return {{"base", {"base"}},
+              {"candle", {"candle_"}},
+              {"flame", {"flame_"}},
+              {"handle", {"handle"}}};
     case Family::airplanes:
-      return {{"fuselage", {"fuselage"}}, {"wing", {"wing_"}}, {"stabilizer", {"stabilizer_"}},
-              {"engine", {"engine_"}}, {"wheel", {"wheel_"}}};
+      return {{"fuselage", {"fuselage"}},
+              {"wing", {"wing_"}},
+              {"stabilizer", {"stabilizer_"}},
+              {"engine", {"engine_"}},
+              {"wheel", {"wheel_"}}};
   }
   return {};
 }
@@ -66,7 +79,8 @@ std::vector<std::pair<std::string, std::string>> designed_contacts(
         break;
       case Family::vases:
         if (n == "neck" || n == "base" || starts_with(n, "handle_")) pairs.emplace_back(n, "body");
-        if (starts_with(n, "handle_") && params.at("handle_on_neck") == 1) pairs.emplace_back(n, "neck");
+        if (starts_with(n, "handle_") && params.at("handle_on_neck") == 1)
+          pairs.emplace_back(n, "neck");
         break;
       case Family::candelabra:
         if (starts_with(n, "candle_") || n == "handle") pairs.emplace_back(n, "base");
@@ -74,7 +88,8 @@ std::vector<std::pair<std::string, std::string>> designed_contacts(
         break;
       case Family::airplanes:
         if (n != "fuselage" && !starts_with(n, "engine_")) pairs.emplace_back(n, "fuselage");
-        if (starts_with(n, "engine_")) pairs.emplace_back(n, "wing_" + std::to_string(std::stoi(n.substr(7)) % 2));
+        if (starts_with(n, "engine_"))
+          pairs.emplace_back(n, "wing_" + std::to_string(std::stoi(n.substr(7)) % 2));
         break;
     }
   }
@@ -148,7 +163,8 @@ TEST_P(FamilyTest, DesignedNeighboursTouchAndNothingSinksDeep) {
     const double size = (s.mesh.V.colwise().maxCoeff() - s.mesh.V.colwise().minCoeff()).maxCoeff();
     std::map<std::string, const Part*> by_name;
     for (const Part& p : parts) by_name[p.name] = &p;
-    for (const auto& [a, b] : designed_contacts(GetParam(), parts, design_parameters(GetParam(), 2024, i))) {
+    for (const auto& [a, b] :
+         designed_contacts(GetParam(), parts, design_parameters(GetParam(), 2024, i))) {
       ASSERT_TRUE(by_name.count(a) && by_name.count(b)) << s.name << " " << a << "-" << b;
       const Contact c = contact(*by_name[a], *by_name[b], 0.02 * size);
       EXPECT_LE(c.gap, 0.005 * size) << s.name << " " << a << " does not touch " << b;
@@ -161,8 +177,8 @@ TEST_P(FamilyTest, DesignedNeighboursTouchAndNothingSinksDeep) {
         if (((p.hi.array() < q.lo.array()) || (q.hi.array() < p.lo.array())).any()) continue;
         // Penetration depth: the shallower of the two directions (a thin tube entering a wall
         // has wall vertices deep inside the tube, but the tube itself is only shallowly inside).
-        const double depth = std::min(contact(p, q, 0.0).depth_into_second,
-                                      contact(q, p, 0.0).depth_into_second);
+        const double depth =
+            std::min(contact(p, q, 0.0).depth_into_second, contact(q, p, 0.0).depth_into_second);
         EXPECT_LE(depth, 0.02 * size) << s.name << " " << p.name << " and " << q.name;
       }
   }

@@ -1,8 +1,8 @@
 #include "partsynth/sample/generate.h"
 
-#include <cstring>
-
 #include <gtest/gtest.h>
+
+#include <cstring>
 
 #include "partsynth/core/error.h"
 
@@ -70,7 +70,8 @@ TEST(Determinism, CollectionHoldsTheSequenceOfShapes) {
   ASSERT_EQ(c.shapes.size(), 6u);
   for (int i = 0; i < 6; ++i) {
     EXPECT_EQ(c.shapes[i].name, shape_name(Family::vases, i));
-    EXPECT_TRUE(bitwise_equal(c.shapes[i].mesh, generate_shape(Family::vases, 9, i, 24, c.labels).mesh));
+    EXPECT_TRUE(
+        bitwise_equal(c.shapes[i].mesh, generate_shape(Family::vases, 9, i, 24, c.labels).mesh));
     EXPECT_TRUE(c.shapes[i].source_path.empty());
   }
   EXPECT_EQ(c.find("vases_0004"), 4);
@@ -96,7 +97,8 @@ TEST(Options, DefaultsValidationAndResolution) {
     const Shape coarse = generate_shape(f, 1, 2, 8, l), fine = generate_shape(f, 1, 2, 32, l);
     EXPECT_LT(coarse.num_faces(), fine.num_faces()) << family_name(f);
     EXPECT_EQ(coarse.component_names, fine.component_names);
-    const Eigen::Vector3d ec = coarse.mesh.V.colwise().maxCoeff() - coarse.mesh.V.colwise().minCoeff();
+    const Eigen::Vector3d ec =
+        coarse.mesh.V.colwise().maxCoeff() - coarse.mesh.V.colwise().minCoeff();
     const Eigen::Vector3d ef = fine.mesh.V.colwise().maxCoeff() - fine.mesh.V.colwise().minCoeff();
     EXPECT_LT((ec - ef).norm(), 0.05 * ef.norm()) << family_name(f);
   }

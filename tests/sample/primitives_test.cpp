@@ -1,11 +1,11 @@
 #include "partsynth/sample/primitives.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <numbers>
 #include <set>
 #include <stdexcept>
-
-#include <gtest/gtest.h>
 
 #include "partsynth/sample/rng.h"
 #include "sample_checks.h"
@@ -63,8 +63,9 @@ TEST(Primitives, FrustumAndLatheHaveTheExpectedVolume) {
   expect_valid_shell(cone, "cone");
   EXPECT_NEAR(volume(cone), polygon_area(0.5, n) / 3.0, 1e-9);
   // A star-modulated lathe stays closed and outward.
-  const Mesh star = lathe({Vector2d(1, 0), Vector2d(1, 0.1), Vector2d(0.2, 0.3)}, 25,
-                          [](double phi, int ring) { return ring < 2 ? 0.5 + 0.4 * std::cos(5 * phi) : 1.0; });
+  const Mesh star =
+      lathe({Vector2d(1, 0), Vector2d(1, 0.1), Vector2d(0.2, 0.3)}, 25,
+            [](double phi, int ring) { return ring < 2 ? 0.5 + 0.4 * std::cos(5 * phi) : 1.0; });
   expect_valid_shell(star, "star lathe");
 }
 
@@ -101,12 +102,13 @@ TEST(Primitives, EllipsoidSuperellipsoidTubeTorusAndAirfoil) {
                                  Vector3d(0, 0.4, 0), 16),
                           0.03, 12),
                      "bezier tube");
-  const Mesh ta = torus_arc(Vector3d::Zero(), Vector3d::UnitX(), Vector3d::UnitY(), 0.2, 0.02, -1.5,
-                            1.5, 24);
+  const Mesh ta =
+      torus_arc(Vector3d::Zero(), Vector3d::UnitX(), Vector3d::UnitY(), 0.2, 0.02, -1.5, 1.5, 24);
   expect_valid_shell(ta, "torus arc");
   EXPECT_NEAR(volume(ta), kPi * 0.02 * 0.02 * 0.2 * 3.0, 0.08 * volume(ta));  // Pappus
 
-  const Ring foil = airfoil_ring(Vector3d::Zero(), Vector3d::UnitX(), Vector3d::UnitY(), 1.0, 0.12, 12);
+  const Ring foil =
+      airfoil_ring(Vector3d::Zero(), Vector3d::UnitX(), Vector3d::UnitY(), 1.0, 0.12, 12);
   ASSERT_EQ(foil.size(), 24u);
   double max_t = 0;
   for (const auto& p : foil) max_t = std::max(max_t, p.y());

@@ -1,14 +1,13 @@
 #pragma once
 // Independent geometric checks of generated shapes (they do not reuse the generator's code).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 #include "partsynth/core/mesh.h"
 #include "partsynth/core/shape.h"
@@ -21,7 +20,7 @@ using Eigen::Vector3d;
 struct Part {
   int component = -1;
   std::string name;
-  int label = -1;       ///< label of its first face
+  int label = -1;         ///< label of its first face
   bool one_label = true;  ///< every face carries `label`
   Mesh mesh;
   Vector3d lo, hi;  ///< axis-aligned bounds
@@ -56,7 +55,8 @@ inline std::vector<Part> split_parts(const Shape& s) {
       }
     }
     p.mesh.V.resize(static_cast<int>(used.size()), 3);
-    for (size_t i = 0; i < used.size(); ++i) p.mesh.V.row(static_cast<int>(i)) = s.mesh.V.row(used[i]);
+    for (size_t i = 0; i < used.size(); ++i)
+      p.mesh.V.row(static_cast<int>(i)) = s.mesh.V.row(used[i]);
     if (!used.empty()) {
       p.lo = p.mesh.V.colwise().minCoeff().transpose();
       p.hi = p.mesh.V.colwise().maxCoeff().transpose();
@@ -72,7 +72,8 @@ inline bool closed_and_oriented(const Mesh& m) {
   edges.reserve(3 * m.num_faces());
   for (int f = 0; f < m.num_faces(); ++f)
     for (int k = 0; k < 3; ++k) {
-      const uint64_t a = static_cast<uint32_t>(m.F(f, k)), b = static_cast<uint32_t>(m.F(f, (k + 1) % 3));
+      const uint64_t a = static_cast<uint32_t>(m.F(f, k)),
+                     b = static_cast<uint32_t>(m.F(f, (k + 1) % 3));
       if (a == b) return false;
       edges.push_back(a << 32 | b);
     }
@@ -145,8 +146,8 @@ inline double point_triangle_distance(const Vector3d& p, const Vector3d& a, cons
 inline double point_mesh_distance(const Mesh& m, const Vector3d& p) {
   double d = INFINITY;
   for (int f = 0; f < m.num_faces(); ++f)
-    d = std::min(d, point_triangle_distance(p, m.V.row(m.F(f, 0)), m.V.row(m.F(f, 1)),
-                                            m.V.row(m.F(f, 2))));
+    d = std::min(
+        d, point_triangle_distance(p, m.V.row(m.F(f, 0)), m.V.row(m.F(f, 1)), m.V.row(m.F(f, 2))));
   return d;
 }
 

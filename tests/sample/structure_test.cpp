@@ -1,13 +1,13 @@
 // The collection-level structure designed into each family (docs/SAMPLE.md), measured on the
 // meshes (part centroids, bounds and counts), not read back from the design parameters.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
 #include <set>
-
-#include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
 
 #include "partsynth/sample/generate.h"
 #include "sample_checks.h"
@@ -69,7 +69,8 @@ TEST(ChairStructure, KindsPedestalsAndLegSpread) {
     const double seat_width = seat->hi.x() - seat->lo.x();
     if (kind == 1) {  // pedestal: one large part under the seat's centre
       ASSERT_EQ(leg_parts.size(), 1u) << s.name;
-      EXPECT_LT(horizontal(leg_parts[0]->centroid() - seat->centroid()), 0.02 * seat_width) << s.name;
+      EXPECT_LT(horizontal(leg_parts[0]->centroid() - seat->centroid()), 0.02 * seat_width)
+          << s.name;
       EXPECT_GT(leg_parts[0]->diagonal(), 0.8 * seat->diagonal()) << s.name;
       pedestal_ratio.push_back(leg_parts[0]->diagonal() / seat->diagonal());
     } else {
@@ -81,7 +82,8 @@ TEST(ChairStructure, KindsPedestalsAndLegSpread) {
     }
     if (kind == 0) {  // four-legged: leg spread from the legs' centroids
       double right = 0, left = 0;
-      for (const Part* p : leg_parts) (p->centroid().x() > 0 ? right : left) += p->centroid().x() / 2;
+      for (const Part* p : leg_parts)
+        (p->centroid().x() > 0 ? right : left) += p->centroid().x() / 2;
       spread.push_back(right - left);
       width.push_back(seat_width);
     }
@@ -152,7 +154,8 @@ TEST(VaseStructure, HandlesNecksAndBases) {
     const auto parts = split_parts(s);
     const auto handles = parts_labelled(parts, handle);
     handle_counts.insert(static_cast<int>(handles.size()));
-    EXPECT_EQ(static_cast<double>(handles.size()), design_parameters(Family::vases, 1, i).at("handle_count"));
+    EXPECT_EQ(static_cast<double>(handles.size()),
+              design_parameters(Family::vases, 1, i).at("handle_count"));
     // Handles are evenly spaced around the axis: their centroids average to the axis.
     const Part* body = find_part(parts, "body");
     ASSERT_NE(body, nullptr);
@@ -189,11 +192,13 @@ TEST(CandelabraStructure, CandlesSpreadWithTheirNumber) {
   std::set<int> counts;
   std::vector<double> n_candles, spread, base_width;
   int handles = 0;
-  for (const Shape& s : c.shapes) {
+  for (int i = 0; i < 150; ++i) {
+    const Shape& s = c.shapes[i];
     const auto parts = split_parts(s);
     const Part* base = find_part(parts, "base");
     ASSERT_NE(base, nullptr);
     const auto candles = parts_labelled(parts, candle);
+    const bool stand = design_parameters(Family::candelabra, 1, i).at("chamberstick") == 0;
     ASSERT_EQ(candles.size(), parts_labelled(parts, flame).size()) << s.name;
     counts.insert(static_cast<int>(candles.size()));
     handles += find_part(parts, "handle") != nullptr;
@@ -209,14 +214,17 @@ TEST(CandelabraStructure, CandlesSpreadWithTheirNumber) {
     if (candles.size() == 1) {
       EXPECT_LT(far, 1e-6) << s.name;  // a single candle is centred
     }
+    if (!stand) continue;  // chambersticks: one candle on a wide dish
     n_candles.push_back(static_cast<double>(candles.size()));
     spread.push_back(far);
     base_width.push_back(base->hi.x() - base->lo.x());
   }
+  ASSERT_GT(n_candles.size(), 80u);
   EXPECT_EQ(counts, (std::set<int>{1, 2, 3, 4, 5}));
   EXPECT_GT(handles, 20);
-  EXPECT_GT(pearson(n_candles, spread), 0.6);
-  EXPECT_GT(pearson(n_candles, base_width), 0.6);
+  // On stands more candles sit further out on a larger base.
+  EXPECT_GT(pearson(n_candles, spread), 0.7);
+  EXPECT_GT(pearson(n_candles, base_width), 0.7);
 }
 
 TEST(AirplaneStructure, SymmetricPlanesOfTwoKinds) {

@@ -16,7 +16,7 @@ using Eigen::Vector3d;
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kPen = 0.004;  ///< depth of wings, stabilizers, engines and wheels in their host
+constexpr double kPen = 0.004;   ///< depth of wings, stabilizers, engines and wheels in their host
 constexpr double kLength = 1.0;  ///< fuselage length
 
 /// The fuselage generatrix: (radius, z) stations from the tail end to the nose tip, and the
@@ -367,10 +367,13 @@ Shape build_airplane(const AirplaneDesign& d, int res, const LabelSet& labels,
   };
   if (d.fighter) {
     if (d.engine_count >= 2) add_pair(tip_missile(d, res));
-    if (d.engine_count == 4) add_pair(under_wing_engine(d, d.engine_station_outer * d.wing_span, res));
+    if (d.engine_count == 4)
+      add_pair(under_wing_engine(d, d.engine_station_outer * d.wing_span, res));
   } else {
-    if (d.engine_count >= 2) add_pair(under_wing_engine(d, d.engine_station_inner * d.wing_span, res));
-    if (d.engine_count == 4) add_pair(under_wing_engine(d, d.engine_station_outer * d.wing_span, res));
+    if (d.engine_count >= 2)
+      add_pair(under_wing_engine(d, d.engine_station_inner * d.wing_span, res));
+    if (d.engine_count == 4)
+      add_pair(under_wing_engine(d, d.engine_station_outer * d.wing_span, res));
   }
   const double z_main = d.wing_root_le - 0.55 * d.wing_root_chord;
   const double z_nose = kLength / 2 - d.nose_length - 0.04;
@@ -383,7 +386,8 @@ Shape build_airplane(const AirplaneDesign& d, int res, const LabelSet& labels,
     wheels.emplace_back(-x_main, 0, z_main);
   }
   for (size_t i = 0; i < wheels.size(); ++i)
-    a.add_part("wheel_" + std::to_string(i), "wheel", wheel(d, f, res, wheels[i].x(), wheels[i].z()));
+    a.add_part("wheel_" + std::to_string(i), "wheel",
+               wheel(d, f, res, wheels[i].x(), wheels[i].z()));
   return a.finish(name);
 }
 

@@ -19,8 +19,7 @@ struct AirplaneDesign {
   double fuselage_radius = 0, nose_length = 0, tail_length = 0, tail_ratio = 0;
   // Wings (NACA 00xx sections, measured from the fuselage axis).
   double wing_span = 0;  ///< semi-span from the axis to the tip
-  double wing_root_chord = 0, wing_taper = 0, wing_sweep = 0, wing_dihedral = 0,
-         wing_thickness = 0;
+  double wing_root_chord = 0, wing_taper = 0, wing_sweep = 0, wing_dihedral = 0, wing_thickness = 0;
   double wing_root_le = 0;  ///< z of the root leading edge
   double wing_height = 0;   ///< y of the root chord line
   // Horizontal stabilizers and vertical fin(s).

@@ -255,8 +255,8 @@ Shape build_candelabrum(const CandelabraDesign& d, int res, const LabelSet& labe
   if (n_arm > 0) {
     const std::vector<Vector2d> path2 = arm_path(d, l, d.arm_tube, res);
     const double cup_y = l.junction + d.arm_rise;
-    const Mesh cup = superellipsoid(Vector3d(l.cup_radius, d.cup_height / 2, l.cup_radius), 0.3,
-                                    1.0, res);
+    const Mesh cup =
+        superellipsoid(Vector3d(l.cup_radius, d.cup_height / 2, l.cup_radius), 0.3, 1.0, res);
     for (int k = 0; k < n_arm; ++k) {
       const double phi = d.arm_azimuth + 2 * kPi * k / n_arm;
       std::vector<Vector3d> path;

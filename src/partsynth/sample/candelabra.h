@@ -14,7 +14,7 @@ namespace partsynth::sample {
 /// Every random design choice of one candelabrum. The stem is the y axis.
 struct CandelabraDesign {
   bool chamberstick = false;  ///< low dish-like base with a short socket (else a tall stand)
-  int candle_count = 1;  ///< odd counts put one candle on top of the stem, the rest on arms
+  int candle_count = 1;       ///< odd counts put one candle on top of the stem, the rest on arms
   // Base: foot disc, cone, stem; cups for the candles; arms (tubes) for the outer candles.
   double foot_radius = 0, foot_height = 0, cone_height = 0, cone_top_ratio = 0;
   double stem_radius = 0, stem_height = 0;
@@ -29,8 +29,8 @@ struct CandelabraDesign {
   double flame_height = 0, flame_ratio = 0;  ///< flame radius / candle radius
   // Handle: a half-ring (torus arc) on the stem (upright) or on the foot cone (tilted).
   bool has_handle = false, handle_on_cone = false;
-  double handle_size = 0;    ///< half distance between the two ends
-  double handle_aspect = 0;  ///< outward reach / handle_size
+  double handle_size = 0;                       ///< half distance between the two ends
+  double handle_aspect = 0;                     ///< outward reach / handle_size
   double handle_tube = 0, handle_position = 0;  ///< position: 0..1 along the free section
 };
 

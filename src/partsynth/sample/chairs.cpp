@@ -171,8 +171,8 @@ Mesh make_pedestal(const ChairDesign& d, int res) {
   const double rb = d.base_radius, hb = d.base_height, rc = d.column_radius, rp = d.plate_radius;
   const double ytop = s.bottom_at(0, 0) + kPen;
   const std::vector<Vector2d> profile{
-      {rb, 0},           {rb, 0.6 * hb},           {0.85 * rb, hb},         {1.8 * rc, hb + 0.03},
-      {rc, hb + 0.07},   {rc, ytop - 0.045},       {1.3 * rc, ytop - 0.03}, {rp, ytop - 0.01},
+      {rb, 0},         {rb, 0.6 * hb},     {0.85 * rb, hb},         {1.8 * rc, hb + 0.03},
+      {rc, hb + 0.07}, {rc, ytop - 0.045}, {1.3 * rc, ytop - 0.03}, {rp, ytop - 0.01},
       {rp, ytop}};
   if (d.base_prongs <= 0) return lathe(profile, res);
   const int prongs = d.base_prongs;
@@ -246,7 +246,8 @@ ChairDesign draw_chair(Rng& r) {
       d.back_curve = r.chance(0.3) ? r.uniform(0.005, 0.03) : 0.0;
       back_width_frac = r.uniform(0.80, 1.0);
       d.back_inset = r.uniform(0.02, 0.08);
-      d.back_behind = r.chance(0.3);
+      // Only squarish seats have a straight rear face wide enough to carry a back behind them.
+      d.back_behind = r.chance(0.5) && d.seat_corner_radius <= 0.2 * d.seat_width;
       if (d.back_behind) d.back_tilt = std::min(d.back_tilt, 0.25);
       break;
     case ChairKind::bench:
@@ -280,8 +281,8 @@ ChairDesign draw_chair(Rng& r) {
   if (d.has_back && d.back_behind) {
     d.back_inset = 0;
     d.back_curve = 0;  // a flat front face presses evenly against the flat rear face of the seat
-    d.back_width = std::min(d.seat_width * back_width_frac,
-                            d.seat_width - 2 * d.seat_corner_radius - 0.01);
+    d.back_width =
+        std::min(d.seat_width * back_width_frac, d.seat_width - 2 * d.seat_corner_radius - 0.01);
   } else if (d.has_back) {
     d.back_inset += d.seat_bevel + 0.003;
     const double max_width = 2 * (flat_half_width(d, d.back_inset) - 0.005);
@@ -346,8 +347,8 @@ Shape build_chair(const ChairDesign& d, int res, const LabelSet& labels, const s
     }
     for (size_t i = 0; i < spots.size(); ++i) {
       const Vector3d& p = spots[i];
-      const Vector3d out = Vector3d((p.x() > 0) - (p.x() < 0), 0, (p.z() > 0) - (p.z() < 0))
-                               .normalized();
+      const Vector3d out =
+          Vector3d((p.x() > 0) - (p.x() < 0), 0, (p.z() > 0) - (p.z() < 0)).normalized();
       a.add_part("leg_" + std::to_string(i), "legs", make_leg(d, res, p.x(), p.z(), out));
     }
   }

@@ -25,7 +25,8 @@ struct ChairDesign {
   bool has_back = false;
   double back_width = 0, back_height = 0, back_thickness = 0, back_tilt = 0, back_curve = 0;
   bool back_behind = false;  ///< mounted against the seat's rear face (else standing on the seat)
-  double back_inset = 0;  ///< on-seat backs: distance of the back's rear face from the seat's rear edge
+  double back_inset =
+      0;  ///< on-seat backs: distance of the back's rear face from the seat's rear edge
   // Arms: two swept tubes from the seat front up, then back into the back.
   bool has_arms = false;
   double arm_height = 0, arm_radius = 0;

@@ -16,20 +16,28 @@ namespace {
 /// Fixed per-family stream tags (not the enum values, so reordering the enum changes nothing).
 uint64_t family_tag(Family f) {
   switch (f) {
-    case Family::chairs: return 0xC4A1;
-    case Family::vases: return 0x7A5E;
-    case Family::candelabra: return 0xCA9D;
-    case Family::airplanes: return 0xA1E0;
+    case Family::chairs:
+      return 0xC4A1;
+    case Family::vases:
+      return 0x7A5E;
+    case Family::candelabra:
+      return 0xCA9D;
+    case Family::airplanes:
+      return 0xA1E0;
   }
   return 0;
 }
 
 const std::vector<std::string>& label_names(Family f) {
   switch (f) {
-    case Family::chairs: return chair_label_names();
-    case Family::vases: return vase_label_names();
-    case Family::candelabra: return candelabra_label_names();
-    case Family::airplanes: return airplane_label_names();
+    case Family::chairs:
+      return chair_label_names();
+    case Family::vases:
+      return vase_label_names();
+    case Family::candelabra:
+      return candelabra_label_names();
+    case Family::airplanes:
+      return airplane_label_names();
   }
   throw UsageError("sample: unknown family");
 }
@@ -54,20 +62,28 @@ std::optional<Family> parse_family(std::string_view name) {
 
 std::string family_name(Family family) {
   switch (family) {
-    case Family::chairs: return "chairs";
-    case Family::vases: return "vases";
-    case Family::candelabra: return "candelabra";
-    case Family::airplanes: return "airplanes";
+    case Family::chairs:
+      return "chairs";
+    case Family::vases:
+      return "vases";
+    case Family::candelabra:
+      return "candelabra";
+    case Family::airplanes:
+      return "airplanes";
   }
   return "unknown";
 }
 
 int default_count(Family family) {
   switch (family) {
-    case Family::chairs: return 400;
-    case Family::vases: return 300;
-    case Family::candelabra: return 28;
-    case Family::airplanes: return 15;
+    case Family::chairs:
+      return 400;
+    case Family::vases:
+      return 300;
+    case Family::candelabra:
+      return 28;
+    case Family::airplanes:
+      return 15;
   }
   return 0;
 }
@@ -111,11 +127,14 @@ Shape generate_shape(Family family, uint64_t seed, int index, int resolution,
   Rng rng = shape_rng(seed, family_tag(family), static_cast<uint64_t>(index));
   const std::string name = shape_name(family, index);
   switch (family) {
-    case Family::chairs: return build_chair(draw_chair(rng), resolution, labels, name);
-    case Family::vases: return build_vase(draw_vase(rng), resolution, labels, name);
+    case Family::chairs:
+      return build_chair(draw_chair(rng), resolution, labels, name);
+    case Family::vases:
+      return build_vase(draw_vase(rng), resolution, labels, name);
     case Family::candelabra:
       return build_candelabrum(draw_candelabrum(rng), resolution, labels, name);
-    case Family::airplanes: return build_airplane(draw_airplane(rng), resolution, labels, name);
+    case Family::airplanes:
+      return build_airplane(draw_airplane(rng), resolution, labels, name);
   }
   throw UsageError("sample: unknown family");
 }
@@ -124,10 +143,14 @@ std::map<std::string, double> design_parameters(Family family, uint64_t seed, in
   check_index(index);
   Rng rng = shape_rng(seed, family_tag(family), static_cast<uint64_t>(index));
   switch (family) {
-    case Family::chairs: return chair_parameters(draw_chair(rng));
-    case Family::vases: return vase_parameters(draw_vase(rng));
-    case Family::candelabra: return candelabrum_parameters(draw_candelabrum(rng));
-    case Family::airplanes: return airplane_parameters(draw_airplane(rng));
+    case Family::chairs:
+      return chair_parameters(draw_chair(rng));
+    case Family::vases:
+      return vase_parameters(draw_vase(rng));
+    case Family::candelabra:
+      return candelabrum_parameters(draw_candelabrum(rng));
+    case Family::airplanes:
+      return airplane_parameters(draw_airplane(rng));
   }
   throw UsageError("sample: unknown family");
 }

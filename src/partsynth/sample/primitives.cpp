@@ -161,7 +161,8 @@ Mesh rounded_box(const Vector3d& half, double corner_radius, double bevel, int s
     for (double s : {1.0 / 3.0, 2.0 / 3.0}) rings.push_back(rounded_rect(ax, az, rho0, -hy, q, s));
     for (int k = 0; k <= kb; ++k) {
       const double a = kb ? (kPi / 2) * k / kb : kPi / 2;
-      rings.push_back(rounded_rect(ax, az, rho0 + rb * std::sin(a), -hy + rb * (1 - std::cos(a)), q));
+      rings.push_back(
+          rounded_rect(ax, az, rho0 + rb * std::sin(a), -hy + rb * (1 - std::cos(a)), q));
     }
   } else {
     for (double s : {1.0 / 3.0, 2.0 / 3.0}) rings.push_back(rounded_rect(ax, az, rc, -hy, q, s));
@@ -169,7 +170,8 @@ Mesh rounded_box(const Vector3d& half, double corner_radius, double bevel, int s
   }
   // Sides.
   const double y0 = bevel_bottom ? -hy + rb : -hy, y1 = hy - rb;
-  for (int m = 1; m < hs; ++m) rings.push_back(rounded_rect(ax, az, rc, y0 + (y1 - y0) * m / hs, q));
+  for (int m = 1; m < hs; ++m)
+    rings.push_back(rounded_rect(ax, az, rc, y0 + (y1 - y0) * m / hs, q));
   // Top bevel and cap.
   for (int k = kb; k >= 0; --k) {
     const double a = kb ? (kPi / 2) * k / kb : kPi / 2;
@@ -199,7 +201,9 @@ Mesh superellipsoid(const Vector3d& radii, double e_lat, double e_lon, int segme
   return loft(rings);
 }
 
-Mesh ellipsoid(const Vector3d& radii, int segments) { return superellipsoid(radii, 1, 1, segments); }
+Mesh ellipsoid(const Vector3d& radii, int segments) {
+  return superellipsoid(radii, 1, 1, segments);
+}
 
 std::vector<Vector3d> bezier(const Vector3d& p0, const Vector3d& p1, const Vector3d& p2,
                              const Vector3d& p3, int n) {
@@ -279,9 +283,9 @@ Ring airfoil_ring(const Vector3d& leading_edge, const Vector3d& chord_dir,
   auto station = [&](int i) { return 0.5 * (1 - std::cos(kPi * i / m)); };
   Ring ring;
   ring.reserve(2 * m);
-  ring.push_back(at(1.0, 0));                                  // trailing edge
+  ring.push_back(at(1.0, 0));                                           // trailing edge
   for (int i = m - 1; i >= 1; --i) ring.push_back(at(station(i), +1));  // upper surface
-  ring.push_back(at(0.0, 0));                                  // leading edge
+  ring.push_back(at(0.0, 0));                                           // leading edge
   for (int i = 1; i <= m - 1; ++i) ring.push_back(at(station(i), -1));  // lower surface
   return ring;
 }

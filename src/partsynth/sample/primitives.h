@@ -3,13 +3,12 @@
 ///
 /// Every function here returns one closed shell: each edge is shared by exactly two faces, the two
 /// faces traverse it in opposite directions, no face is degenerate, and the signed volume is
-/// positive (faces counter-clockwise seen from outside). All shells are built by `loft`, which skins
-/// a sequence of equally sized point rings and closes both ends with a fan (or a pole).
-#include <functional>
-#include <vector>
-
+/// positive (faces counter-clockwise seen from outside). All shells are built by `loft`, which
+/// skins a sequence of equally sized point rings and closes both ends with a fan (or a pole).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <functional>
+#include <vector>
 
 #include "partsynth/core/mesh.h"
 
@@ -85,8 +84,8 @@ Mesh torus_arc(const Eigen::Vector3d& center, const Eigen::Vector3d& u, const Ei
 
 /// Closed loop of 2 * points points of a symmetric NACA 00xx airfoil with a closed trailing edge:
 /// leading edge at `leading_edge`, chord along the unit `chord_dir`, thickness along the unit
-/// `thickness_dir`, `thickness_ratio` = max thickness / chord. Stations are cosine-spaced. The loop is
-/// convex, so it can end a loft.
+/// `thickness_dir`, `thickness_ratio` = max thickness / chord. Stations are cosine-spaced. The loop
+/// is convex, so it can end a loft.
 Ring airfoil_ring(const Eigen::Vector3d& leading_edge, const Eigen::Vector3d& chord_dir,
                   const Eigen::Vector3d& thickness_dir, double chord, double thickness_ratio,
                   int points);

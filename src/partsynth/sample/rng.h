@@ -1,10 +1,10 @@
 #pragma once
 /// A small deterministic pseudo-random generator for the sample collections.
 ///
-/// The standard library's distributions (std::uniform_real_distribution, std::normal_distribution …)
-/// are implementation-defined and differ between libstdc++/libc++ versions, so the generator draws
-/// everything from SplitMix64 with its own, fully specified conversions: the same seed gives the same
-/// sequence of doubles on every platform with IEEE-754 doubles.
+/// The standard library's distributions (std::uniform_real_distribution, std::normal_distribution
+/// …) are implementation-defined and differ between libstdc++/libc++ versions, so the generator
+/// draws everything from SplitMix64 with its own, fully specified conversions: the same seed gives
+/// the same sequence of doubles on every platform with IEEE-754 doubles.
 #include <cstdint>
 #include <initializer_list>
 

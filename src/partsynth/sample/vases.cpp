@@ -64,8 +64,8 @@ Attach attach_on(const Profile& r, double y0, double height, double t) {
   const double h = 1e-4;
   const double t0 = std::max(t - h, 0.0), t1 = std::min(t + h, 1.0), tm = 0.5 * (t0 + t1);
   const double dt = (t1 - t0) * height;
-  const double slope = (r(t1) - r(t0)) / dt;                                 // dr/dy
-  const double second = (r(t1) - 2 * r(tm) + r(t0)) / (0.25 * dt * dt);      // d2r/dy2
+  const double slope = (r(t1) - r(t0)) / dt;                             // dr/dy
+  const double second = (r(t1) - 2 * r(tm) + r(t0)) / (0.25 * dt * dt);  // d2r/dy2
   const double curvature = std::abs(second) / std::pow(1 + slope * slope, 1.5);
   return {Vector2d(r(t), y0 + t * height), Vector2d(1, -slope).normalized(), curvature};
 }
@@ -98,8 +98,8 @@ double max_radius(const VaseDesign& d, const Layout& l, double y_lo, double y_hi
 
 /// The handle's centre line in the (radius, y) half plane, from the upper to the lower attachment.
 std::vector<Vector2d> handle_path(const VaseDesign& d, const Layout& l, int res, double* tube_r) {
-  const Attach top = d.handle_on_neck ? neck_attach(d, l, d.handle_top)
-                                      : body_attach(d, l, d.handle_top);
+  const Attach top =
+      d.handle_on_neck ? neck_attach(d, l, d.handle_top) : body_attach(d, l, d.handle_top);
   const Attach bot = body_attach(d, l, d.handle_bottom);
   const double tau = std::min(d.handle_radius, 0.4 * std::min(top.p.x(), bot.p.x()));
   *tube_r = tau;
@@ -139,7 +139,7 @@ VaseDesign draw_vase(Rng& r) {
     d.wave = r.uniform(-0.03, 0.03);
   } else {
     d.body_height = r.uniform(0.30, 0.90);
-    d.body_radius = std::clamp(d.body_height / (2 * r.uniform(0.40, 2.60)), 0.08, 0.45);
+    d.body_radius = std::clamp(d.body_height / (2 * r.uniform(0.30, 2.40)), 0.08, 0.45);
     d.bottom_ratio = r.uniform(0.45, 0.85);
     d.top_ratio = r.uniform(0.25, 0.60);
     d.belly_position = r.uniform(0.30, 0.70);

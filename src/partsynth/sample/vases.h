@@ -28,8 +28,7 @@ struct VaseDesign {
   // body, evenly spaced around the axis.
   int handle_count = 0;
   bool handle_on_neck = false;
-  double handle_radius = 0, handle_top = 0, handle_bottom = 0, handle_reach = 0,
-         handle_azimuth = 0;
+  double handle_radius = 0, handle_top = 0, handle_bottom = 0, handle_reach = 0, handle_azimuth = 0;
 };
 
 /// Label names of the vase family, in collection order.
