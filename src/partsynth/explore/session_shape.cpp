@@ -168,7 +168,12 @@ EdgeSelection select_edge(const SessionShape& shape, const CollectionContext& ct
     for (const auto& [p, q] : pairs)
       if (!std::binary_search(gp.begin(), gp.end(), p) || !std::binary_search(gq.begin(), gq.end(), q)) {
         std::string list;
-        for (const auto& [x, y] : pairs) list += " " + std::to_string(x) + ":" + std::to_string(y);
+        for (const auto& [x, y] : pairs) {
+          list += ' ';
+          list += std::to_string(x);
+          list += ':';
+          list += std::to_string(y);
+        }
         throw UsageError("edge " + a + ":" + b + " is ambiguous (part pairs" + list +
                          " are not symmetric to each other); give part indices");
       }
