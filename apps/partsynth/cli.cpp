@@ -28,6 +28,8 @@ int run(int argc, char** argv) {
   add_export_command(app, global, action);
   add_analyze_command(app, global, action);
   add_relations_command(app, global, action);
+  add_explore_command(app, global, action);
+  add_synth_command(app, global, action);
 
   try {
     app.parse(argc, argv);

@@ -21,5 +21,7 @@ void add_info_command(CLI::App& root, const GlobalOptions& global, Action& actio
 void add_export_command(CLI::App& root, const GlobalOptions& global, Action& action);
 void add_analyze_command(CLI::App& root, const GlobalOptions& global, Action& action);
 void add_relations_command(CLI::App& root, const GlobalOptions& global, Action& action);
+void add_explore_command(CLI::App& root, const GlobalOptions& global, Action& action);
+void add_synth_command(CLI::App& root, const GlobalOptions& global, Action& action);
 
 }  // namespace partsynth::cli

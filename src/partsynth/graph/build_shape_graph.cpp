@@ -6,7 +6,6 @@
 #include "partsynth/graph/find_adjacency.h"
 #include "partsynth/graph/find_symmetry.h"
 #include "partsynth/graph/merge_parts.h"
-#include "partsynth/graph/part_trees.h"
 #include "partsynth/graph/parts.h"
 
 namespace partsynth {
@@ -27,7 +26,8 @@ ShapeGraph build_shape_graph(const Shape& shape, const GraphOptions& options,
     g.notes.push_back(std::to_string(check.duplicate_faces.size()) +
                       " duplicate face(s) left out of the parts");
   Eigen::VectorXi part_of_face;
-  const std::vector<Part> found = find_parts(shape, &check.usable, &part_of_face);
+  const Eigen::MatrixXi adjacency = face_adjacency(shape.mesh.F);
+  const std::vector<Part> found = find_parts(shape, &check.usable, &part_of_face, &adjacency);
   g.shape_diagonal = shape.mesh.num_vertices() > 0 ? bounding_box_diagonal(shape.mesh.V) : 0.0;
   for (const Part& p : found) {
     PartNode node;
@@ -37,14 +37,13 @@ ShapeGraph build_shape_graph(const Shape& shape, const GraphOptions& options,
     node.obb = obb_from_faces(shape.mesh.V, shape.mesh.F, node.faces);
     g.parts.push_back(std::move(node));
   }
-  PartTrees trees(shape.mesh, g.parts);
   if (options.merge_intersecting_parts) {
-    const int merges = merge_intersecting_parts(shape.mesh, g.parts, part_of_face, trees);
+    const int merges = merge_intersecting_parts(shape.mesh, g.parts, part_of_face);
     if (merges > 0)
       g.notes.push_back("merged " + std::to_string(merges) +
                         " intersecting same-label part pair(s)");
   }
-  g.adjacency = find_adjacency(shape, g.parts, part_of_face, trees, g.shape_diagonal, options,
+  g.adjacency = find_adjacency(shape, g.parts, part_of_face, adjacency, g.shape_diagonal, options,
                                g.notes);
   g.symmetry = find_symmetry(shape.mesh, g.parts, g.shape_diagonal, options);
   if (g.labels_present().size() < 2) g.notes.push_back("fewer than two labels: no adjacency");

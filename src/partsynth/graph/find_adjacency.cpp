@@ -6,6 +6,7 @@
 #include "partsynth/geometry/mesh_measures.h"
 #include "partsynth/geometry/obb_overlap.h"
 #include "partsynth/geometry/point_triangle_distance.h"
+#include "partsynth/graph/contact_candidates.h"
 #include "partsynth/graph/contact_frame.h"
 
 namespace partsynth {
@@ -15,9 +16,9 @@ using PartPair = std::pair<int, int>;
 
 /// (a) Pairs of parts of different labels that share a mesh edge, with their boundary vertices.
 std::map<PartPair, std::vector<Eigen::Vector3d>> shared_edge_contacts(
-    const Shape& shape, const std::vector<PartNode>& parts, const Eigen::VectorXi& part_of_face) {
+    const Shape& shape, const std::vector<PartNode>& parts, const Eigen::VectorXi& part_of_face,
+    const Eigen::MatrixXi& adj) {
   const Eigen::MatrixXi& F = shape.mesh.F;
-  const Eigen::MatrixXi adj = face_adjacency(F);
   std::map<PartPair, std::vector<Eigen::Vector3d>> out;
   for (int f = 0; f < F.rows(); ++f) {
     const int pf = part_of_face[f];
@@ -55,14 +56,14 @@ std::map<PartPair, std::vector<Eigen::Vector3d>> shared_edge_contacts(
 }  // namespace
 
 std::vector<AdjacencyEdge> find_adjacency(const Shape& shape, const std::vector<PartNode>& parts,
-                                          const Eigen::VectorXi& part_of_face, PartTrees& trees,
-                                          double shape_diagonal, const GraphOptions& options,
+                                          const Eigen::VectorXi& part_of_face,
+                                          const Eigen::MatrixXi& adjacency, double shape_diagonal, const GraphOptions& options,
                                           std::vector<std::string>& notes) {
   const Eigen::MatrixXd& V = shape.mesh.V;
   const Eigen::MatrixXi& F = shape.mesh.F;
   const int np = static_cast<int>(parts.size());
   std::map<PartPair, std::pair<AdjacencyKind, std::vector<Eigen::Vector3d>>> found;
-  for (auto& [pair, pts] : shared_edge_contacts(shape, parts, part_of_face))
+  for (auto& [pair, pts] : shared_edge_contacts(shape, parts, part_of_face, adjacency))
     found[pair] = {AdjacencyKind::shared_edges, std::move(pts)};
 
   const double gap = options.gap_fraction * shape_diagonal;
@@ -70,11 +71,13 @@ std::vector<AdjacencyEdge> find_adjacency(const Shape& shape, const std::vector<
     for (int b = a + 1; b < np; ++b) {
       if (parts[a].label == parts[b].label || found.count({a, b})) continue;
       if (!obbs_overlap(parts[a].obb, parts[b].obb, 0.5 * gap)) continue;
+      const ContactCandidates cand = contact_candidates(shape.mesh, parts[a], parts[b], 0.5 * gap);
+      if (cand.empty()) continue;
       // (b) Separate meshes: all triangle–triangle intersection points (Möller 1997).
       std::vector<Eigen::Vector3d> pts;
-      if (obbs_overlap(parts[a].obb, parts[b].obb, 0.0)) {
+      {
         for_each_intersecting_face_pair(
-            trees.tree(a), trees.tree(b), V, F, V, F, [&](int, int, const TriTriResult& hit) {
+            cand.tree_a, cand.tree_b, V, F, V, F, [&](int, int, const TriTriResult& hit) {
               if (hit.coplanar) {
                 for (int i = 0; i < hit.num_points; ++i) pts.push_back(hit.points[i]);
               } else {
@@ -89,7 +92,7 @@ std::vector<AdjacencyEdge> find_adjacency(const Shape& shape, const std::vector<
       }
       // (c) Near gap: midpoints of the closest pairs of triangles closer than `gap`.
       if (gap <= 0) continue;
-      for_each_overlapping_leaf_pair(trees.tree(a), trees.tree(b), 0.5 * gap, [&](int fa, int fb) {
+      for_each_overlapping_leaf_pair(cand.tree_a, cand.tree_b, 0.5 * gap, [&](int fa, int fb) {
         const TriangleDistanceResult d =
             triangle_distance(V.row(F(fa, 0)), V.row(F(fa, 1)), V.row(F(fa, 2)), V.row(F(fb, 0)),
                               V.row(F(fb, 1)), V.row(F(fb, 2)));

@@ -5,7 +5,6 @@
 
 #include "partsynth/core/shape.h"
 #include "partsynth/graph/graph_options.h"
-#include "partsynth/graph/part_trees.h"
 #include "partsynth/graph/shape_graph.h"
 
 namespace partsynth {
@@ -18,8 +17,10 @@ namespace partsynth {
 ///     closest point pairs of nearby triangles as contact points ("near gap").
 /// Edges are oriented label(p) < label(q) and sorted by (p, q).
 /// @param part_of_face  #F part index per face (−1 for faces in no part).
+/// @param adjacency  face_adjacency(F) of the shape.
 std::vector<AdjacencyEdge> find_adjacency(const Shape& shape, const std::vector<PartNode>& parts,
-                                          const Eigen::VectorXi& part_of_face, PartTrees& trees,
+                                          const Eigen::VectorXi& part_of_face,
+                                          const Eigen::MatrixXi& adjacency,
                                           double shape_diagonal, const GraphOptions& options,
                                           std::vector<std::string>& notes);
 

@@ -5,11 +5,12 @@
 
 #include "partsynth/geometry/obb.h"
 #include "partsynth/geometry/obb_overlap.h"
+#include "partsynth/graph/contact_candidates.h"
 
 namespace partsynth {
 
 int merge_intersecting_parts(const Mesh& mesh, std::vector<PartNode>& parts,
-                             Eigen::VectorXi& part_of_face, PartTrees& trees) {
+                             Eigen::VectorXi& part_of_face) {
   const int np = static_cast<int>(parts.size());
   std::vector<int> parent(np);
   std::iota(parent.begin(), parent.end(), 0);
@@ -22,7 +23,9 @@ int merge_intersecting_parts(const Mesh& mesh, std::vector<PartNode>& parts,
     for (int b = a + 1; b < np; ++b) {
       if (parts[a].label != parts[b].label || find(a) == find(b)) continue;
       if (!obbs_overlap(parts[a].obb, parts[b].obb)) continue;
-      if (trees_intersect(trees.tree(a), trees.tree(b), mesh.V, mesh.F, mesh.V, mesh.F)) {
+      const ContactCandidates cand = contact_candidates(mesh, parts[a], parts[b], 0.0);
+      if (!cand.empty() &&
+          trees_intersect(cand.tree_a, cand.tree_b, mesh.V, mesh.F, mesh.V, mesh.F)) {
         parent[std::max(find(a), find(b))] = std::min(find(a), find(b));
         ++merges;
       }
@@ -45,7 +48,6 @@ int merge_intersecting_parts(const Mesh& mesh, std::vector<PartNode>& parts,
     merged[i].obb = obb_from_faces(mesh.V, mesh.F, merged[i].faces);
   }
   parts = std::move(merged);
-  trees.reset(parts);
   return merges;
 }
 

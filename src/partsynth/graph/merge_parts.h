@@ -3,7 +3,6 @@
 #include <vector>
 
 #include "partsynth/core/mesh.h"
-#include "partsynth/graph/part_trees.h"
 #include "partsynth/graph/shape_graph.h"
 
 namespace partsynth {
@@ -13,6 +12,6 @@ namespace partsynth {
 /// as a single larger part"). Merging is transitive. Returns the number of merges; `parts` and
 /// `part_of_face` are updated, and the OBBs of merged parts recomputed. Part order: by smallest face.
 int merge_intersecting_parts(const Mesh& mesh, std::vector<PartNode>& parts,
-                             Eigen::VectorXi& part_of_face, PartTrees& trees);
+                             Eigen::VectorXi& part_of_face);
 
 }  // namespace partsynth

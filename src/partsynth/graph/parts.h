@@ -19,7 +19,11 @@ struct Part {
 /// see core/mesh_check.h) are left out of every part; pass nullptr to use all faces.
 /// Parts are ordered by their smallest face index. Every usable face is in exactly one part.
 /// @param part_of_face  if non-null, receives #F part indices (-1 for faces left out).
+/// @param adjacency  face_adjacency(F) (geometry/mesh_measures.h) when the caller has it already;
+///                   computed here otherwise. Faces around a non-manifold edge are chained by it
+///                   and so still end up in one part when they share label and component.
 std::vector<Part> find_parts(const Shape& shape, const Eigen::VectorXi* usable = nullptr,
-                             Eigen::VectorXi* part_of_face = nullptr);
+                             Eigen::VectorXi* part_of_face = nullptr,
+                             const Eigen::MatrixXi* adjacency = nullptr);
 
 }  // namespace partsynth
