@@ -9,14 +9,18 @@ PS="$BUILD/apps/partsynth/partsynth"
 OUT=demo-out
 mkdir -p "$OUT"
 
-echo "== partsynth demo: sample chairs -> import -> info =="
+echo "== partsynth demo: sample chairs -> import -> analyze -> relations =="
 "$PS" sample --family chairs --count 400 --seed 1 -o "$OUT/chairs" --force
 rm -f "$OUT/chairs.psdb"
 "$PS" import "$OUT/chairs" -o "$OUT/chairs.psdb"
 "$PS" info "$OUT/chairs.psdb"
-if [ -x "$PS" ] && "$PS" analyze --help >/dev/null 2>&1; then
-  echo "== analyze (part graphs, spatial features, relations) =="
-  "$PS" analyze "$OUT/chairs.psdb"
-  "$PS" relations "$OUT/chairs.psdb"
+echo "== analyze (part graphs, contacts, symmetries, spatial features, relation PCA) =="
+"$PS" analyze "$OUT/chairs.psdb"
+"$PS" relations "$OUT/chairs.psdb"
+"$PS" relations "$OUT/chairs.psdb" --plot "$OUT/plots" >/dev/null
+echo "(scatter plots of every relation in $OUT/plots/)"
+if "$PS" synth --help >/dev/null 2>&1 && [ -f docs/examples/chair.json ]; then
+  echo "== synthesize a chair from docs/examples/chair.json =="
+  "$PS" synth "$OUT/chairs.psdb" --script docs/examples/chair.json -o "$OUT/synthesized-chair.glb"
 fi
 echo "== done: outputs in $OUT/ =="

@@ -2,13 +2,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
 #include "partsynth/core/progress.h"
+#include "partsynth/core/error.h"
 #include "partsynth/graph/parts.h"
+#include "partsynth/param/analyze_database.h"
 #include "partsynth/store/database.h"
 
 namespace partsynth::cli {
@@ -31,8 +34,15 @@ int run_info(const InfoSettings& s) {
   std::vector<LabelStats> stats(labels.size());
   long total_faces = 0, total_vertices = 0, unlabeled_faces = 0;
   nlohmann::json shapes_json = nlohmann::json::array();
+  // Parts and adjacencies of the stored analysis, when there is a current one.
+  std::optional<CollectionAnalysis> analysis;
+  try {
+    analysis = load_analysis(db);
+  } catch (const UsageError&) {
+  }
   Progress progress("info", static_cast<long>(rows.size()));
-  for (const auto& row : rows) {
+  for (size_t si = 0; si < rows.size(); ++si) {
+    const auto& row = rows[si];
     const Shape shape = db.load_shape(row.name);
     total_faces += shape.num_faces();
     total_vertices += shape.mesh.num_vertices();
@@ -61,6 +71,17 @@ int run_info(const InfoSettings& s) {
                            {"components", shape.num_components()},
                            {"parts", static_cast<long>(parts.size())},
                            {"parts_per_label", parts_json}});
+    if (analysis) {
+      const ShapeGraph& g = analysis->graphs[si];
+      nlohmann::json adj = nlohmann::json::array();
+      for (const AdjacencyEdge& e : g.adjacency)
+        adj.push_back({{"p", e.p}, {"q", e.q}, {"labels", {labels.names.at(g.parts[e.p].label),
+                                                          labels.names.at(g.parts[e.q].label)}},
+                       {"kind", adjacency_kind_name(e.kind)}});
+      shapes_json.back()["graph_parts"] = g.parts.size();
+      shapes_json.back()["adjacencies"] = adj;
+      shapes_json.back()["symmetries"] = g.symmetry.size();
+    }
     progress.tick();
   }
   progress.done();
@@ -80,7 +101,14 @@ int run_info(const InfoSettings& s) {
                         {"faces", total_faces},
                         {"vertices", total_vertices},
                         {"unlabeled_faces", unlabeled_faces},
-                        {"labels", labels_json}};
+                        {"labels", labels_json},
+                        {"analyzed", analysis.has_value()}};
+  if (analysis) {
+    long edges = 0;
+    for (const auto& g : analysis->graphs) edges += static_cast<long>(g.adjacency.size());
+    j["adjacency_edges"] = edges;
+    j["relations"] = analysis->relations.size();
+  }
     if (s.per_shape) j["per_shape"] = shapes_json;
     std::printf("%s\n", j.dump(2).c_str());
     return k_ok;
@@ -95,12 +123,24 @@ int run_info(const InfoSettings& s) {
                 stats[l].faces, stats[l].parts,
                 stats[l].shapes ? double(stats[l].parts) / double(stats[l].shapes) : 0.0);
   if (unlabeled_faces) std::printf("(%ld unlabeled faces)\n", unlabeled_faces);
+  if (analysis) {
+    long edges = 0, sym = 0;
+    for (const auto& g : analysis->graphs)
+      edges += static_cast<long>(g.adjacency.size()), sym += static_cast<long>(g.symmetry.size());
+    std::printf("analyzed: %ld adjacency edges, %ld symmetry edges, %zu relations\n", edges, sym,
+                analysis->relations.size());
+  } else {
+    std::printf("not analyzed yet (run `partsynth analyze`)\n");
+  }
   if (s.per_shape) {
-    std::printf("\n%-24s %9s %9s %6s %6s\n", "shape", "faces", "vertices", "comps", "parts");
+    std::printf("\n%-24s %9s %9s %6s %6s %6s %6s\n", "shape", "faces", "vertices", "comps",
+                "parts", "adj", "sym");
     for (const auto& j : shapes_json)
-      std::printf("%-24s %9d %9d %6d %6ld\n", j["name"].get<std::string>().c_str(),
+      std::printf("%-24s %9d %9d %6d %6ld %6s %6s\n", j["name"].get<std::string>().c_str(),
                   j["faces"].get<int>(), j["vertices"].get<int>(), j["components"].get<int>(),
-                  j["parts"].get<long>());
+                  j.value("graph_parts", j["parts"].get<long>()),
+                  j.contains("adjacencies") ? std::to_string(j["adjacencies"].size()).c_str() : "-",
+                  j.contains("symmetries") ? std::to_string(j["symmetries"].get<long>()).c_str() : "-");
   }
   return k_ok;
 }

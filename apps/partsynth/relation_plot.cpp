@@ -40,8 +40,8 @@ void axes(std::ostringstream& o, const Panel& p, const std::string& xl, const st
   }
   o << "<text x='" << p.x0 + p.w / 2 << "' y='" << p.y0 + p.h + 30
     << "' font-size='12' text-anchor='middle'>" << xl << "</text>\n";
-  o << "<text x='" << p.x0 - 36 << "' y='" << p.y0 + p.h / 2 << "' font-size='12' text-anchor='middle' "
-    << "transform='rotate(-90 " << p.x0 - 36 << " " << p.y0 + p.h / 2 << ")'>" << yl << "</text>\n";
+  o << "<text x='" << p.x0 - 50 << "' y='" << p.y0 + p.h / 2 << "' font-size='12' text-anchor='middle' "
+    << "transform='rotate(-90 " << p.x0 - 50 << " " << p.y0 + p.h / 2 << ")'>" << yl << "</text>\n";
 }
 
 }  // namespace

@@ -11,11 +11,7 @@
 namespace fs = std::filesystem;
 using partsynth::testing::run_cli;
 using partsynth::testing::scratch_dir;
-using partsynth::testing::shell_quote;
-
-namespace {
-std::string q(const fs::path& p) { return shell_quote(p.string()); }
-}  // namespace
+using partsynth::testing::q;
 
 TEST(CliImport, RealCosegChairsThroughLabelCsv) {
   const fs::path chairs = partsynth::testing::datasets_dir() / "coseg-chairs";
@@ -100,4 +96,44 @@ TEST(CliErrors, DistinctExitCodesAndNoOutputLeft) {
   // --help works everywhere.
   for (const char* c : {"sample", "import", "info", "export"})
     EXPECT_EQ(run_cli(std::string(c) + " --help", dir).exit_code, 0) << c;
+}
+
+TEST(CliErrors, EveryBadInputCaseExitsThreeNamesTheProblemAndWritesNothing) {
+  struct Case {
+    const char* name;
+    const char* mesh_file;
+    const char* mesh;
+    const char* seg;  // nullptr: no label file
+    const char* expect;  // a piece of the message
+  };
+  const Case cases[] = {
+      {"truncated", "1.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", nullptr, "1.off"},
+      {"wrong-count", "1.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", nullptr, "1.off"},
+      {"non-numeric", "1.off", "OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n", nullptr, "line 4"},
+      {"index-range", "1.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", nullptr, "face 0"},
+      {"nan", "1.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n", nullptr, "vertex 1"},
+      {"zero-faces", "1.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", nullptr, "1.off"},
+      {"label-count", "1.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "1\n2\n", "1.seg"},
+      {"unknown-format", "1.xyz", "hello\n", nullptr, "1.xyz"},
+  };
+  const fs::path dir = scratch_dir();
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const fs::path in = dir / c.name;
+    fs::create_directories(in);
+    std::ofstream(in / c.mesh_file) << c.mesh;
+    if (c.seg) std::ofstream(in / "1.seg") << c.seg;
+    const fs::path db = dir / (std::string(c.name) + ".psdb");
+    // A folder with an unknown format holds no meshes: import the file through a manifest.
+    std::string input = q(in);
+    if (std::string(c.mesh_file) == "1.xyz") {
+      std::ofstream(in / "manifest.json") << R"({"shapes":[{"name":"1","mesh":"1.xyz"}]})";
+      input = q(in / "manifest.json");
+    }
+    auto r = run_cli("import " + input + " -o " + q(db), dir);
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one clear error: " << r.err;
+    EXPECT_FALSE(fs::exists(db));
+  }
 }

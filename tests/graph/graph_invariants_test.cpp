@@ -3,9 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "partsynth/graph/build_shape_graph.h"
-#include "partsynth/io/collection_reader.h"
 #include "partsynth/sample/generate.h"
-#include "test_data.h"
+#include "real_data.h"
 
 using namespace partsynth;
 
@@ -77,11 +76,8 @@ TEST(GraphInvariants, FourLegsOfSampleChairsAreSymmetric) {
 }
 
 TEST(GraphInvariants, RealCosegChairsHaveConnectedGraphs) {
-  const auto dir = partsynth::testing::datasets_dir() / "coseg-chairs";
-  PARTSYNTH_REQUIRE_DATASET(dir);
-  ImportOptions opt;
-  opt.label_names_csv = dir / "labels.csv";
-  Collection c = read_collection(dir, opt);
+  PARTSYNTH_REQUIRE_DATASET(partsynth::testing::coseg_chairs_dir());
+  const Collection c = partsynth::testing::coseg_chairs();
   ASSERT_EQ(c.shapes.size(), 23u);
   for (const Shape& s : c.shapes) {
     ShapeGraph g = build_shape_graph(s);

@@ -3,10 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "partsynth/graph/build_shape_graph.h"
-#include "partsynth/io/collection_reader.h"
 #include "partsynth/param/collection_analysis.h"
 #include "partsynth/sample/generate.h"
-#include "test_data.h"
+#include "real_data.h"
 
 using namespace partsynth;
 
@@ -75,11 +74,8 @@ TEST(SampleStructure, VaseNeckAndBaseDropHorizontalDistanceAndAngle) {
 }
 
 TEST(SampleStructure, RealChairsBackSeatAndLegsSeatRelations) {
-  const auto dir = partsynth::testing::datasets_dir() / "coseg-chairs";
-  PARTSYNTH_REQUIRE_DATASET(dir);
-  ImportOptions opt;
-  opt.label_names_csv = dir / "labels.csv";
-  Collection c = read_collection(dir, opt);
+  PARTSYNTH_REQUIRE_DATASET(partsynth::testing::coseg_chairs_dir());
+  const Collection c = partsynth::testing::coseg_chairs();
   const CollectionAnalysis a = analyze(c);
   const Relation& legs = relation(a, c.labels, "legs", "seat");
   EXPECT_EQ(legs.edges.size(), 72u);  // READING-NOTES 9: 72 legs–seat edges

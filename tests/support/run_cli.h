@@ -27,6 +27,9 @@ inline std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
+/// A path quoted for the shell.
+inline std::string q(const std::filesystem::path& p) { return shell_quote(p.string()); }
+
 /// Run `partsynth ARGS` (arguments are quoted for the shell), stdin from /dev/null.
 inline CliResult run_cli(const std::string& args_quoted, const std::filesystem::path& scratch) {
   const auto err_file = scratch / "stderr.txt";

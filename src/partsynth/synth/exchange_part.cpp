@@ -1,0 +1,281 @@
+#include "partsynth/synth/exchange_part.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "partsynth/core/error.h"
+#include "partsynth/explore/edit_parameters.h"
+#include "partsynth/explore/session_parts.h"
+#include "partsynth/geometry/point_triangle_distance.h"
+
+namespace partsynth {
+namespace {
+
+/// The donor part's own mesh (compacted vertices) and per-face provenance.
+struct DonorPart {
+  Mesh mesh;
+  std::vector<FaceSource> provenance;
+};
+
+DonorPart extract_part(const CollectionContext& ctx, int shape, int part) {
+  const Shape& s = ctx.shapes[static_cast<size_t>(shape)];
+  const PartNode& node = ctx.analysis.graphs[static_cast<size_t>(shape)].parts[static_cast<size_t>(part)];
+  DonorPart d;
+  std::vector<int> vmap(static_cast<size_t>(s.mesh.num_vertices()), -1);
+  std::vector<int> verts;
+  d.mesh.F.resize(static_cast<Eigen::Index>(node.faces.size()), 3);
+  for (size_t i = 0; i < node.faces.size(); ++i) {
+    const int f = node.faces[i];
+    for (int k = 0; k < 3; ++k) {
+      int& v = vmap[static_cast<size_t>(s.mesh.F(f, k))];
+      if (v < 0) {
+        v = static_cast<int>(verts.size());
+        verts.push_back(s.mesh.F(f, k));
+      }
+      d.mesh.F(static_cast<Eigen::Index>(i), k) = v;
+    }
+    d.provenance.push_back({shape, part, f});
+  }
+  d.mesh.V.resize(static_cast<Eigen::Index>(verts.size()), 3);
+  for (size_t i = 0; i < verts.size(); ++i) d.mesh.V.row(static_cast<Eigen::Index>(i)) = s.mesh.V.row(verts[i]);
+  return d;
+}
+
+/// The donor edge a*: between a part labeled `lp` and one labeled `lq`, closest in parameters.
+int choose_donor_edge(const CollectionContext& ctx, int donor, int lp, int lq, const Eigen::VectorXd& y,
+                      int relation) {
+  const ShapeGraph& g = ctx.analysis.graphs[static_cast<size_t>(donor)];
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (size_t e = 0; e < g.adjacency.size(); ++e) {
+    const AdjacencyEdge& a = g.adjacency[e];
+    const int la = g.parts[static_cast<size_t>(a.p)].label, lb = g.parts[static_cast<size_t>(a.q)].label;
+    if (!((la == lp && lb == lq) || (la == lq && lb == lp))) continue;
+    double d = 0.0;
+    if (relation >= 0) {
+      const Relation& rel = ctx.analysis.relations[static_cast<size_t>(relation)];
+      const int row = ctx.analysis.relation_edge_index(relation, donor, static_cast<int>(e));
+      if (rel.num_params > 0 && row >= 0 && y.size() == rel.num_params)
+        d = (rel.scores.row(row).transpose() - y).norm();
+    }
+    if (d < best_d) {
+      best_d = d;
+      best = static_cast<int>(e);
+    }
+  }
+  return best;
+}
+
+/// Surface gap near the contact center c between the vertices of part `placed` and the faces of
+/// part `anchor` (both in `geo`), radius rho.
+double surface_gap(const SessionGeometry& geo, const PartNode& placed, const PartNode& anchor,
+                   const Eigen::Vector3d& c, double rho) {
+  const Mesh& m = geo.mesh;
+  std::vector<int> verts;
+  std::vector<char> seen(static_cast<size_t>(m.num_vertices()), 0);
+  double nearest_vertex = std::numeric_limits<double>::infinity();
+  for (int f : placed.faces)
+    for (int k = 0; k < 3; ++k) {
+      const int v = m.F(f, k);
+      if (seen[static_cast<size_t>(v)]) continue;
+      seen[static_cast<size_t>(v)] = 1;
+      const double d = (m.V.row(v).transpose() - c).norm();
+      nearest_vertex = std::min(nearest_vertex, d);
+      if (d <= rho) verts.push_back(v);
+    }
+  std::vector<int> faces;
+  for (int f : anchor.faces) {
+    const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), d = m.V.row(m.F(f, 2));
+    const Eigen::Vector3d mid = (a + b + d) / 3.0;
+    const double r = std::max({(a - mid).norm(), (b - mid).norm(), (d - mid).norm()});
+    if ((mid - c).norm() - r <= 2.0 * rho) faces.push_back(f);
+  }
+  if (verts.empty() || faces.empty()) return nearest_vertex;  // nothing near: an upper bound
+  double best = std::numeric_limits<double>::infinity();
+  for (int v : verts) {
+    const Eigen::Vector3d p = m.V.row(v).transpose();
+    for (int f : faces) {
+      best = std::min(best, point_triangle_squared_distance(p, m.V.row(m.F(f, 0)).transpose(),
+                                                            m.V.row(m.F(f, 1)).transpose(),
+                                                            m.V.row(m.F(f, 2)).transpose()));
+      if (best == 0.0) return 0.0;
+    }
+  }
+  return std::sqrt(best);
+}
+
+}  // namespace
+
+ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& shape,
+                             const EdgeSelection& sel, int donor, const ExchangeOptions& options) {
+  check_selection(shape, sel);
+  if (donor < 0 || donor >= ctx.num_shapes())
+    throw UsageError("exchange: donor shape " + std::to_string(donor) + " out of range");
+  const ShapeGraph& g = shape.graph;
+  const int m = moving_part(g, sel), a = anchor_part(g, sel);
+  const int lm = g.parts[static_cast<size_t>(m)].label, la = g.parts[static_cast<size_t>(a)].label;
+  const std::string donor_name = ctx.shapes[static_cast<size_t>(donor)].name;
+  auto lname = [&](int l) { return l >= 0 && l < ctx.labels.size() ? ctx.labels.names[l] : "?"; };
+
+  ExchangeResult out;
+  out.donor_shape = donor;
+  const ShapeGraph& dg = ctx.analysis.graphs[static_cast<size_t>(donor)];
+  const int relation = shape.edge_relation[static_cast<size_t>(sel.edge)];
+  int de = options.donor_edge;
+  if (de >= 0) {
+    if (de >= static_cast<int>(dg.adjacency.size()))
+      throw UsageError("exchange: donor edge " + std::to_string(de) + " out of range for shape " + donor_name);
+  } else {
+    de = choose_donor_edge(ctx, donor, lm, la, shape.parameters[static_cast<size_t>(sel.edge)], relation);
+  }
+  if (de < 0)
+    throw UsageError("exchange: shape " + donor_name + " has no " + lname(lm) + " part adjacent to a " +
+                     lname(la) + " part");
+  const AdjacencyEdge& dedge = dg.adjacency[static_cast<size_t>(de)];
+  const int dp = dg.parts[static_cast<size_t>(dedge.p)].label == lm ? dedge.p : dedge.q;
+  const int dq = dp == dedge.p ? dedge.q : dedge.p;
+  if (dg.parts[static_cast<size_t>(dp)].label != lm || dg.parts[static_cast<size_t>(dq)].label != la)
+    throw UsageError("exchange: donor edge " + std::to_string(de) + " of " + donor_name + " does not join a " +
+                     lname(lm) + " part and a " + lname(la) + " part");
+  out.donor_edge = de;
+  out.donor_part = dp;
+  const DonorPart part = extract_part(ctx, donor, dp);
+  const Obb& donor_obb = dg.parts[static_cast<size_t>(dp)].obb;
+
+  // The parts to replace and the edge each is aligned on.
+  std::vector<int> P = options.replace_symmetric ? g.symmetric_group(m) : std::vector<int>{m};
+  const std::vector<int> Q = g.symmetric_group(a);
+  std::vector<int> replaced, aligned_edge;
+  for (int pi : P) {
+    int best = -1, rank = 3;
+    for (int e : edges_of_part(g, pi)) {
+      const AdjacencyEdge& x = g.adjacency[static_cast<size_t>(e)];
+      const int other = x.p == pi ? x.q : x.p;
+      if (g.parts[static_cast<size_t>(other)].label != la) continue;
+      const int r = (pi == m && e == sel.edge) ? 0
+                    : other == a               ? 1
+                    : std::binary_search(Q.begin(), Q.end(), other) ? 2 : 3;
+      if (best < 0 || r < rank) best = e, rank = r;
+    }
+    if (best < 0) {
+      out.notices.push_back("part " + part_description(shape, ctx, pi) + " is symmetric to part " +
+                            std::to_string(m) + " but touches no " + lname(la) + " part: kept");
+      continue;
+    }
+    replaced.push_back(pi);
+    aligned_edge.push_back(best);
+  }
+
+  // Place one copy of p* per replaced part.
+  struct Placed {
+    Mesh mesh;
+    Obb obb;
+    ContactAlignment alignment;
+    Contact target;
+    Eigen::Vector3d target_part_center;
+  };
+  std::vector<Placed> placed;
+  for (size_t i = 0; i < replaced.size(); ++i) {
+    const AdjacencyEdge& x = g.adjacency[static_cast<size_t>(aligned_edge[i])];
+    Placed pl;
+    pl.target = x.contact;
+    pl.target_part_center = g.parts[static_cast<size_t>(replaced[i])].obb.center;
+    pl.alignment = align_contacts(x.contact, pl.target_part_center, dedge.contact, donor_obb.center);
+    pl.mesh = part.mesh;
+    transform_points(pl.mesh.V, pl.alignment.transform);
+    if (pl.alignment.mirrored) pl.mesh.F.col(1).swap(pl.mesh.F.col(2));  // keep normals outward
+    pl.obb = transform_obb(donor_obb, pl.alignment.transform);
+    if (pl.alignment.scale_fallback)
+      out.notices.push_back("a contact diameter is 0: part " + std::to_string(replaced[i]) +
+                            " was exchanged without scaling");
+    placed.push_back(std::move(pl));
+  }
+
+  // Build the result: remove the replaced parts, append the placed ones, rewire their edges.
+  SessionShape res = shape;
+  struct OldEdge {
+    int other;
+    Contact contact;
+    AdjacencyKind kind;
+  };
+  std::vector<std::vector<OldEdge>> old_edges(replaced.size());
+  for (size_t i = 0; i < replaced.size(); ++i)
+    for (int e : edges_of_part(g, replaced[i])) {
+      const AdjacencyEdge& x = g.adjacency[static_cast<size_t>(e)];
+      old_edges[i].push_back({x.p == replaced[i] ? x.q : x.p, x.contact, x.kind});
+    }
+  std::vector<SymmetryEdge> old_sym;
+  for (const SymmetryEdge& s : g.symmetry)
+    if (std::find(replaced.begin(), replaced.end(), s.a) != replaced.end() &&
+        std::find(replaced.begin(), replaced.end(), s.b) != replaced.end())
+      old_sym.push_back(s);
+  const std::vector<int> map = remove_parts(res, replaced);
+  std::vector<int> new_index(replaced.size());
+  PartOrigin origin{donor, dp, false, true};
+  for (size_t i = 0; i < replaced.size(); ++i)
+    new_index[i] = append_part(res, placed[i].mesh, lm, origin, part.provenance, placed[i].obb);
+  auto new_of = [&](int old) {
+    for (size_t i = 0; i < replaced.size(); ++i)
+      if (replaced[i] == old) return new_index[i];
+    return map[static_cast<size_t>(old)];
+  };
+  int selected_new_edge = -1;
+  for (size_t i = 0; i < replaced.size(); ++i)
+    for (const OldEdge& x : old_edges[i]) {
+      const int other = new_of(x.other);
+      if (other < 0) continue;
+      const int e = add_edge(res, ctx, new_index[i], other, x.contact, x.kind);
+      if (replaced[i] == m && x.other == a) selected_new_edge = e;
+    }
+  for (const SymmetryEdge& s : old_sym) {
+    SymmetryEdge t = s;
+    t.a = new_of(s.a);
+    t.b = new_of(s.b);
+    if (t.a > t.b) std::swap(t.a, t.b);
+    res.graph.symmetry.push_back(t);
+  }
+
+  // Quality of every placement.
+  const double diag = res.graph.shape_diagonal > 0 ? res.graph.shape_diagonal : 1.0;
+  for (size_t i = 0; i < replaced.size(); ++i) {
+    const Placed& pl = placed[i];
+    const AdjacencyEdge& x = g.adjacency[static_cast<size_t>(aligned_edge[i])];
+    const int anchor_old = x.p == replaced[i] ? x.q : x.p;
+    ExchangeQuality q;
+    q.part = new_index[i];
+    q.anchor = new_of(anchor_old);
+    q.mirrored = pl.alignment.mirrored;
+    q.scale = pl.alignment.scale;
+    const Similarity& T = pl.alignment.transform;
+    q.center_gap = (T.apply(dedge.contact.center) - pl.target.center).norm() / diag;
+    const Eigen::Vector3d nt = pl.alignment.target_frame.col(2);
+    const Eigen::Vector3d nd = T.rotation * pl.alignment.donor_frame.col(2);
+    q.normal_angle = std::acos(std::clamp(nt.normalized().dot(nd.normalized()), -1.0, 1.0));
+    q.same_side = (pl.obb.center - pl.target.center).dot(nt) > 0 ||
+                  (pl.target_part_center - pl.target.center).dot(nt) <= 0;
+    const double rho = options.quality_radius * std::max(pl.target.diameter, 1e-3 * diag);
+    q.surface_gap = surface_gap(*res.geometry, res.graph.parts[static_cast<size_t>(q.part)],
+                                res.graph.parts[static_cast<size_t>(q.anchor)], pl.target.center, rho) /
+                    diag;
+    out.quality.push_back(q);
+  }
+  out.replaced_parts = replaced;
+  out.new_parts = new_index;
+  if (selected_new_edge >= 0) {
+    const AdjacencyEdge& e = res.graph.adjacency[static_cast<size_t>(selected_new_edge)];
+    out.selection = EdgeSelection{selected_new_edge, e.p != new_of(m)};
+  }
+  out.shape = std::move(res);
+  return out;
+}
+
+ExchangeResult exchange_part(Session& session, int donor, const ExchangeOptions& options) {
+  if (!session.selection()) throw UsageError("exchange: no edge selected (select an edge first)");
+  ExchangeResult r = exchange_part(session.collection(), session.shape(), *session.selection(), donor, options);
+  session.commit(r.shape, r.selection,
+                 "exchange with " + session.collection().shapes[static_cast<size_t>(donor)].name);
+  return r;
+}
+
+}  // namespace partsynth
