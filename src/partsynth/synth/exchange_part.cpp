@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+
+#include <nanoflann.hpp>
 
 #include "partsynth/core/error.h"
 #include "partsynth/explore/edit_parameters.h"
@@ -68,9 +71,13 @@ int choose_donor_edge(const CollectionContext& ctx, int donor, int lp, int lq, c
 }
 
 /// Surface gap near the contact center c between the vertices of part `placed` and the faces of
-/// part `anchor` (both in `geo`), radius rho.
+/// part `anchor` (both in `geo`), within radius rho of c. The anchor faces near c go into a k-d
+/// tree of their centroids; each candidate vertex (at most k_max_vertices, evenly strided) is
+/// measured exactly against the faces of its k_faces nearest centroids.
 double surface_gap(const SessionGeometry& geo, const PartNode& placed, const PartNode& anchor,
                    const Eigen::Vector3d& c, double rho) {
+  constexpr size_t k_max_vertices = 4096;
+  constexpr size_t k_faces = 12;
   const Mesh& m = geo.mesh;
   std::vector<int> verts;
   std::vector<char> seen(static_cast<size_t>(m.num_vertices()), 0);
@@ -85,22 +92,37 @@ double surface_gap(const SessionGeometry& geo, const PartNode& placed, const Par
       if (d <= rho) verts.push_back(v);
     }
   std::vector<int> faces;
+  std::vector<Eigen::Vector3d> mids;
   for (int f : anchor.faces) {
     const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), d = m.V.row(m.F(f, 2));
     const Eigen::Vector3d mid = (a + b + d) / 3.0;
     const double r = std::max({(a - mid).norm(), (b - mid).norm(), (d - mid).norm()});
-    if ((mid - c).norm() - r <= 2.0 * rho) faces.push_back(f);
+    if ((mid - c).norm() - r <= 2.0 * rho) {
+      faces.push_back(f);
+      mids.push_back(mid);
+    }
   }
   if (verts.empty() || faces.empty()) return nearest_vertex;  // nothing near: an upper bound
+  Eigen::MatrixXd centroids(static_cast<Eigen::Index>(mids.size()), 3);
+  for (size_t i = 0; i < mids.size(); ++i) centroids.row(static_cast<Eigen::Index>(i)) = mids[i].transpose();
+  const nanoflann::KDTreeEigenMatrixAdaptor<Eigen::MatrixXd, 3> tree(3, std::cref(centroids), 16);
+  const size_t stride = std::max<size_t>(1, (verts.size() + k_max_vertices - 1) / k_max_vertices);
+  const size_t k = std::min(k_faces, faces.size());
+  std::vector<size_t> idx(k);
+  std::vector<double> d2(k);
   double best = std::numeric_limits<double>::infinity();
-  for (int v : verts) {
-    const Eigen::Vector3d p = m.V.row(v).transpose();
-    for (int f : faces) {
+  for (size_t i = 0; i < verts.size(); i += stride) {
+    const Eigen::Vector3d p = m.V.row(verts[i]).transpose();
+    nanoflann::KNNResultSet<double> result(k);
+    result.init(idx.data(), d2.data());
+    tree.index->findNeighbors(result, p.data(), nanoflann::SearchParams());
+    for (size_t j = 0; j < result.size(); ++j) {
+      const int f = faces[idx[j]];
       best = std::min(best, point_triangle_squared_distance(p, m.V.row(m.F(f, 0)).transpose(),
                                                             m.V.row(m.F(f, 1)).transpose(),
                                                             m.V.row(m.F(f, 2)).transpose()));
-      if (best == 0.0) return 0.0;
     }
+    if (best == 0.0) return 0.0;
   }
   return std::sqrt(best);
 }
