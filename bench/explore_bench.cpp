@@ -1,12 +1,12 @@
 // Exploration and synthesis benchmarks (thesis §4.4–4.5): multi-relation best fit over 700 and
 // 100,000 shapes, one parameter edit with OBB update, one exchange of 10k-face parts.
+#include <benchmark/benchmark.h>
+
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <random>
 #include <vector>
-
-#include <benchmark/benchmark.h>
 
 #include "partsynth/explore/analyze_collection.h"
 #include "partsynth/explore/collection_context.h"
@@ -28,7 +28,8 @@ std::shared_ptr<const CollectionContext> chairs(int count, int resolution = 24) 
     o.resolution = resolution;
     Collection col = sample::generate_collection(sample::Family::chairs, o);
     CollectionAnalysis a = analyze_collection(col);
-    c = std::make_shared<const CollectionContext>(make_collection_context(std::move(col), std::move(a)));
+    c = std::make_shared<const CollectionContext>(
+        make_collection_context(std::move(col), std::move(a)));
   }
   return c;
 }
@@ -85,7 +86,8 @@ void BM_BestFitAllRelations100k(benchmark::State& state) {
   for (int i = 0; i < n; ++i) {
     const double* src = base.row(pick(rng));
     for (int j = 0; j < dim; ++j)
-      data[static_cast<size_t>(i) * dim + j] = src[j] + (is_count[static_cast<size_t>(j)] ? 0.0 : noise(rng));
+      data[static_cast<size_t>(i) * dim + j] =
+          src[j] + (is_count[static_cast<size_t>(j)] ? 0.0 : noise(rng));
   }
   const BestFitIndex big(base.blocks(), std::move(data), ctx->analysis.relations);
   Session s = edited_session(ctx);
@@ -109,7 +111,8 @@ void BM_ParameterEdit(benchmark::State& state) {
   double f = 0.1;
   for (auto _ : state) {
     f = f > 0.9 ? 0.1 : f + 0.01;
-    auto edit = set_edge_parameters(shape, *ctx, sel, rel.score_min + f * (rel.score_max - rel.score_min));
+    auto edit =
+        set_edge_parameters(shape, *ctx, sel, rel.score_min + f * (rel.score_max - rel.score_min));
     benchmark::DoNotOptimize(edit);
   }
 }
@@ -157,13 +160,16 @@ void subdivide(Shape& s) {
     C.segment(4 * f, 4).setConstant(s.components[f]);
   }
   s.mesh.V.resize(static_cast<Eigen::Index>(V.size()), 3);
-  for (size_t i = 0; i < V.size(); ++i) s.mesh.V.row(static_cast<Eigen::Index>(i)) = V[i].transpose();
+  for (size_t i = 0; i < V.size(); ++i)
+    s.mesh.V.row(static_cast<Eigen::Index>(i)) = V[i].transpose();
   s.mesh.F = F;
   s.labels = L;
   s.components = C;
 }
 
-/// Exchange of the back between chairs whose backs have at least 10,000 faces.
+/// Exchange of the back between chairs whose backs have at least 10,000 faces (subdivided sample
+/// chairs). quality:1 is the full exchange; quality:0 measures the surface gap of the quality
+/// report in a vanishing neighbourhood, i.e. the exchange without that measurement.
 void BM_Exchange10kFaceBack(benchmark::State& state) {
   static std::shared_ptr<const CollectionContext> ctx;
   static int start = -1, donor = -1;
@@ -180,13 +186,16 @@ void BM_Exchange10kFaceBack(benchmark::State& state) {
         subdivide(s);
       }
     CollectionAnalysis a = analyze_collection(col);
-    ctx = std::make_shared<const CollectionContext>(make_collection_context(std::move(col), std::move(a)));
+    ctx = std::make_shared<const CollectionContext>(
+        make_collection_context(std::move(col), std::move(a)));
     for (int i = 0; i < ctx->num_shapes(); ++i) {
       int n = 0;
       for (const auto& p : ctx->analysis.graphs[i].parts)
         if (p.label == back && p.faces.size() >= 10000) ++n;
-      if (n == 1 && start < 0) start = i;
-      else if (n == 1 && donor < 0) donor = i;
+      if (n == 1 && start < 0)
+        start = i;
+      else if (n == 1 && donor < 0)
+        donor = i;
     }
   }
   if (start < 0 || donor < 0) {
@@ -209,7 +218,7 @@ void BM_Exchange10kFaceBack(benchmark::State& state) {
   state.counters["donor_part_faces"] = static_cast<double>(faces);
   state.counters["shape_faces"] = shape.mesh().num_faces();
 }
-BENCHMARK(BM_Exchange10kFaceBack)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Exchange10kFaceBack)->ArgName("quality")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

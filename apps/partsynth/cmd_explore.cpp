@@ -2,9 +2,8 @@
 // adjacency edge and list the best-fitting shapes (thesis §4.4).
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
@@ -24,6 +23,7 @@ struct ExploreSettings {
   BestFitOptions fit;
   bool exclude_self = false;
   bool json = false;
+  std::string up = "y";  ///< the up axis the database was analyzed with (analyze --up)
 };
 
 Eigen::VectorXd parse_values(const std::string& text) {
@@ -56,12 +56,26 @@ std::string values(const Eigen::VectorXd& y) {
   return "(" + s + ")";
 }
 
+/// The up axis as `analyze --up` takes it.
+Eigen::Vector3d up_axis(const std::string& s) {
+  const double sign = !s.empty() && s[0] == '-' ? -1.0 : 1.0;
+  const std::string a = !s.empty() && (s[0] == '-' || s[0] == '+') ? s.substr(1) : s;
+  if (a == "x") return sign * Eigen::Vector3d::UnitX();
+  if (a == "y") return sign * Eigen::Vector3d::UnitY();
+  if (a == "z") return sign * Eigen::Vector3d::UnitZ();
+  throw UsageError("--up must be one of x, y, z, -x, -y, -z (got '" + s + "')");
+}
+
 int run_explore(const ExploreSettings& s) {
   const auto colon = s.edge.find(':');
   if (colon == std::string::npos || colon == 0 || colon + 1 == s.edge.size())
     throw UsageError("--edge expects P:Q (part indices or label names), got '" + s.edge + "'");
   Database db = Database::open(s.db);
-  auto ctx = std::make_shared<const CollectionContext>(load_collection_context(db));
+  auto ctx = std::make_shared<const CollectionContext>(load_collection_context(db, [&] {
+    SpatialFeatureOptions f;
+    f.up = up_axis(s.up);
+    return f;
+  }()));
   Session session(ctx);
   session.select_shape(s.shape);
   const EdgeSelection sel = session.select_edge(s.edge.substr(0, colon), s.edge.substr(colon + 1));
@@ -90,11 +104,15 @@ int run_explore(const ExploreSettings& s) {
     nlohmann::json j = {
         {"database", s.db.string()},
         {"shape", s.shape},
-        {"edge", {{"index", sel.edge}, {"moving", m}, {"anchor", a},
-                  {"relation", r >= 0 ? nlohmann::json(ctx->relation_name(r)) : nlohmann::json(nullptr)},
-                  {"parameters", std::vector<double>(now.parameters[static_cast<size_t>(sel.edge)].data(),
-                                                     now.parameters[static_cast<size_t>(sel.edge)].data() +
-                                                         now.parameters[static_cast<size_t>(sel.edge)].size())}}},
+        {"edge",
+         {{"index", sel.edge},
+          {"moving", m},
+          {"anchor", a},
+          {"relation", r >= 0 ? nlohmann::json(ctx->relation_name(r)) : nlohmann::json(nullptr)},
+          {"parameters",
+           std::vector<double>(now.parameters[static_cast<size_t>(sel.edge)].data(),
+                               now.parameters[static_cast<size_t>(sel.edge)].data() +
+                                   now.parameters[static_cast<size_t>(sel.edge)].size())}}},
         {"edit", edit_json},
         {"all_relations", fit.all_relations},
         {"omega", fit.omega},
@@ -114,20 +132,22 @@ int run_explore(const ExploreSettings& s) {
   std::printf("\n  parameters %s", values(y_before).c_str());
   if (!s.set.empty()) std::printf(" -> %s", values(edit.parameters).c_str());
   std::printf("\n");
-  if (!s.set.empty()) std::printf("  %zu edge(s) changed, %zu OBB(s) moved\n", edit.edges.size(), edit.moves.size());
+  if (!s.set.empty())
+    std::printf("  %zu edge(s) changed, %zu OBB(s) moved\n", edit.edges.size(), edit.moves.size());
   if (fit.all_relations) {
     std::printf("best fits over all relations (omega %g):\n", fit.omega);
     for (size_t i = 0; i < shapes.size(); ++i)
       std::printf("  %2zu. %-24s distance %.6g\n", i + 1,
-                  ctx->shapes[static_cast<size_t>(shapes[i].shape)].name.c_str(), shapes[i].distance);
+                  ctx->shapes[static_cast<size_t>(shapes[i].shape)].name.c_str(),
+                  shapes[i].distance);
   } else {
     std::printf("best fitting %s edges:\n", r >= 0 ? ctx->relation_name(r).c_str() : "");
     for (size_t i = 0; i < edges.size(); ++i) {
-      const AdjacencyEdge& e =
-          ctx->analysis.graphs[static_cast<size_t>(edges[i].shape)].adjacency[static_cast<size_t>(edges[i].edge)];
+      const AdjacencyEdge& e = ctx->analysis.graphs[static_cast<size_t>(edges[i].shape)]
+                                   .adjacency[static_cast<size_t>(edges[i].edge)];
       std::printf("  %2zu. %-24s edge %d (parts %d:%d) distance %.6g\n", i + 1,
-                  ctx->shapes[static_cast<size_t>(edges[i].shape)].name.c_str(), edges[i].edge, e.p, e.q,
-                  edges[i].distance);
+                  ctx->shapes[static_cast<size_t>(edges[i].shape)].name.c_str(), edges[i].edge, e.p,
+                  e.q, edges[i].distance);
     }
   }
   return k_ok;
@@ -150,8 +170,12 @@ void add_explore_command(CLI::App& root, const GlobalOptions&, Action& action) {
   cmd->add_option("--omega", s->fit.omega, "Weight of the part-count term (eq. 4.12)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("-k,--k", s->fit.k, "Number of results")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("-k,--k", s->fit.k, "Number of results")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--exclude-self", s->exclude_self, "Leave the start shape out of the results");
+  cmd->add_option("--up", s->up, "Up axis the database was analyzed with (as analyze --up)")
+      ->capture_default_str();
   cmd->add_flag("--json", s->json, "Print the result as JSON");
   cmd->callback([s, &action] { action = [s] { return run_explore(*s); }; });
 }

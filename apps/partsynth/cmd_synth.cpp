@@ -4,7 +4,6 @@
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 #include "partsynth/cli.h"
@@ -21,14 +20,15 @@ struct SynthSettings {
   std::filesystem::path script;
   std::filesystem::path out;
   bool json = false;
+  std::string up = "y";  ///< the up axis the database was analyzed with (analyze --up)
 };
 
 void print_step(const StepReport& r, const CollectionContext& ctx) {
   const nlohmann::json& j = r.result;
   std::printf("step %d %s", r.index, r.op.c_str());
   if (r.op == "select_shape") {
-    std::printf(": %s (%d parts, %d edges)", j["shape"].get<std::string>().c_str(), j["parts"].get<int>(),
-                j["edges"].get<int>());
+    std::printf(": %s (%d parts, %d edges)", j["shape"].get<std::string>().c_str(),
+                j["parts"].get<int>(), j["edges"].get<int>());
   } else if (r.op == "select_edge") {
     std::printf(": parts %d:%d, relation %s", j["moving"].get<int>(), j["anchor"].get<int>(),
                 j["relation"].is_null() ? "-" : j["relation"].get<std::string>().c_str());
@@ -37,7 +37,8 @@ void print_step(const StepReport& r, const CollectionContext& ctx) {
                 j["edges"].size(), j["moves"].size());
   } else if (r.op == "best_fit") {
     std::printf(":");
-    for (const auto& f : j) std::printf(" %s (%.4g)", f["name"].get<std::string>().c_str(), f["distance"].get<double>());
+    for (const auto& f : j)
+      std::printf(" %s (%.4g)", f["name"].get<std::string>().c_str(), f["distance"].get<double>());
   } else if (r.op == "exchange") {
     double gap = 0, surface = 0;
     for (const auto& q : j["quality"]) {
@@ -50,18 +51,34 @@ void print_step(const StepReport& r, const CollectionContext& ctx) {
     std::printf(": %s", j["path"].get<std::string>().c_str());
   }
   std::printf("\n");
-  for (const std::string& n : r.notices) std::fprintf(stderr, "notice: step %d: %s\n", r.index, n.c_str());
+  for (const std::string& n : r.notices)
+    std::fprintf(stderr, "notice: step %d: %s\n", r.index, n.c_str());
   (void)ctx;
+}
+
+/// The up axis as `analyze --up` takes it.
+Eigen::Vector3d up_axis(const std::string& s) {
+  const double sign = !s.empty() && s[0] == '-' ? -1.0 : 1.0;
+  const std::string a = !s.empty() && (s[0] == '-' || s[0] == '+') ? s.substr(1) : s;
+  if (a == "x") return sign * Eigen::Vector3d::UnitX();
+  if (a == "y") return sign * Eigen::Vector3d::UnitY();
+  if (a == "z") return sign * Eigen::Vector3d::UnitZ();
+  throw UsageError("--up must be one of x, y, z, -x, -y, -z (got '" + s + "')");
 }
 
 int run_synth(const SynthSettings& s) {
   std::string ext = s.out.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext != ".obj" && ext != ".ply" && ext != ".glb")
     throw UsageError("-o must name a .obj, .ply or .glb file (got '" + s.out.string() + "')");
   const Script script = load_script(s.script);  // validated before anything runs
   Database db = Database::open(s.db);
-  auto ctx = std::make_shared<const CollectionContext>(load_collection_context(db));
+  auto ctx = std::make_shared<const CollectionContext>(load_collection_context(db, [&] {
+    SpatialFeatureOptions f;
+    f.up = up_axis(s.up);
+    return f;
+  }()));
   Session session(ctx);
   const ScriptRun run = run_script(session, script, std::filesystem::current_path());
   if (!session.has_shape()) throw UsageError(s.script.string() + ": the script selects no shape");
@@ -71,8 +88,10 @@ int run_synth(const SynthSettings& s) {
   if (s.json) {
     nlohmann::json steps = nlohmann::json::array();
     for (const StepReport& r : run.steps)
-      steps.push_back({{"index", r.index}, {"op", r.op}, {"result", r.result}, {"notices", r.notices}});
-    std::printf("%s\n", nlohmann::json({{"steps", steps}, {"output", s.out.string()},
+      steps.push_back(
+          {{"index", r.index}, {"op", r.op}, {"result", r.result}, {"notices", r.notices}});
+    std::printf("%s\n", nlohmann::json({{"steps", steps},
+                                        {"output", s.out.string()},
                                         {"faces", session.shape().mesh().num_faces()},
                                         {"parts", session.shape().num_parts()}})
                             .dump(2)
@@ -80,8 +99,8 @@ int run_synth(const SynthSettings& s) {
     return k_ok;
   }
   for (const StepReport& r : run.steps) print_step(r, *ctx);
-  std::printf("wrote %s (%d faces, %d parts)\n", s.out.string().c_str(), session.shape().mesh().num_faces(),
-              session.shape().num_parts());
+  std::printf("wrote %s (%d faces, %d parts)\n", s.out.string().c_str(),
+              session.shape().mesh().num_faces(), session.shape().num_parts());
   return k_ok;
 }
 
@@ -90,10 +109,13 @@ int run_synth(const SynthSettings& s) {
 void add_synth_command(CLI::App& root, const GlobalOptions&, Action& action) {
   auto s = std::make_shared<SynthSettings>();
   CLI::App* cmd = root.add_subcommand(
-      "synth", "Replay a synthesis script (docs/SCRIPT.md) and write the resulting shape (thesis §4.5)");
+      "synth",
+      "Replay a synthesis script (docs/SCRIPT.md) and write the resulting shape (thesis §4.5)");
   cmd->add_option("db", s->db, "Analyzed collection database")->required();
   cmd->add_option("--script", s->script, "Script of steps (JSON)")->required();
   cmd->add_option("-o,--output", s->out, "Output file: .obj, .ply or .glb")->required();
+  cmd->add_option("--up", s->up, "Up axis the database was analyzed with (as analyze --up)")
+      ->capture_default_str();
   cmd->add_flag("--json", s->json, "Print the steps' results as JSON");
   cmd->callback([s, &action] { action = [s] { return run_synth(*s); }; });
 }

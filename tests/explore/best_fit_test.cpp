@@ -1,11 +1,11 @@
 // Best fits (thesis §4.4.2, eq. 4.10–4.13) equal a brute-force search.
 #include "partsynth/explore/best_fit.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "explore_fixtures.h"
 #include "partsynth/core/error.h"
@@ -52,7 +52,8 @@ std::vector<ShapeFit> brute_force_shapes(const CollectionContext& ctx, const Ses
     }
     all.push_back({i, total});
   }
-  std::stable_sort(all.begin(), all.end(), [](const ShapeFit& a, const ShapeFit& b) { return a.distance < b.distance; });
+  std::stable_sort(all.begin(), all.end(),
+                   [](const ShapeFit& a, const ShapeFit& b) { return a.distance < b.distance; });
   return all;
 }
 
@@ -68,7 +69,8 @@ void expect_same(const std::vector<ShapeFit>& fast, const std::vector<ShapeFit>&
 }
 
 TEST(BestFit, AllRelationsEqualsBruteForce) {
-  for (auto [family, count] : {std::pair{sample::Family::chairs, 60}, {sample::Family::vases, 60},
+  for (auto [family, count] : {std::pair{sample::Family::chairs, 60},
+                               {sample::Family::vases, 60},
                                {sample::Family::candelabra, 28}}) {
     const auto ctx = testing::sample_context(family, count);
     std::mt19937 rng(7);
@@ -138,7 +140,8 @@ TEST(BestFit, SingleRelationEqualsBruteForce) {
         if (rel.edges[i].shape != exclude)
           brute.push_back({rel.edges[i].shape, rel.edges[i].edge, static_cast<int>(i),
                            (rel.scores.row(i).transpose() - y).norm()});
-      std::stable_sort(brute.begin(), brute.end(), [](auto& a, auto& b) { return a.distance < b.distance; });
+      std::stable_sort(brute.begin(), brute.end(),
+                       [](auto& a, auto& b) { return a.distance < b.distance; });
       ASSERT_EQ(fast.size(), 6u);
       for (size_t i = 0; i < fast.size(); ++i) {
         EXPECT_NEAR(fast[i].distance, brute[i].distance, 1e-14);
@@ -182,13 +185,16 @@ TEST(BestFit, FlatScanEqualsNaiveOnRandomRows) {
       double t = 0;
       for (const auto& b : blocks) {
         double s = 0;
-        for (int j = 0; j < b.num_params; ++j) s += std::pow(q[b.offset + j] - data[i * dim + b.offset + j], 2);
-        s += omega * omega * std::pow(q[b.offset + b.num_params] - data[i * dim + b.offset + b.num_params], 2);
+        for (int j = 0; j < b.num_params; ++j)
+          s += std::pow(q[b.offset + j] - data[i * dim + b.offset + j], 2);
+        s += omega * omega *
+             std::pow(q[b.offset + b.num_params] - data[i * dim + b.offset + b.num_params], 2);
         t += std::sqrt(s);
       }
       all.push_back({i, t});
     }
-    std::stable_sort(all.begin(), all.end(), [](auto& a, auto& b) { return a.distance < b.distance; });
+    std::stable_sort(all.begin(), all.end(),
+                     [](auto& a, auto& b) { return a.distance < b.distance; });
     const auto fast = index.nearest(q.data(), omega, 10);
     ASSERT_EQ(fast.size(), 10u);
     for (int i = 0; i < 10; ++i) {

@@ -1,12 +1,13 @@
 // Parameter edits (thesis §4.4.1): symmetric propagation, clamping, gizmo round trip.
 #include "partsynth/explore/edit_parameters.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "explore_fixtures.h"
 #include "partsynth/core/error.h"
+#include "partsynth/explore/explore_json.h"
 #include "partsynth/explore/session.h"
 #include "test_meshes.h"
 
@@ -31,12 +32,15 @@ std::shared_ptr<const CollectionContext> tables() {
       testing::append_part(s, testing::box_mesh({0, h, 0}, {w, 0.03, w * 0.8}), 1);
       for (int k = 0; k < 4; ++k) {
         const double x = (k & 1) ? spread : -spread, z = (k & 2) ? spread * 0.8 : -spread * 0.8;
-        testing::append_part(s, testing::box_mesh({x, (h - 0.03 + 0.005) / 2, z}, {t, (h - 0.03 + 0.005) / 2, t}), 2);
+        testing::append_part(
+            s, testing::box_mesh({x, (h - 0.03 + 0.005) / 2, z}, {t, (h - 0.03 + 0.005) / 2, t}),
+            2);
       }
       c.shapes.push_back(std::move(s));
     }
     CollectionAnalysis a = analyze_collection(c);
-    return std::make_shared<const CollectionContext>(make_collection_context(std::move(c), std::move(a)));
+    return std::make_shared<const CollectionContext>(
+        make_collection_context(std::move(c), std::move(a)));
   }();
   return ctx;
 }
@@ -113,7 +117,8 @@ TEST(EditParameters, ValuesOutsideTheRangeAreClampedWithANotice) {
   // Visualised features stay in the relation's feature range.
   for (int e : edit.edges) {
     const Eigen::Vector4d x = s.shape().features[e];
-    EXPECT_TRUE(((x - rel.feature_min).array() >= -1e-15).all() && ((rel.feature_max - x).array() >= -1e-15).all());
+    EXPECT_TRUE(((x - rel.feature_min).array() >= -1e-15).all() &&
+                ((rel.feature_max - x).array() >= -1e-15).all());
   }
 }
 
@@ -124,9 +129,9 @@ TEST(EditParameters, BadRequestsThrowUsageErrors) {
   EXPECT_THROW(s.select_shape("no_such_table"), UsageError);
   s.select_shape("table_0");
   EXPECT_THROW(s.set_parameters(Eigen::VectorXd::Zero(1)), UsageError);  // no edge selected
-  EXPECT_THROW(s.select_edge(1, 2), UsageError);                        // two legs: not adjacent
-  EXPECT_THROW(s.select_edge(0, 9), UsageError);                        // out of range
-  EXPECT_THROW(s.select_edge("top", "seat"), UsageError);               // no part labeled top
+  EXPECT_THROW(s.select_edge(1, 2), UsageError);                         // two legs: not adjacent
+  EXPECT_THROW(s.select_edge(0, 9), UsageError);                         // out of range
+  EXPECT_THROW(s.select_edge("top", "seat"), UsageError);                // no part labeled top
   s.select_edge(1, 0);
   const int np = ctx->analysis.relations[s.shape().edge_relation[s.selection()->edge]].num_params;
   EXPECT_THROW(s.set_parameters(Eigen::VectorXd::Zero(np + 1)), UsageError);
@@ -147,11 +152,14 @@ TEST(EditParameters, GizmoRoundTripReturnsTheSameParameters) {
         for (double f : {-0.15, 0.1, 0.2}) {
           SessionShape s = base;
           const EdgeSelection sel{e, reversed};
-          const Eigen::VectorXd y = rel.clamp_scores(s.parameters[e] + f * (rel.score_max - rel.score_min));
+          const Eigen::VectorXd y =
+              rel.clamp_scores(s.parameters[e] + f * (rel.score_max - rel.score_min));
           if (((y - rel.score_min).array() <= 0).any() || ((rel.score_max - y).array() <= 0).any())
             continue;  // on the boundary rounding may clamp
-          const Eigen::Vector4d raw = s.base_features[e] + rel.feature_change(y - s.base_parameters[e]);
-          if ((rel.clamp_features(raw) - raw).cwiseAbs().maxCoeff() > 0) continue;  // picture clamped
+          const Eigen::Vector4d raw =
+              s.base_features[e] + rel.feature_change(y - s.base_parameters[e]);
+          if ((rel.clamp_features(raw) - raw).cwiseAbs().maxCoeff() > 0)
+            continue;  // picture clamped
           const ParameterEdit a = set_edge_parameters(s, *ctx, sel, y);
           ASSERT_FALSE(a.moves.empty());
           ASSERT_EQ(a.moves[0].edge, e);
@@ -183,6 +191,21 @@ TEST(EditParameters, GizmoClampsAndRederivesTheObb) {
   EXPECT_TRUE(((rel.score_max - edit.parameters).array() >= 0).all());
   // The drawn OBB is the re-derived one, not the far-away gizmo box.
   EXPECT_LT((s.shape().display_obbs[m].center - s.shape().graph.parts[m].obb.center).norm(), 5.0);
+}
+
+TEST(Session, ShapeJsonListsPartsEdgesAndTheSelection) {
+  const auto ctx = tables();
+  Session s(ctx);
+  s.select_shape("table_1");
+  s.select_edge("legs", "seat");
+  s.set_parameters(s.shape().parameters[s.selection()->edge]);
+  const nlohmann::json j = session_shape_to_json(s.shape(), *ctx, &*s.selection());
+  EXPECT_EQ(j["parts"].size(), 5u);
+  EXPECT_EQ(j["edges"].size(), 4u);
+  EXPECT_EQ(j["symmetry_groups"].size(), 1u);
+  EXPECT_EQ(j["edges"][0]["relation"], "seat-legs");
+  EXPECT_EQ(j["selection"]["anchor"], 0);
+  EXPECT_TRUE(j["parts"][1].contains("display_obb"));
 }
 
 TEST(Session, UndoRedoRestoresStates) {

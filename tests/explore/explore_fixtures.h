@@ -26,7 +26,8 @@ inline std::shared_ptr<const CollectionContext> sample_context(sample::Family fa
   o.seed = seed;
   Collection c = sample::generate_collection(family, o);
   CollectionAnalysis a = analyze_collection(c);
-  auto ctx = std::make_shared<const CollectionContext>(make_collection_context(std::move(c), std::move(a)));
+  auto ctx = std::make_shared<const CollectionContext>(
+      make_collection_context(std::move(c), std::move(a)));
   cache[key] = ctx;
   return ctx;
 }

@@ -1,9 +1,9 @@
 // eq. 4.8–4.9 and the rotation of §4.4.1 on hand-made boxes with exact expected numbers.
 #include "partsynth/explore/obb_for_features.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "test_meshes.h"
 
@@ -128,8 +128,9 @@ TEST(ObbForFeatures, RotationSkippedWhenAxesParallel) {
 // secant solve still hits the target angle.
 TEST(ObbForFeatures, TiedAxesStillReachTargetAngle) {
   const Obb q = box({0, 0, 0}, {2, 0.2, 1.5});
-  Obb p = box({0.4, 0.8, 0}, {0.3, 0.31, 0.1}, testing::rotation_z(0.2) *
-                                                  Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  Obb p = box({0.4, 0.8, 0}, {0.3, 0.31, 0.1},
+              testing::rotation_z(0.2) *
+                  Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitX()).toRotationMatrix());
   p.variances = Eigen::Vector3d(0.03, 0.0295, 0.003);  // axes 0 and 1 tied
   const Eigen::Vector4d x0 = spatial_features(p, q, kUp);
   Eigen::Vector4d target = x0;

@@ -1,6 +1,7 @@
 // Part edits (thesis §4.4.2): delete edges and parts, copy parts with OBB contacts, relabel.
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+
+#include <Eigen/LU>
 
 #include "explore_fixtures.h"
 #include "partsynth/core/error.h"
@@ -117,8 +118,10 @@ TEST(CopyPart, CopiedLegGetsAnObbContact) {
   const int seat = resolve_parts(s.shape(), *ctx, "seat")[0];
   const SessionShape before = s.shape();
   // Move the copy halfway towards the seat center (still under the seat).
-  const Eigen::Vector3d to_center = before.graph.parts[seat].obb.center - before.graph.parts[leg].obb.center;
-  const Similarity T = transform_about_part(before, leg, Eigen::Vector3d(0.5 * to_center.x(), 0, 0.5 * to_center.z()));
+  const Eigen::Vector3d to_center =
+      before.graph.parts[seat].obb.center - before.graph.parts[leg].obb.center;
+  const Similarity T = transform_about_part(
+      before, leg, Eigen::Vector3d(0.5 * to_center.x(), 0, 0.5 * to_center.z()));
   const PartEdit edit = s.copy_part(leg, seat, T);
   ASSERT_EQ(edit.added_parts.size(), 1u);
   ASSERT_EQ(edit.added_edges.size(), 1u);
@@ -178,8 +181,10 @@ TEST(RelabelPart, OnlyCopiesAndEdgesAreReoriented) {
   const int leg = resolve_parts(s.shape(), *ctx, "legs")[0];
   const int seat = resolve_parts(s.shape(), *ctx, "seat")[0];
   EXPECT_THROW(s.relabel_part(leg, ctx->label_index("back")), UsageError);
-  const Eigen::Vector3d up = s.shape().graph.parts[seat].obb.center - s.shape().graph.parts[leg].obb.center;
-  const PartEdit copy = s.copy_part(leg, seat, transform_about_part(s.shape(), leg, Eigen::Vector3d(0, up.y(), 0)));
+  const Eigen::Vector3d up =
+      s.shape().graph.parts[seat].obb.center - s.shape().graph.parts[leg].obb.center;
+  const PartEdit copy =
+      s.copy_part(leg, seat, transform_about_part(s.shape(), leg, Eigen::Vector3d(0, up.y(), 0)));
   const int p = copy.added_parts[0];
   s.relabel_part(p, ctx->label_index("back"));
   const SessionShape& now = s.shape();
@@ -187,11 +192,14 @@ TEST(RelabelPart, OnlyCopiesAndEdgesAreReoriented) {
   const AdjacencyEdge& e = now.graph.adjacency[copy.added_edges[0]];
   EXPECT_EQ(e.p, p);  // back < seat
   EXPECT_EQ(e.q, seat);
-  EXPECT_GE(e.contact.normal().dot(now.graph.parts[e.p].obb.center - now.graph.parts[e.q].obb.center), 0.0);
+  EXPECT_GE(
+      e.contact.normal().dot(now.graph.parts[e.p].obb.center - now.graph.parts[e.q].obb.center),
+      0.0);
   EXPECT_NEAR(e.contact.vectors.determinant(), 1.0, 1e-12);
   EXPECT_EQ(now.edge_relation[copy.added_edges[0]],
             ctx->analysis.find_relation(ctx->label_index("back"), ctx->label_index("seat")));
-  for (int f : now.graph.parts[p].faces) ASSERT_EQ(now.geometry->labels[f], ctx->label_index("back"));
+  for (int f : now.graph.parts[p].faces)
+    ASSERT_EQ(now.geometry->labels[f], ctx->label_index("back"));
   // The selection still names the copy and the seat.
   ASSERT_TRUE(s.selection().has_value());
   EXPECT_EQ(moving_part(now.graph, *s.selection()), p);

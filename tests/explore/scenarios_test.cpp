@@ -1,10 +1,9 @@
 // The thesis's exploration scenarios on sample families (thesis §6.1, Figures 4.8, 6.8, 6.9).
-#include <limits>
-#include <numbers>
+#include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-
-#include <gtest/gtest.h>
+#include <limits>
+#include <numbers>
 
 #include "explore_fixtures.h"
 #include "partsynth/explore/copy_part.h"
@@ -13,7 +12,8 @@
 namespace partsynth {
 namespace {
 
-int first_shape(const CollectionContext& ctx, const std::vector<std::pair<std::string, int>>& want) {
+int first_shape(const CollectionContext& ctx,
+                const std::vector<std::pair<std::string, int>>& want) {
   for (int i = 0; i < ctx.num_shapes(); ++i) {
     bool ok = true;
     for (const auto& [label, n] : want) ok &= testing::parts_with_label(ctx, i, label) == n;
@@ -31,10 +31,12 @@ Eigen::AlignedBox3d part_box(const SessionShape& s, int p) {
   return b;
 }
 
-std::string describe(const CollectionContext& ctx, const std::vector<ShapeFit>& fits, const std::string& label) {
+std::string describe(const CollectionContext& ctx, const std::vector<ShapeFit>& fits,
+                     const std::string& label) {
   std::string s;
   for (const auto& f : fits)
-    s += ctx.shapes[f.shape].name + "(" + label + "=" + std::to_string(testing::parts_with_label(ctx, f.shape, label)) +
+    s += ctx.shapes[f.shape].name + "(" + label + "=" +
+         std::to_string(testing::parts_with_label(ctx, f.shape, label)) +
          ", d=" + std::to_string(f.distance) + ") ";
   return s;
 }
@@ -49,9 +51,11 @@ TEST(Scenario, VaseHandleCountWithLargeOmega) {
   s.select_shape(v);
   // Alter the neck and the base as in the thesis's steps.
   s.select_edge("neck", "body");
-  s.set_parameters(ctx->analysis.relations[s.shape().edge_relation[s.selection()->edge]].score_max * 0.5);
+  s.set_parameters(ctx->analysis.relations[s.shape().edge_relation[s.selection()->edge]].score_max *
+                   0.5);
   s.select_edge("base", "body");
-  s.set_parameters(ctx->analysis.relations[s.shape().edge_relation[s.selection()->edge]].score_min * 0.5);
+  s.set_parameters(ctx->analysis.relations[s.shape().edge_relation[s.selection()->edge]].score_min *
+                   0.5);
   BestFitOptions o;
   o.all_relations = true;
   o.omega = 100;
@@ -60,7 +64,8 @@ TEST(Scenario, VaseHandleCountWithLargeOmega) {
   const auto with = s.best_fit_shapes(o);
   ASSERT_EQ(with.size(), 3u);
   for (const auto& f : with)
-    EXPECT_EQ(testing::parts_with_label(*ctx, f.shape, "handle"), 2) << describe(*ctx, with, "handle");
+    EXPECT_EQ(testing::parts_with_label(*ctx, f.shape, "handle"), 2)
+        << describe(*ctx, with, "handle");
   // Remove both handles (thesis: the second row of Figure 6.8).
   for (;;) {
     int handle = -1;
@@ -72,7 +77,8 @@ TEST(Scenario, VaseHandleCountWithLargeOmega) {
   const auto without = s.best_fit_shapes(o);
   ASSERT_EQ(without.size(), 3u);
   for (const auto& f : without)
-    EXPECT_EQ(testing::parts_with_label(*ctx, f.shape, "handle"), 0) << describe(*ctx, without, "handle");
+    EXPECT_EQ(testing::parts_with_label(*ctx, f.shape, "handle"), 0)
+        << describe(*ctx, without, "handle");
 }
 
 // Figure 4.8: a chair without a back; a leg copied onto the rear of the seat and relabeled as a
@@ -102,7 +108,8 @@ TEST(Scenario, ProxyBackFindsChairsWithBacks) {
   ASSERT_EQ(after.size(), 5u);
   for (const auto& f : after)
     EXPECT_EQ(testing::parts_with_label(*ctx, f.shape, "back"), 1)
-        << "before: " << describe(*ctx, before, "back") << "\nafter: " << describe(*ctx, after, "back");
+        << "before: " << describe(*ctx, before, "back")
+        << "\nafter: " << describe(*ctx, after, "back");
 }
 
 // Figure 6.9: a candelabrum without a handle gains one through a proxy (a copied candle relabeled
@@ -123,16 +130,18 @@ TEST(Scenario, ProxyHandleFindsCandelabraWithHandles) {
   const Eigen::AlignedBox3d bb = part_box(s.shape(), base), cb = part_box(s.shape(), candle);
   // Lay the candle on its side and push it into the side of the base, halfway up.
   const Eigen::Matrix3d R = axis_angle_rotation(Eigen::Vector3d::UnitZ(), std::numbers::pi / 2);
-  const Eigen::Vector3d target(bb.max().x() + 0.3 * cb.sizes().y(), bb.min().y() + 0.5 * bb.sizes().y(),
-                               bb.center().z());
-  const Similarity T = transform_about_part(s.shape(), candle, target - s.shape().graph.parts[candle].obb.center, R);
+  const Eigen::Vector3d target(bb.max().x() + 0.3 * cb.sizes().y(),
+                               bb.min().y() + 0.5 * bb.sizes().y(), bb.center().z());
+  const Similarity T =
+      transform_about_part(s.shape(), candle, target - s.shape().graph.parts[candle].obb.center, R);
   const PartEdit copy = s.copy_part(candle, base, T, ctx->label_index("handle"));
   EXPECT_EQ(count_edges(s.shape(), ctx->label_index("base"), ctx->label_index("handle")), 1);
   // "Immediately the best fitting shape changes and now shows a candelabra that also has a handle."
   const auto after = s.best_fit_shapes(o);
   ASSERT_EQ(after.size(), 3u);
   EXPECT_EQ(testing::parts_with_label(*ctx, after[0].shape, "handle"), 1)
-      << "before: " << describe(*ctx, before, "handle") << "\nafter: " << describe(*ctx, after, "handle");
+      << "before: " << describe(*ctx, before, "handle")
+      << "\nafter: " << describe(*ctx, after, "handle");
   EXPECT_EQ(testing::parts_with_label(*ctx, before[0].shape, "handle"), 0);
 }
 

@@ -1,8 +1,9 @@
 // The contact alignment of thesis §4.5 on hand-made contact frames.
 #include "partsynth/synth/align_contacts.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 
 namespace partsynth {
 namespace {
@@ -16,7 +17,8 @@ Contact contact(const Eigen::Vector3d& c, const Eigen::Matrix3d& F, double diame
 }
 
 Eigen::Matrix3d frame(double a, double b, double c) {
-  return (Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()) *
+  return (Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()) *
           Eigen::AngleAxisd(c, Eigen::Vector3d::UnitX()))
       .toRotationMatrix();
 }
@@ -48,7 +50,8 @@ TEST(AlignContacts, TakesTheSmallerRotationAboutTheNormal) {
   const double tilt = 0.25;
   Fd = Eigen::AngleAxisd(tilt, Ft.col(2)).toRotationMatrix() * Fd;  // and turned about n by 0.25
   const Contact donor = contact({1, 1, 1}, Fd, 1.0);
-  const ContactAlignment a = align_contacts(target, Ft.col(2), donor, Eigen::Vector3d(1, 1, 1) + Fd.col(2));
+  const ContactAlignment a =
+      align_contacts(target, Ft.col(2), donor, Eigen::Vector3d(1, 1, 1) + Fd.col(2));
   EXPECT_FALSE(a.mirrored);
   EXPECT_NEAR(a.normal_rotation, 0.0, 1e-12);
   EXPECT_NEAR(a.first_vector_rotation, -tilt, 1e-12);
@@ -74,13 +77,15 @@ TEST(AlignContacts, MirrorsWhenTheContactVectorsDisagree) {
   // The donor part is mirrored to the other side of its contact plane and then turned onto the
   // target's side: it ends up where the replaced part was.
   EXPECT_GT((a.transform.apply(donor_part) - target.center).dot(Ft.col(2)), 0.0);
-  EXPECT_NEAR((a.transform.rotation * a.donor_frame.col(2) - a.target_frame.col(2)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((a.transform.rotation * a.donor_frame.col(2) - a.target_frame.col(2)).norm(), 0.0,
+              1e-12);
 }
 
 TEST(AlignContacts, ZeroDiameterKeepsTheScale) {
   const Contact t = contact({0, 0, 0}, Eigen::Matrix3d::Identity(), 0.0);
   const Contact d = contact({0, 0, 0}, Eigen::Matrix3d::Identity(), 1.0);
-  const ContactAlignment a = align_contacts(t, Eigen::Vector3d(0, 0, 1), d, Eigen::Vector3d(0, 0, 1));
+  const ContactAlignment a =
+      align_contacts(t, Eigen::Vector3d(0, 0, 1), d, Eigen::Vector3d(0, 0, 1));
   EXPECT_TRUE(a.scale_fallback);
   EXPECT_EQ(a.scale, 1.0);
 }

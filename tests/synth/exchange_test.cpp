@@ -1,13 +1,12 @@
 // Part exchange (thesis §4.5): alignment quality, mesh validity, provenance, re-exploration.
-#include "partsynth/synth/exchange_part.h"
+#include <gtest/gtest.h>
 
 #include <set>
-
-#include <gtest/gtest.h>
 
 #include "../explore/explore_fixtures.h"
 #include "partsynth/core/error.h"
 #include "partsynth/explore/session.h"
+#include "partsynth/synth/exchange_part.h"
 
 namespace partsynth {
 namespace {
@@ -79,7 +78,8 @@ TEST(Exchange, LegsOfAnotherChairReplaceAllSymmetricLegs) {
   for (int p : r.new_parts) {
     EXPECT_EQ(s.shape().part_origin[p].shape, donor);
     EXPECT_TRUE(s.shape().part_origin[p].exchanged);
-    for (int f : s.shape().graph.parts[p].faces) ASSERT_EQ(s.shape().geometry->provenance[f].shape, donor);
+    for (int f : s.shape().graph.parts[p].faces)
+      ASSERT_EQ(s.shape().geometry->provenance[f].shape, donor);
   }
   // The new legs stay symmetric to each other and touch the seat.
   EXPECT_EQ(s.shape().graph.symmetric_group(r.new_parts[0]).size(), 4u);
@@ -93,10 +93,55 @@ TEST(Exchange, LegsOfAnotherChairReplaceAllSymmetricLegs) {
   BestFitOptions o;
   o.all_relations = true;
   EXPECT_EQ(s.best_fit_shapes(o).size(), 5u);
+  // An exchanged part can be exchanged again.
+  const int donor2 = find_shape(*ctx, donor, "legs", 4);
+  ASSERT_GE(donor2, 0);
+  const ExchangeResult again = exchange_part(s, donor2);
+  expect_valid(s.shape());
+  expect_good_quality(again);
+  EXPECT_EQ(again.new_parts.size(), 4u);
+  for (int p : again.new_parts) EXPECT_EQ(s.shape().part_origin[p].shape, donor2);
   // Undo returns to the original legs.
   s.undo();
   s.undo();
+  s.undo();
   EXPECT_EQ(s.shape().part_origin[resolve_parts(s.shape(), *ctx, "legs")[0]].shape, start);
+}
+
+// Figure 4.8 continued: the proxy back of a backless chair is exchanged for a real back, scaled
+// by the anchors' sizes (the proxy's contact is only an OBB estimate).
+TEST(Exchange, ProxyBackIsReplacedByARealBack) {
+  const auto ctx = testing::sample_context(sample::Family::chairs, 60);
+  const int bench = find_shape(*ctx, -1, "back", 0);
+  const int donor = find_shape(*ctx, -1, "back", 1);
+  ASSERT_GE(bench, 0);
+  Session s(ctx);
+  s.select_shape(bench);
+  const int leg = resolve_parts(s.shape(), *ctx, "legs")[0];
+  const int seat = resolve_parts(s.shape(), *ctx, "seat")[0];
+  const Obb& so = s.shape().graph.parts[seat].obb;
+  const Obb& lo = s.shape().graph.parts[leg].obb;
+  const double seat_top =
+      so.center.y() + so.half_extents.cwiseProduct(so.axes.row(1).transpose().cwiseAbs()).sum();
+  const double leg_half = lo.half_extents.cwiseProduct(lo.axes.row(1).transpose().cwiseAbs()).sum();
+  const Eigen::Vector3d t(so.center.x() - lo.center.x(), seat_top + leg_half - 0.01 - lo.center.y(),
+                          so.center.z() - lo.center.z());
+  s.copy_part(leg, seat, Similarity::about(lo.center, 1.0, Eigen::Matrix3d::Identity(), t),
+              ctx->label_index("back"));
+  const ExchangeResult r = exchange_part(s, donor);
+  ASSERT_EQ(r.quality.size(), 1u);
+  EXPECT_EQ(r.quality[0].scale_mode, ExchangeScale::anchor_size);
+  EXPECT_LT(r.quality[0].center_gap, 1e-9);
+  EXPECT_TRUE(r.quality[0].same_side);
+  expect_valid(s.shape());
+  const int back = resolve_parts(s.shape(), *ctx, "back")[0];
+  EXPECT_EQ(s.shape().part_origin[back].shape, donor);
+  // With the thesis's contact-diameter scaling the leg-sized contact shrinks the back.
+  ExchangeOptions o;
+  o.scale = ExchangeScale::contact_diameter;
+  s.undo();
+  const ExchangeResult tiny = exchange_part(s, donor, o);
+  EXPECT_LT(tiny.quality[0].scale, r.quality[0].scale);
 }
 
 TEST(Exchange, RejectsDonorsWithoutTheLabels) {

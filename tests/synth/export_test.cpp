@@ -1,19 +1,18 @@
 // Export of session shapes (OBJ, PLY, GLB) with labels and provenance; GLB passes the Khronos
 // validator.
-#include "partsynth/synth/export_session_shape.h"
+#include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
-
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "../explore/explore_fixtures.h"
 #include "partsynth/core/error.h"
 #include "partsynth/io/mesh_file.h"
 #include "partsynth/synth/exchange_part.h"
+#include "partsynth/synth/export_session_shape.h"
 #include "test_data.h"
 
 namespace partsynth {
@@ -31,8 +30,10 @@ Session synthesized(std::shared_ptr<const CollectionContext> ctx, int& start, in
   start = -1, donor = -1;
   for (int i = 0; i < ctx->num_shapes(); ++i)
     if (testing::parts_with_label(*ctx, i, "legs") == 4) {
-      if (start < 0) start = i;
-      else if (donor < 0) donor = i;
+      if (start < 0)
+        start = i;
+      else if (donor < 0)
+        donor = i;
     }
   Session s(ctx);
   s.select_shape(start);
@@ -50,7 +51,9 @@ TEST(Export, GlbCarriesProvenanceInNodeExtrasAndValidates) {
   export_session_shape(file, s.shape(), *ctx);
   ASSERT_TRUE(std::filesystem::exists(file));
   // Only the output is left in the folder (the unpatched writer output is removed).
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir),
+                          std::filesystem::directory_iterator()),
+            1);
 
   // Read back: labels and parts survive.
   const MeshFile back = read_mesh_file(file);
@@ -82,8 +85,9 @@ TEST(Export, GlbCarriesProvenanceInNodeExtrasAndValidates) {
   EXPECT_EQ(doc["scenes"][0]["extras"]["partsynth_provenance"]["sources"].size(), 2u);
 
   if (std::system("node --version >/dev/null 2>&1") != 0) GTEST_SKIP() << "node not installed";
-  const std::string cmd = "cd '" + std::string(PARTSYNTH_SOURCE_DIR) + "' && node tools/validate-gltf.mjs '" +
-                          file.string() + "' >'" + (dir / "validator.txt").string() + "' 2>&1";
+  const std::string cmd = "cd '" + std::string(PARTSYNTH_SOURCE_DIR) +
+                          "' && node tools/validate-gltf.mjs '" + file.string() + "' >'" +
+                          (dir / "validator.txt").string() + "' 2>&1";
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(rc, 0) << slurp(dir / "validator.txt");
 }
@@ -102,7 +106,8 @@ TEST(Export, ObjAndPlyKeepLabelsAndProvenanceComments) {
     for (int f = 0; f < back.shape.num_faces(); f += 97) {
       const int raw = back.shape.labels[f];
       ASSERT_GE(raw, 0);
-      EXPECT_EQ(back.raw_label_names[raw], ctx->labels.names[s.shape().geometry->labels[f]]) << name;
+      EXPECT_EQ(back.raw_label_names[raw], ctx->labels.names[s.shape().geometry->labels[f]])
+          << name;
     }
     const std::string text = slurp(file);
     EXPECT_NE(text.find("partsynth-provenance"), std::string::npos) << name;

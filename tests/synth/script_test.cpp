@@ -1,14 +1,13 @@
 // Synthesis scripts: validation, replay, errors naming the step, nothing written on failure, and
 // the bundled docs/examples/chair.json on the demo's sample collection.
-#include "partsynth/synth/synth_script.h"
+#include <gtest/gtest.h>
 
 #include <fstream>
 #include <set>
 
-#include <gtest/gtest.h>
-
 #include "../explore/explore_fixtures.h"
 #include "partsynth/core/error.h"
+#include "partsynth/synth/synth_script.h"
 #include "test_data.h"
 
 namespace partsynth {
@@ -35,7 +34,8 @@ TEST(ScriptParse, MalformedJsonNamesTheFile) {
 
 TEST(ScriptParse, UnknownStepIsNamedWithItsIndex) {
   try {
-    parse_script(R"({"steps": [{"op": "select_shape", "shape": "a"}, {"op": "teleport"}]})", "s.json");
+    parse_script(R"({"steps": [{"op": "select_shape", "shape": "a"}, {"op": "teleport"}]})",
+                 "s.json");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.element(), "step 1 (teleport)");
@@ -49,15 +49,20 @@ TEST(ScriptParse, FieldsAreChecked) {
   };
   EXPECT_NE(problem(R"({"op": "select_edge"})").find("missing 'edge'"), std::string::npos);
   EXPECT_NE(problem(R"({"op": "select_edge", "edge": "legs"})").find("P:Q"), std::string::npos);
-  EXPECT_NE(problem(R"({"op": "set_parameters", "values": [1, 2, 3]})").find("one or two"), std::string::npos);
-  EXPECT_NE(problem(R"({"op": "set_parameters", "vals": [1]})").find("unknown field 'vals'"), std::string::npos);
+  EXPECT_NE(problem(R"({"op": "set_parameters", "values": [1, 2, 3]})").find("one or two"),
+            std::string::npos);
+  EXPECT_NE(problem(R"({"op": "set_parameters", "vals": [1]})").find("unknown field 'vals'"),
+            std::string::npos);
   EXPECT_NE(problem(R"({"op": "set_parameters"})").find("exactly one"), std::string::npos);
-  EXPECT_NE(problem(R"({"op": "gizmo", "rotate": {"axis": [0, 1]}})").find("axis"), std::string::npos);
+  EXPECT_NE(problem(R"({"op": "gizmo", "rotate": {"axis": [0, 1]}})").find("axis"),
+            std::string::npos);
   EXPECT_NE(problem(R"({"op": "exchange"})").find("exactly one"), std::string::npos);
   EXPECT_NE(problem(R"({"op": "export", "path": "x.stl"})").find(".glb"), std::string::npos);
   EXPECT_NE(problem(R"({"op": "best_fit", "k": 0})").find("k"), std::string::npos);
   EXPECT_NE(problem(R"("undo")").find("object"), std::string::npos);
-  EXPECT_EQ(problem(R"({"op": "undo", "comment": "fine"}, {"op": "select_edge", "edge": [3, "seat"]})"), "");
+  EXPECT_EQ(
+      problem(R"({"op": "undo", "comment": "fine"}, {"op": "select_edge", "edge": [3, "seat"]})"),
+      "");
   // A bare array of steps is accepted too.
   EXPECT_EQ(parse_script(R"([{"op": "redo"}])").steps.size(), 1u);
 }
@@ -66,9 +71,11 @@ TEST(ScriptRun, ErrorsNameTheStepAndNothingIsWritten) {
   const auto ctx = testing::sample_context(sample::Family::chairs, 60);
   const auto dir = testing::scratch_dir();
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {R"({"op": "select_shape", "shape": "no_such_chair"})", "step 2 (select_shape): no shape named 'no_such_chair'"},
+      {R"({"op": "select_shape", "shape": "no_such_chair"})",
+       "step 2 (select_shape): no shape named 'no_such_chair'"},
       {R"({"op": "select_edge", "edge": "legs:back"})", "step 2 (select_edge)"},
-      {R"({"op": "select_edge", "edge": "legs:seat"}, {"op": "set_parameters", "values": [1, 2]})", "step 3 (set_parameters)"},
+      {R"({"op": "select_edge", "edge": "legs:seat"}, {"op": "set_parameters", "values": [1, 2]})",
+       "step 3 (set_parameters)"},
       {R"({"op": "exchange", "best_fit": 1})", "step 2 (exchange)"},
       {R"({"op": "relabel_part", "part": "seat", "label": "back"})", "only copied parts"},
       {R"({"op": "undo", "count": 5})", "nothing to undo"},
@@ -125,7 +132,8 @@ TEST(ScriptRun, StepsApplyInOrder) {
 // --seed 1`, analyzed like `partsynth analyze`).
 TEST(ScriptRun, BundledChairExampleWorksOnTheDemoCollection) {
   const auto ctx = testing::sample_context(sample::Family::chairs, 400, 1);
-  const Script sc = load_script(std::filesystem::path(PARTSYNTH_SOURCE_DIR) / "docs" / "examples" / "chair.json");
+  const Script sc =
+      load_script(std::filesystem::path(PARTSYNTH_SOURCE_DIR) / "docs" / "examples" / "chair.json");
   Session s(ctx);
   const ScriptRun run = run_script(s, sc, testing::scratch_dir());
   int exchanges = 0;

@@ -6,7 +6,8 @@
 
 namespace partsynth {
 
-CollectionAnalysis analyze_collection(const Collection& collection, const AnalysisOptions& options) {
+CollectionAnalysis analyze_collection(const Collection& collection,
+                                      const AnalysisOptions& options) {
   CollectionAnalysis a;
   const size_t n = collection.shapes.size();
   a.graphs.resize(n);

@@ -46,7 +46,8 @@ std::vector<RelationTally> shape_tallies(const CollectionAnalysis& analysis, int
     for (size_t i = 0; i < rel.edges.size(); ++i)
       if (rel.edges[i].shape == shape) {
         t[r].count += 1;
-        if (rel.num_params > 0) t[r].sum += rel.scores.row(static_cast<Eigen::Index>(i)).transpose();
+        if (rel.num_params > 0)
+          t[r].sum += rel.scores.row(static_cast<Eigen::Index>(i)).transpose();
       }
   }
   return t;
@@ -64,7 +65,8 @@ BestFitIndex::BestFitIndex(std::vector<Block> blocks, std::vector<double> data,
   midpoint_.resize(num_rel);
   count_min_.assign(num_rel, 0);
   count_max_.assign(num_rel, 0);
-  for (size_t i = 0; i < blocks_.size(); ++i) block_of_relation_[blocks_[i].relation] = static_cast<int>(i);
+  for (size_t i = 0; i < blocks_.size(); ++i)
+    block_of_relation_[blocks_[i].relation] = static_cast<int>(i);
   for (size_t r = 0; r < relations.size(); ++r) {
     const Relation& rel = relations[r];
     midpoint_[r] = rel.num_params > 0 ? Eigen::VectorXd((rel.score_min + rel.score_max) / 2.0)

@@ -1,10 +1,9 @@
 #pragma once
 /// Finding the shapes and edges of the collection that best fit altered parameters
 /// (thesis §4.4.2, eq. 4.10–4.13).
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "partsynth/param/collection_analysis.h"
 #include "partsynth/param/relation.h"
@@ -57,9 +56,9 @@ struct RelationTally {
 class BestFitIndex {
  public:
   struct Block {
-    int relation = -1;  ///< index into the relations the index was built from
-    int offset = 0;     ///< first column of the block in a row
-    int num_params = 0; ///< parameters in the block; the count term u follows them
+    int relation = -1;   ///< index into the relations the index was built from
+    int offset = 0;      ///< first column of the block in a row
+    int num_params = 0;  ///< parameters in the block; the count term u follows them
   };
 
   BestFitIndex() = default;

@@ -59,8 +59,8 @@ CollectionContext make_collection_context(Collection collection, CollectionAnaly
     const ShapeGraph& g = c.analysis.graphs[i];
     if (g.adjacency.empty() || c.analysis.features[i].size() != g.adjacency.size()) continue;
     const AdjacencyEdge& e = g.adjacency[0];
-    const Eigen::Vector4d x = spatial_features(g.parts[e.p].obb, g.parts[e.q].obb,
-                                               e.contact.normal(), features);
+    const Eigen::Vector4d x =
+        spatial_features(g.parts[e.p].obb, g.parts[e.q].obb, e.contact.normal(), features);
     if ((x - c.analysis.features[i][0]).cwiseAbs().maxCoeff() > 1e-6)
       warn("the stored features of shape " + c.shapes[i].name +
            " differ from features recomputed with these settings (another --up?)");
@@ -70,7 +70,8 @@ CollectionContext make_collection_context(Collection collection, CollectionAnaly
   return c;
 }
 
-CollectionContext load_collection_context(const Database& db, const SpatialFeatureOptions& features) {
+CollectionContext load_collection_context(const Database& db,
+                                          const SpatialFeatureOptions& features) {
   CollectionAnalysis analysis = load_analysis(db);
   Collection collection = db.load_collection();
   return make_collection_context(std::move(collection), std::move(analysis), features);

@@ -1,10 +1,9 @@
 #pragma once
 /// The unchanging originals an exploration session searches (thesis §5.3): the collection's
 /// shapes, their analysis (graphs, features, relations) and the best-fit index.
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "partsynth/core/collection.h"
 #include "partsynth/explore/best_fit.h"
@@ -20,7 +19,7 @@ struct CollectionContext {
   LabelSet labels;
   std::vector<Shape> shapes;
   CollectionAnalysis analysis;
-  SpatialFeatureOptions features;  ///< the feature settings the analysis was made with
+  SpatialFeatureOptions features;             ///< the feature settings the analysis was made with
   std::vector<Eigen::VectorXi> part_of_face;  ///< per shape: #F part index (−1: in no part)
   BestFitIndex index;
 

@@ -1,9 +1,8 @@
 #pragma once
 /// Approximate contact between two parts from their OBBs (thesis §4.4.2: the contact of a new,
 /// copied part).
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "partsynth/geometry/obb.h"
 #include "partsynth/graph/shape_graph.h"

@@ -15,10 +15,12 @@ PartEdit copy_part(SessionShape& shape, const CollectionContext& ctx, int p, int
   const int np = shape.num_parts();
   if (p < 0 || p >= np || q < 0 || q >= np || p == q)
     throw UsageError("copy part: parts " + std::to_string(p) + " and " + std::to_string(q) +
-                     " must be two different parts of the shape (it has " + std::to_string(np) + ")");
+                     " must be two different parts of the shape (it has " + std::to_string(np) +
+                     ")");
   if (!is_rigid_plus_scale(T))
-    throw UsageError("copy part: the transform must be a rotation, a positive uniform scale and a "
-                     "translation");
+    throw UsageError(
+        "copy part: the transform must be a rotation, a positive uniform scale and a "
+        "translation");
   const PartNode& src = shape.graph.parts[static_cast<size_t>(p)];
   const int new_label = label.value_or(src.label);
   if (new_label < 0 || new_label >= ctx.labels.size())
@@ -60,7 +62,8 @@ PartEdit copy_part(SessionShape& shape, const CollectionContext& ctx, int p, int
     prov.push_back(geo.provenance[static_cast<size_t>(f)]);
   }
   m.V.resize(static_cast<Eigen::Index>(verts.size()), 3);
-  for (size_t i = 0; i < verts.size(); ++i) m.V.row(static_cast<Eigen::Index>(i)) = geo.mesh.V.row(verts[i]);
+  for (size_t i = 0; i < verts.size(); ++i)
+    m.V.row(static_cast<Eigen::Index>(i)) = geo.mesh.V.row(verts[i]);
   transform_points(m.V, T);
 
   PartOrigin origin = shape.part_origin[static_cast<size_t>(p)];

@@ -20,7 +20,8 @@ PartEdit copy_part(SessionShape& shape, const CollectionContext& ctx, int p, int
 
 /// Rigid-plus-scale transform about the center of part p's OBB: scale by `scale`, rotate by R,
 /// then translate by `translation` (what a manipulator produces).
-Similarity transform_about_part(const SessionShape& shape, int p, const Eigen::Vector3d& translation,
+Similarity transform_about_part(const SessionShape& shape, int p,
+                                const Eigen::Vector3d& translation,
                                 const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity(),
                                 double scale = 1.0);
 

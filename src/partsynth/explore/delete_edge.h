@@ -10,7 +10,8 @@ namespace partsynth {
 /// with its faces (deleting the handle–body edge of a vase removes the handle); the edit is refused
 /// when that would remove every part.
 /// @throws UsageError for an invalid selection or a count leaving the range.
-PartEdit delete_edge(SessionShape& shape, const CollectionContext& ctx, const EdgeSelection& selection);
+PartEdit delete_edge(SessionShape& shape, const CollectionContext& ctx,
+                     const EdgeSelection& selection);
 
 /// Delete part p with all its edges (each affected relation's count must stay ≥ A_min).
 /// @throws UsageError for an invalid part, the last part, or a count leaving the range.

@@ -32,8 +32,8 @@ ParameterEdit set_edge_parameters(SessionShape& shape, const CollectionContext& 
   const size_t se = static_cast<size_t>(sel.edge);
   const int r = shape.edge_relation[se];
   const AdjacencyEdge& edge = shape.graph.adjacency[se];
-  const std::string edge_name = part_description(shape, ctx, edge.p) + " - " +
-                                part_description(shape, ctx, edge.q);
+  const std::string edge_name =
+      part_description(shape, ctx, edge.p) + " - " + part_description(shape, ctx, edge.q);
   if (r < 0)
     throw UsageError("edge " + edge_name + ": its label pair does not occur in the collection");
   const Relation& rel = ctx.analysis.relations[static_cast<size_t>(r)];
@@ -62,7 +62,8 @@ ParameterEdit set_edge_parameters(SessionShape& shape, const CollectionContext& 
   for (int e = 0; e < shape.num_edges(); ++e) {
     const AdjacencyEdge& a = shape.graph.adjacency[static_cast<size_t>(e)];
     if (e != sel.edge && std::binary_search(P.begin(), P.end(), a.p) &&
-        std::binary_search(Q.begin(), Q.end(), a.q) && shape.edge_relation[static_cast<size_t>(e)] == r)
+        std::binary_search(Q.begin(), Q.end(), a.q) &&
+        shape.edge_relation[static_cast<size_t>(e)] == r)
       out.edges.push_back(e);
   }
   std::vector<bool> moved(shape.graph.parts.size(), false);
@@ -79,17 +80,18 @@ ParameterEdit set_edge_parameters(SessionShape& shape, const CollectionContext& 
                               std::to_string(a.q) + " clamped to the score range");
     }
     // eq. 4.7, clamped to the relation's feature range (thesis §4.4.1).
-    const Eigen::Vector4d target = rel.clamp_features(
-        shape.base_features[k] + rel.feature_change(shape.parameters[k] - shape.base_parameters[k]));
+    const Eigen::Vector4d target =
+        rel.clamp_features(shape.base_features[k] +
+                           rel.feature_change(shape.parameters[k] - shape.base_parameters[k]));
     shape.features[k] = target;
     const int m = sel.reversed ? a.q : a.p;
     const int anchor = sel.reversed ? a.p : a.q;
     if (moved[static_cast<size_t>(m)]) continue;
     moved[static_cast<size_t>(m)] = true;
-    const FeatureMove fm = obb_for_features(shape.graph.parts[static_cast<size_t>(m)].obb,
-                                            shape.graph.parts[static_cast<size_t>(anchor)].obb,
-                                            !sel.reversed, a.contact.normal(), a.contact.center,
-                                            target, ctx.features);
+    const FeatureMove fm =
+        obb_for_features(shape.graph.parts[static_cast<size_t>(m)].obb,
+                         shape.graph.parts[static_cast<size_t>(anchor)].obb, !sel.reversed,
+                         a.contact.normal(), a.contact.center, target, ctx.features);
     ObbMove mv;
     mv.part = m;
     mv.edge = e;

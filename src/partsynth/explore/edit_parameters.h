@@ -1,10 +1,9 @@
 #pragma once
 /// Altering the exploration parameters of a selected adjacency edge and updating the OBBs the
 /// viewer draws (thesis §4.4.1, eq. 4.7–4.9, with symmetric propagation).
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "partsynth/explore/obb_for_features.h"
 #include "partsynth/explore/session_shape.h"
@@ -13,24 +12,24 @@ namespace partsynth {
 
 /// One OBB moved by a parameter edit (the data contract the viewer draws).
 struct ObbMove {
-  int part = -1;        ///< the part whose OBB moved
-  int edge = -1;        ///< the edge whose parameters placed it
-  int anchor = -1;      ///< the part it was placed relative to
-  Obb obb;              ///< the moved box
-  Similarity transform; ///< maps the part's geometry OBB onto `obb`
+  int part = -1;                                       ///< the part whose OBB moved
+  int edge = -1;                                       ///< the edge whose parameters placed it
+  int anchor = -1;                                     ///< the part it was placed relative to
+  Obb obb;                                             ///< the moved box
+  Similarity transform;                                ///< maps the part's geometry OBB onto `obb`
   Eigen::Vector4d features = Eigen::Vector4d::Zero();  ///< features of the drawn pair
-  bool rotation_skipped = false;  ///< see FeatureMove
+  bool rotation_skipped = false;                       ///< see FeatureMove
 };
 
 /// Result of a parameter edit.
 struct ParameterEdit {
-  int edge = -1;                ///< the selected edge
-  Eigen::VectorXd requested;    ///< y′ as asked
-  Eigen::VectorXd parameters;   ///< y′ after clamping to the relation's score range
-  Eigen::VectorXd delta;        ///< Δy = y′ − y, added to every propagated edge
-  bool clamped = false;         ///< requested values were outside the score range
-  std::vector<int> edges;       ///< edges that received Δy, selected edge first
-  std::vector<ObbMove> moves;   ///< one per moved part
+  int edge = -1;                     ///< the selected edge
+  Eigen::VectorXd requested;         ///< y′ as asked
+  Eigen::VectorXd parameters;        ///< y′ after clamping to the relation's score range
+  Eigen::VectorXd delta;             ///< Δy = y′ − y, added to every propagated edge
+  bool clamped = false;              ///< requested values were outside the score range
+  std::vector<int> edges;            ///< edges that received Δy, selected edge first
+  std::vector<ObbMove> moves;        ///< one per moved part
   std::vector<std::string> notices;  ///< clamping and skipped rotations, for the user
 };
 
@@ -55,7 +54,8 @@ ParameterEdit set_edge_parameters(SessionShape& shape, const CollectionContext& 
 ParameterEdit parameters_from_obb(SessionShape& shape, const CollectionContext& ctx,
                                   const EdgeSelection& selection, const Obb& moved);
 
-/// The selection after checking it against the shape. @throws UsageError when out of range.
+/// Check that `selection` names an edge of `shape`. @throws UsageError when none is selected or the
+/// edge index is out of range.
 void check_selection(const SessionShape& shape, const EdgeSelection& selection);
 
 }  // namespace partsynth

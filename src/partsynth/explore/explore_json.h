@@ -1,9 +1,8 @@
 #pragma once
 /// JSON forms of the exploration results: the data contract a viewer draws from (session shape,
 /// moved OBBs, best fits, part edits). OBBs use graph_json's obb_to_json form.
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "partsynth/explore/best_fit.h"
 #include "partsynth/explore/edit_parameters.h"

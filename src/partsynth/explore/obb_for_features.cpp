@@ -1,10 +1,9 @@
 #include "partsynth/explore/obb_for_features.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-
-#include <Eigen/Geometry>
 
 namespace partsynth {
 namespace {

@@ -11,10 +11,10 @@ namespace partsynth {
 
 /// A box moved by the visualisation of an altered feature vector.
 struct FeatureMove {
-  Obb obb;                ///< the moved box
-  Similarity transform;   ///< maps the base box onto `obb` (rigid plus uniform scale)
+  Obb obb;               ///< the moved box
+  Similarity transform;  ///< maps the base box onto `obb` (rigid plus uniform scale)
   Eigen::Vector4d features = Eigen::Vector4d::Zero();  ///< spatial_features of the moved pair
-  bool rotation_skipped = false;     ///< Δθ ≠ 0 but u_q ∥ u_p: no rotation axis (thesis §4.4.1)
+  bool rotation_skipped = false;  ///< Δθ ≠ 0 but u_q ∥ u_p: no rotation axis (thesis §4.4.1)
   bool horizontal_fallback = false;  ///< d_xz of the base pair was 0: direction chosen (see below)
   bool converged = true;             ///< the distance solve met its tolerance
 };

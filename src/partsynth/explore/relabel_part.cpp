@@ -39,7 +39,8 @@ PartEdit relabel_part(SessionShape& shape, const CollectionContext& ctx, int p, 
   shape.geometry = std::move(geo);
   for (int e : edges) {
     const AdjacencyEdge& a = shape.graph.adjacency[static_cast<size_t>(e)];
-    if (shape.graph.parts[static_cast<size_t>(a.p)].label > shape.graph.parts[static_cast<size_t>(a.q)].label)
+    if (shape.graph.parts[static_cast<size_t>(a.p)].label >
+        shape.graph.parts[static_cast<size_t>(a.q)].label)
       flip_edge(shape, e);
     reset_edge(shape, ctx, e);
   }

@@ -38,7 +38,8 @@ const EdgeSelection& Session::require_selection() const {
 
 void Session::select_shape(int index) {
   SessionShape shape = session_shape_from_collection(*ctx_, index);
-  commit(std::move(shape), std::nullopt, "select shape " + ctx_->shapes[static_cast<size_t>(index)].name);
+  commit(std::move(shape), std::nullopt,
+         "select shape " + ctx_->shapes[static_cast<size_t>(index)].name);
 }
 
 void Session::select_shape(const std::string& name) { select_shape(ctx_->shape_index(name)); }
@@ -87,10 +88,12 @@ std::vector<EdgeFit> Session::best_fit_edges(const BestFitOptions& o) const {
   const EdgeSelection& sel = require_selection();
   const SessionShape& s = shape();
   const int r = s.edge_relation[static_cast<size_t>(sel.edge)];
-  if (r < 0) throw UsageError("best fit: the selected edge's label pair does not occur in the collection");
+  if (r < 0)
+    throw UsageError("best fit: the selected edge's label pair does not occur in the collection");
   const Relation& rel = ctx_->analysis.relations[static_cast<size_t>(r)];
   if (rel.num_params == 0)
-    throw UsageError("best fit: relation " + ctx_->relation_name(r) + " has no exploration parameters");
+    throw UsageError("best fit: relation " + ctx_->relation_name(r) +
+                     " has no exploration parameters");
   return nearest_edges(rel, s.parameters[static_cast<size_t>(sel.edge)], o.k, o.exclude_shape);
 }
 
@@ -160,7 +163,8 @@ PartEdit Session::relabel_part(int part, int label) {
   return edit;
 }
 
-void Session::commit(SessionShape shape, std::optional<EdgeSelection> selection, std::string action) {
+void Session::commit(SessionShape shape, std::optional<EdgeSelection> selection,
+                     std::string action) {
   if (states_.empty()) {
     states_.push_back({std::move(shape), selection, std::move(action)});
     cursor_ = 0;

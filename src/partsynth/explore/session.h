@@ -30,7 +30,8 @@ struct SessionState {
 class Session {
  public:
   /// A session on `collection`; select_shape must come first.
-  explicit Session(std::shared_ptr<const CollectionContext> collection, SessionOptions options = {});
+  explicit Session(std::shared_ptr<const CollectionContext> collection,
+                   SessionOptions options = {});
 
   const CollectionContext& collection() const { return *ctx_; }
   std::shared_ptr<const CollectionContext> collection_ptr() const { return ctx_; }
@@ -69,7 +70,8 @@ class Session {
   /// Part edits (thesis §4.4.2); see delete_edge, delete_part, copy_part, relabel_part.
   PartEdit delete_selected_edge();
   PartEdit delete_part(int part);
-  PartEdit copy_part(int p, int q, const Similarity& transform, std::optional<int> label = std::nullopt);
+  PartEdit copy_part(int p, int q, const Similarity& transform,
+                     std::optional<int> label = std::nullopt);
   PartEdit relabel_part(int part, int label);
 
   /// Make `shape` the current state (used by the synthesis stage, e.g. after an exchange), with

@@ -60,7 +60,8 @@ std::vector<int> remove_parts(SessionShape& shape, std::vector<int> parts) {
   }
   geo->mesh.V.resize(kv, 3);
   for (int v = 0; v < nv; ++v)
-    if (vert_map[static_cast<size_t>(v)] >= 0) geo->mesh.V.row(vert_map[static_cast<size_t>(v)]) = old.mesh.V.row(v);
+    if (vert_map[static_cast<size_t>(v)] >= 0)
+      geo->mesh.V.row(vert_map[static_cast<size_t>(v)]) = old.mesh.V.row(v);
 
   // Graph and per-part data.
   ShapeGraph& g = shape.graph;

@@ -29,7 +29,8 @@ void reset_edge(SessionShape& shape, const CollectionContext& ctx, int e) {
     shape.parameters.resize(n);
     shape.features.resize(n, Eigen::Vector4d::Zero());
   }
-  const int r = ctx.analysis.find_relation(shape.graph.parts[a.p].label, shape.graph.parts[a.q].label);
+  const int r =
+      ctx.analysis.find_relation(shape.graph.parts[a.p].label, shape.graph.parts[a.q].label);
   shape.edge_relation[k] = r;
   shape.base_features[k] = spatial_features(shape.graph.parts[a.p].obb, shape.graph.parts[a.q].obb,
                                             a.contact.normal(), ctx.features);
@@ -47,10 +48,12 @@ SessionShape session_shape_from_collection(const CollectionContext& ctx, int i) 
   auto geo = std::make_shared<SessionGeometry>();
   geo->mesh = src.mesh;
   geo->part_of_face = ctx.part_of_face[static_cast<size_t>(i)];
-  geo->labels = src.labels.size() == src.num_faces() ? src.labels
-                                                      : Eigen::VectorXi::Constant(src.num_faces(), -1);
+  geo->labels = src.labels.size() == src.num_faces()
+                    ? src.labels
+                    : Eigen::VectorXi::Constant(src.num_faces(), -1);
   geo->provenance.resize(static_cast<size_t>(src.num_faces()));
-  for (int f = 0; f < src.num_faces(); ++f) geo->provenance[static_cast<size_t>(f)] = {i, geo->part_of_face[f], f};
+  for (int f = 0; f < src.num_faces(); ++f)
+    geo->provenance[static_cast<size_t>(f)] = {i, geo->part_of_face[f], f};
 
   SessionShape s;
   s.name = src.name;
@@ -110,7 +113,8 @@ int count_edges(const SessionShape& shape, int a, int b) {
   return n;
 }
 
-std::vector<RelationTally> session_tallies(const SessionShape& shape, const CollectionContext& ctx) {
+std::vector<RelationTally> session_tallies(const SessionShape& shape,
+                                           const CollectionContext& ctx) {
   std::vector<RelationTally> t(ctx.analysis.relations.size());
   for (size_t r = 0; r < t.size(); ++r)
     t[r].sum = Eigen::VectorXd::Zero(ctx.analysis.relations[r].num_params);
@@ -138,7 +142,8 @@ EdgeSelection select_edge(const SessionShape& shape, int p, int q) {
 
 std::vector<int> resolve_parts(const SessionShape& shape, const CollectionContext& ctx,
                                const std::string& ref) {
-  if (!ref.empty() && std::all_of(ref.begin(), ref.end(), [](unsigned char c) { return std::isdigit(c); })) {
+  if (!ref.empty() &&
+      std::all_of(ref.begin(), ref.end(), [](unsigned char c) { return std::isdigit(c); })) {
     const long v = std::stol(ref);
     if (v >= shape.num_parts())
       throw UsageError("part " + ref + " out of range (the shape has " +
@@ -166,7 +171,8 @@ EdgeSelection select_edge(const SessionShape& shape, const CollectionContext& ct
     const std::vector<int> gp = shape.graph.symmetric_group(pairs[0].first);
     const std::vector<int> gq = shape.graph.symmetric_group(pairs[0].second);
     for (const auto& [p, q] : pairs)
-      if (!std::binary_search(gp.begin(), gp.end(), p) || !std::binary_search(gq.begin(), gq.end(), q)) {
+      if (!std::binary_search(gp.begin(), gp.end(), p) ||
+          !std::binary_search(gq.begin(), gq.end(), q)) {
         std::string list;
         for (const auto& [x, y] : pairs) {
           list += ' ';
@@ -186,7 +192,8 @@ EdgeSelection select_edge(const SessionShape& shape, const CollectionContext& ct
 
 std::string part_description(const SessionShape& shape, const CollectionContext& ctx, int p) {
   const int l = shape.graph.parts.at(static_cast<size_t>(p)).label;
-  return std::to_string(p) + " (" + (l >= 0 && l < ctx.labels.size() ? ctx.labels.names[l] : "?") + ")";
+  return std::to_string(p) + " (" + (l >= 0 && l < ctx.labels.size() ? ctx.labels.names[l] : "?") +
+         ")";
 }
 
 }  // namespace partsynth

@@ -2,11 +2,10 @@
 /// The working copy of one shape that an exploration session edits (thesis §5.3: "a copy of the
 /// shape graph is created when selecting a shape"): mesh, labels, graph, per-edge features and
 /// parameters, the OBBs the viewer draws, and per-face provenance.
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "partsynth/core/mesh.h"
 #include "partsynth/explore/collection_context.h"
@@ -32,8 +31,8 @@ struct PartOrigin {
 /// Mesh-sized data, shared between history states until an edit changes the geometry.
 struct SessionGeometry {
   Mesh mesh;
-  Eigen::VectorXi labels;        ///< #F label per face
-  Eigen::VectorXi part_of_face;  ///< #F part index (−1: in no part)
+  Eigen::VectorXi labels;              ///< #F label per face
+  Eigen::VectorXi part_of_face;        ///< #F part index (−1: in no part)
   std::vector<FaceSource> provenance;  ///< #F
 };
 

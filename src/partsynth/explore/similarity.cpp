@@ -1,8 +1,7 @@
 #include "partsynth/explore/similarity.h"
 
-#include <cmath>
-
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace partsynth {
 

@@ -16,7 +16,9 @@ struct Similarity {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
 
   /// The image of point x.
-  Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return scale * (rotation * x) + translation; }
+  Eigen::Vector3d apply(const Eigen::Vector3d& x) const {
+    return scale * (rotation * x) + translation;
+  }
   /// True when the transform mirrors (det(rotation) < 0).
   bool mirrored() const { return rotation.determinant() < 0.0; }
   /// This transform after `first`: x ↦ this(first(x)).

@@ -1,10 +1,9 @@
 #include "partsynth/synth/align_contacts.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-
-#include <Eigen/Geometry>
 
 namespace partsynth {
 namespace {
@@ -19,10 +18,14 @@ Eigen::Matrix3d oriented_frame(const Contact& c, const Eigen::Vector3d& part_cen
 }  // namespace
 
 ContactAlignment align_contacts(const Contact& target, const Eigen::Vector3d& target_part_center,
-                                const Contact& donor, const Eigen::Vector3d& donor_part_center) {
+                                const Contact& donor, const Eigen::Vector3d& donor_part_center,
+                                double forced_scale) {
   ContactAlignment out;
   // 1. Scale by the ratio of contact diameters.
-  if (target.diameter > 0 && donor.diameter > 0 && std::isfinite(target.diameter / donor.diameter)) {
+  if (forced_scale > 0.0 && std::isfinite(forced_scale)) {
+    out.scale = forced_scale;
+  } else if (target.diameter > 0 && donor.diameter > 0 &&
+             std::isfinite(target.diameter / donor.diameter)) {
     out.scale = target.diameter / donor.diameter;
   } else {
     out.scale_fallback = true;

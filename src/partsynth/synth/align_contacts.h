@@ -15,9 +15,10 @@ struct ContactAlignment {
   bool mirrored = false;         ///< the donor part was mirrored across its contact plane
   double normal_rotation = 0.0;  ///< angle (rad) that turned the donor normal onto the target's
   double first_vector_rotation = 0.0;  ///< angle (rad) about the normal, |·| ≤ π/2
-  bool scale_fallback = false;   ///< a contact diameter was 0: no scaling
-  Eigen::Matrix3d target_frame = Eigen::Matrix3d::Identity();  ///< oriented (v1, v2, n) of the target
-  Eigen::Matrix3d donor_frame = Eigen::Matrix3d::Identity();   ///< oriented (v1, v2, n) of the donor
+  bool scale_fallback = false;         ///< a contact diameter was 0: no scaling
+  Eigen::Matrix3d target_frame =
+      Eigen::Matrix3d::Identity();  ///< oriented (v1, v2, n) of the target
+  Eigen::Matrix3d donor_frame = Eigen::Matrix3d::Identity();  ///< oriented (v1, v2, n) of the donor
 };
 
 /// Align contact `donor` (of the donor edge a*, its part centered at donor_part_center) onto
@@ -33,8 +34,9 @@ struct ContactAlignment {
 ///    contact vector or its inverse, whichever needs the smaller rotation;
 /// 6. translate the donor contact center onto the target contact center.
 /// The result maps the donor contact center exactly onto the target's and its oriented normal onto
-/// the target's oriented normal.
+/// the target's oriented normal. `forced_scale` > 0 replaces the scale of step 1.
 ContactAlignment align_contacts(const Contact& target, const Eigen::Vector3d& target_part_center,
-                                const Contact& donor, const Eigen::Vector3d& donor_part_center);
+                                const Contact& donor, const Eigen::Vector3d& donor_part_center,
+                                double forced_scale = 0.0);
 
 }  // namespace partsynth

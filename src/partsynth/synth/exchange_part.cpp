@@ -2,15 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
-
-#include <nanoflann.hpp>
 
 #include "partsynth/core/error.h"
 #include "partsynth/explore/edit_parameters.h"
 #include "partsynth/explore/session_parts.h"
-#include "partsynth/geometry/point_triangle_distance.h"
+#include "partsynth/synth/surface_gap.h"
 
 namespace partsynth {
 namespace {
@@ -23,7 +20,8 @@ struct DonorPart {
 
 DonorPart extract_part(const CollectionContext& ctx, int shape, int part) {
   const Shape& s = ctx.shapes[static_cast<size_t>(shape)];
-  const PartNode& node = ctx.analysis.graphs[static_cast<size_t>(shape)].parts[static_cast<size_t>(part)];
+  const PartNode& node =
+      ctx.analysis.graphs[static_cast<size_t>(shape)].parts[static_cast<size_t>(part)];
   DonorPart d;
   std::vector<int> vmap(static_cast<size_t>(s.mesh.num_vertices()), -1);
   std::vector<int> verts;
@@ -41,19 +39,21 @@ DonorPart extract_part(const CollectionContext& ctx, int shape, int part) {
     d.provenance.push_back({shape, part, f});
   }
   d.mesh.V.resize(static_cast<Eigen::Index>(verts.size()), 3);
-  for (size_t i = 0; i < verts.size(); ++i) d.mesh.V.row(static_cast<Eigen::Index>(i)) = s.mesh.V.row(verts[i]);
+  for (size_t i = 0; i < verts.size(); ++i)
+    d.mesh.V.row(static_cast<Eigen::Index>(i)) = s.mesh.V.row(verts[i]);
   return d;
 }
 
 /// The donor edge a*: between a part labeled `lp` and one labeled `lq`, closest in parameters.
-int choose_donor_edge(const CollectionContext& ctx, int donor, int lp, int lq, const Eigen::VectorXd& y,
-                      int relation) {
+int choose_donor_edge(const CollectionContext& ctx, int donor, int lp, int lq,
+                      const Eigen::VectorXd& y, int relation) {
   const ShapeGraph& g = ctx.analysis.graphs[static_cast<size_t>(donor)];
   int best = -1;
   double best_d = std::numeric_limits<double>::infinity();
   for (size_t e = 0; e < g.adjacency.size(); ++e) {
     const AdjacencyEdge& a = g.adjacency[e];
-    const int la = g.parts[static_cast<size_t>(a.p)].label, lb = g.parts[static_cast<size_t>(a.q)].label;
+    const int la = g.parts[static_cast<size_t>(a.p)].label,
+              lb = g.parts[static_cast<size_t>(a.q)].label;
     if (!((la == lp && lb == lq) || (la == lq && lb == lp))) continue;
     double d = 0.0;
     if (relation >= 0) {
@@ -70,64 +70,21 @@ int choose_donor_edge(const CollectionContext& ctx, int donor, int lp, int lq, c
   return best;
 }
 
-/// Surface gap near the contact center c between the vertices of part `placed` and the faces of
-/// part `anchor` (both in `geo`), within radius rho of c. The anchor faces near c go into a k-d
-/// tree of their centroids; each candidate vertex (at most k_max_vertices, evenly strided) is
-/// measured exactly against the faces of its k_faces nearest centroids.
-double surface_gap(const SessionGeometry& geo, const PartNode& placed, const PartNode& anchor,
-                   const Eigen::Vector3d& c, double rho) {
-  constexpr size_t k_max_vertices = 4096;
-  constexpr size_t k_faces = 12;
-  const Mesh& m = geo.mesh;
-  std::vector<int> verts;
-  std::vector<char> seen(static_cast<size_t>(m.num_vertices()), 0);
-  double nearest_vertex = std::numeric_limits<double>::infinity();
-  for (int f : placed.faces)
-    for (int k = 0; k < 3; ++k) {
-      const int v = m.F(f, k);
-      if (seen[static_cast<size_t>(v)]) continue;
-      seen[static_cast<size_t>(v)] = 1;
-      const double d = (m.V.row(v).transpose() - c).norm();
-      nearest_vertex = std::min(nearest_vertex, d);
-      if (d <= rho) verts.push_back(v);
-    }
-  std::vector<int> faces;
-  std::vector<Eigen::Vector3d> mids;
-  for (int f : anchor.faces) {
-    const Eigen::Vector3d a = m.V.row(m.F(f, 0)), b = m.V.row(m.F(f, 1)), d = m.V.row(m.F(f, 2));
-    const Eigen::Vector3d mid = (a + b + d) / 3.0;
-    const double r = std::max({(a - mid).norm(), (b - mid).norm(), (d - mid).norm()});
-    if ((mid - c).norm() - r <= 2.0 * rho) {
-      faces.push_back(f);
-      mids.push_back(mid);
-    }
-  }
-  if (verts.empty() || faces.empty()) return nearest_vertex;  // nothing near: an upper bound
-  Eigen::MatrixXd centroids(static_cast<Eigen::Index>(mids.size()), 3);
-  for (size_t i = 0; i < mids.size(); ++i) centroids.row(static_cast<Eigen::Index>(i)) = mids[i].transpose();
-  const nanoflann::KDTreeEigenMatrixAdaptor<Eigen::MatrixXd, 3> tree(3, std::cref(centroids), 16);
-  const size_t stride = std::max<size_t>(1, (verts.size() + k_max_vertices - 1) / k_max_vertices);
-  const size_t k = std::min(k_faces, faces.size());
-  std::vector<size_t> idx(k);
-  std::vector<double> d2(k);
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < verts.size(); i += stride) {
-    const Eigen::Vector3d p = m.V.row(verts[i]).transpose();
-    nanoflann::KNNResultSet<double> result(k);
-    result.init(idx.data(), d2.data());
-    tree.index->findNeighbors(result, p.data(), nanoflann::SearchParams());
-    for (size_t j = 0; j < result.size(); ++j) {
-      const int f = faces[idx[j]];
-      best = std::min(best, point_triangle_squared_distance(p, m.V.row(m.F(f, 0)).transpose(),
-                                                            m.V.row(m.F(f, 1)).transpose(),
-                                                            m.V.row(m.F(f, 2)).transpose()));
-    }
-    if (best == 0.0) return 0.0;
-  }
-  return std::sqrt(best);
-}
-
 }  // namespace
+
+const char* exchange_scale_name(ExchangeScale s) {
+  switch (s) {
+    case ExchangeScale::automatic:
+      return "auto";
+    case ExchangeScale::contact_diameter:
+      return "contact";
+    case ExchangeScale::anchor_size:
+      return "anchor";
+    case ExchangeScale::none:
+      return "none";
+  }
+  return "?";
+}
 
 ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& shape,
                              const EdgeSelection& sel, int donor, const ExchangeOptions& options) {
@@ -147,19 +104,22 @@ ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& s
   int de = options.donor_edge;
   if (de >= 0) {
     if (de >= static_cast<int>(dg.adjacency.size()))
-      throw UsageError("exchange: donor edge " + std::to_string(de) + " out of range for shape " + donor_name);
+      throw UsageError("exchange: donor edge " + std::to_string(de) + " out of range for shape " +
+                       donor_name);
   } else {
-    de = choose_donor_edge(ctx, donor, lm, la, shape.parameters[static_cast<size_t>(sel.edge)], relation);
+    de = choose_donor_edge(ctx, donor, lm, la, shape.parameters[static_cast<size_t>(sel.edge)],
+                           relation);
   }
   if (de < 0)
-    throw UsageError("exchange: shape " + donor_name + " has no " + lname(lm) + " part adjacent to a " +
-                     lname(la) + " part");
+    throw UsageError("exchange: shape " + donor_name + " has no " + lname(lm) +
+                     " part adjacent to a " + lname(la) + " part");
   const AdjacencyEdge& dedge = dg.adjacency[static_cast<size_t>(de)];
   const int dp = dg.parts[static_cast<size_t>(dedge.p)].label == lm ? dedge.p : dedge.q;
   const int dq = dp == dedge.p ? dedge.q : dedge.p;
-  if (dg.parts[static_cast<size_t>(dp)].label != lm || dg.parts[static_cast<size_t>(dq)].label != la)
-    throw UsageError("exchange: donor edge " + std::to_string(de) + " of " + donor_name + " does not join a " +
-                     lname(lm) + " part and a " + lname(la) + " part");
+  if (dg.parts[static_cast<size_t>(dp)].label != lm ||
+      dg.parts[static_cast<size_t>(dq)].label != la)
+    throw UsageError("exchange: donor edge " + std::to_string(de) + " of " + donor_name +
+                     " does not join a " + lname(lm) + " part and a " + lname(la) + " part");
   out.donor_edge = de;
   out.donor_part = dp;
   const DonorPart part = extract_part(ctx, donor, dp);
@@ -175,9 +135,10 @@ ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& s
       const AdjacencyEdge& x = g.adjacency[static_cast<size_t>(e)];
       const int other = x.p == pi ? x.q : x.p;
       if (g.parts[static_cast<size_t>(other)].label != la) continue;
-      const int r = (pi == m && e == sel.edge) ? 0
-                    : other == a               ? 1
-                    : std::binary_search(Q.begin(), Q.end(), other) ? 2 : 3;
+      const int r = (pi == m && e == sel.edge)                      ? 0
+                    : other == a                                    ? 1
+                    : std::binary_search(Q.begin(), Q.end(), other) ? 2
+                                                                    : 3;
       if (best < 0 || r < rank) best = e, rank = r;
     }
     if (best < 0) {
@@ -196,6 +157,7 @@ ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& s
     ContactAlignment alignment;
     Contact target;
     Eigen::Vector3d target_part_center;
+    ExchangeScale scale_mode = ExchangeScale::contact_diameter;
   };
   std::vector<Placed> placed;
   for (size_t i = 0; i < replaced.size(); ++i) {
@@ -203,7 +165,21 @@ ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& s
     Placed pl;
     pl.target = x.contact;
     pl.target_part_center = g.parts[static_cast<size_t>(replaced[i])].obb.center;
-    pl.alignment = align_contacts(x.contact, pl.target_part_center, dedge.contact, donor_obb.center);
+    const int anchor_i = x.p == replaced[i] ? x.q : x.p;
+    pl.scale_mode = options.scale;
+    if (pl.scale_mode == ExchangeScale::automatic)
+      pl.scale_mode = shape.part_origin[static_cast<size_t>(replaced[i])].copy
+                          ? ExchangeScale::anchor_size
+                          : ExchangeScale::contact_diameter;
+    double forced = 0.0;
+    if (pl.scale_mode == ExchangeScale::none) forced = 1.0;
+    if (pl.scale_mode == ExchangeScale::anchor_size) {
+      const double da = g.parts[static_cast<size_t>(anchor_i)].obb.diameter();
+      const double dd = dg.parts[static_cast<size_t>(dq)].obb.diameter();
+      forced = da > 0 && dd > 0 ? da / dd : 1.0;
+    }
+    pl.alignment =
+        align_contacts(x.contact, pl.target_part_center, dedge.contact, donor_obb.center, forced);
     pl.mesh = part.mesh;
     transform_points(pl.mesh.V, pl.alignment.transform);
     if (pl.alignment.mirrored) pl.mesh.F.col(1).swap(pl.mesh.F.col(2));  // keep normals outward
@@ -269,6 +245,7 @@ ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& s
     q.anchor = new_of(anchor_old);
     q.mirrored = pl.alignment.mirrored;
     q.scale = pl.alignment.scale;
+    q.scale_mode = pl.scale_mode;
     const Similarity& T = pl.alignment.transform;
     q.center_gap = (T.apply(dedge.contact.center) - pl.target.center).norm() / diag;
     const Eigen::Vector3d nt = pl.alignment.target_frame.col(2);
@@ -277,8 +254,17 @@ ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& s
     q.same_side = (pl.obb.center - pl.target.center).dot(nt) > 0 ||
                   (pl.target_part_center - pl.target.center).dot(nt) <= 0;
     const double rho = options.quality_radius * std::max(pl.target.diameter, 1e-3 * diag);
-    q.surface_gap = surface_gap(*res.geometry, res.graph.parts[static_cast<size_t>(q.part)],
-                                res.graph.parts[static_cast<size_t>(q.anchor)], pl.target.center, rho) /
+    const Mesh& mesh = res.geometry->mesh;
+    std::vector<int> verts;
+    std::vector<char> seen(static_cast<size_t>(mesh.num_vertices()), 0);
+    for (int f : res.graph.parts[static_cast<size_t>(q.part)].faces)
+      for (int k = 0; k < 3; ++k)
+        if (!seen[static_cast<size_t>(mesh.F(f, k))]) {
+          seen[static_cast<size_t>(mesh.F(f, k))] = 1;
+          verts.push_back(mesh.F(f, k));
+        }
+    q.surface_gap = surface_gap(mesh, verts, res.graph.parts[static_cast<size_t>(q.anchor)].faces,
+                                pl.target.center, rho) /
                     diag;
     out.quality.push_back(q);
   }
@@ -294,7 +280,8 @@ ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& s
 
 ExchangeResult exchange_part(Session& session, int donor, const ExchangeOptions& options) {
   if (!session.selection()) throw UsageError("exchange: no edge selected (select an edge first)");
-  ExchangeResult r = exchange_part(session.collection(), session.shape(), *session.selection(), donor, options);
+  ExchangeResult r =
+      exchange_part(session.collection(), session.shape(), *session.selection(), donor, options);
   session.commit(r.shape, r.selection,
                  "exchange with " + session.collection().shapes[static_cast<size_t>(donor)].name);
   return r;

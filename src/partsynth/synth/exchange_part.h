@@ -10,8 +10,22 @@
 
 namespace partsynth {
 
+/// How an exchanged part is scaled.
+enum class ExchangeScale {
+  /// contact_diameter, except for a replaced part that is a copy (a proxy, PartOrigin::copy):
+  /// its contact was only approximated from OBB crossings (thesis §4.4.2), so its diameter says
+  /// little about the size the swapped-in part should have; anchor_size is used instead.
+  automatic,
+  contact_diameter,  ///< thesis §4.5: ratio of the contact diameters of a_pq and a*
+  anchor_size,       ///< ratio of the OBB diameters of q and q* (keeps the donor's proportions)
+  none,              ///< no scaling
+};
+/// "auto", "contact", "anchor", "none".
+const char* exchange_scale_name(ExchangeScale s);
+
 /// Settings of an exchange.
 struct ExchangeOptions {
+  ExchangeScale scale = ExchangeScale::automatic;
   /// Donor edge a* (index into the donor shape's graph) to align on; −1: among the donor's edges
   /// between a part with the replaced part's label and a part with the anchor's label, the one
   /// whose parameters are closest to the selected edge's current parameters (eq. 4.10 within M*).
@@ -38,14 +52,15 @@ struct ExchangeQuality {
   bool same_side = true;
   bool mirrored = false;
   double scale = 1.0;
+  ExchangeScale scale_mode = ExchangeScale::contact_diameter;  ///< the rule that gave `scale`
 };
 
 /// Result of an exchange: the new session shape and what happened.
 struct ExchangeResult {
   SessionShape shape;
   int donor_shape = -1, donor_part = -1, donor_edge = -1;
-  std::vector<int> replaced_parts;  ///< indices in the input shape
-  std::vector<int> new_parts;       ///< indices in the result, same order
+  std::vector<int> replaced_parts;       ///< indices in the input shape
+  std::vector<int> new_parts;            ///< indices in the result, same order
   std::vector<ExchangeQuality> quality;  ///< one per new part
   std::vector<std::string> notices;
   std::optional<EdgeSelection> selection;  ///< the exchanged edge in the result (new part first)

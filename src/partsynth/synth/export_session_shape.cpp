@@ -1,5 +1,7 @@
 #include "partsynth/synth/export_session_shape.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
@@ -7,7 +9,6 @@
 #include <fstream>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 #include "partsynth/core/error.h"
 #include "partsynth/io/atomic_write.h"
@@ -19,7 +20,8 @@ namespace partsynth {
 namespace {
 
 std::string shape_name(const CollectionContext& ctx, int s) {
-  return s >= 0 && s < ctx.num_shapes() ? ctx.shapes[static_cast<size_t>(s)].name : std::string("unknown");
+  return s >= 0 && s < ctx.num_shapes() ? ctx.shapes[static_cast<size_t>(s)].name
+                                        : std::string("unknown");
 }
 
 std::string read_bytes(const std::filesystem::path& p) {
@@ -130,9 +132,11 @@ nlohmann::json provenance_runs(const SessionShape& s, const CollectionContext& c
 void export_session_shape(const std::filesystem::path& path, const SessionShape& s,
                           const CollectionContext& ctx) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext != ".obj" && ext != ".ply" && ext != ".glb")
-    throw UsageError("cannot export to '" + path.string() + "': use a .obj, .ply or .glb file name");
+    throw UsageError("cannot export to '" + path.string() +
+                     "': use a .obj, .ply or .glb file name");
   const Shape shape = session_shape_to_shape(s, ctx);
   TempFile tmp(path);
   if (ext == ".glb") {
@@ -141,8 +145,9 @@ void export_session_shape(const std::filesystem::path& path, const SessionShape&
     GlbOptions o;
     o.scene_extras = {{"partsynth_provenance",
                        {{"sources", std::vector<std::string>(sources.begin(), sources.end())},
-                        {"runs", "node extras partsynth_provenance: [source shape, source part, "
-                                 "first source face, count] in the order of the node's triangles"}}}};
+                        {"runs",
+                         "node extras partsynth_provenance: [source shape, source part, "
+                         "first source face, count] in the order of the node's triangles"}}}};
     write_glb(tmp.path, shape, ctx.labels, o);
     const std::string glb = read_bytes(tmp.path);
     if (glb.size() < 20 || get_u32(glb, 0) != 0x46546C67u || get_u32(glb, 16) != 0x4E4F534Au)
@@ -187,7 +192,8 @@ void export_session_shape(const std::filesystem::path& path, const SessionShape&
   write_ply(tmp.path, shape, ctx.labels);
   std::string ply = read_bytes(tmp.path);
   const size_t end = ply.find("end_header\n");
-  if (end == std::string::npos) throw InputError(tmp.path.string(), "", "unexpected PLY header from the writer");
+  if (end == std::string::npos)
+    throw InputError(tmp.path.string(), "", "unexpected PLY header from the writer");
   ply.insert(end, lines);
   write_file_atomically(path, ply);
 }

@@ -2,7 +2,6 @@
 /// Writing a session shape (original, edited or synthesized) as OBJ, PLY or GLB with part labels
 /// and per-face provenance.
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 #include "partsynth/core/shape.h"
@@ -28,7 +27,8 @@ nlohmann::json provenance_runs(const SessionShape& shape, const CollectionContex
 /// - OBJ / PLY: the writers' formats plus header comments
 ///   "partsynth-provenance <component> <source part> <first face> <count> <source shape>", one per
 ///   run (readers ignore them).
-/// Nothing is written on error. @throws UsageError for another extension, InputError on I/O failure.
+/// Nothing is written on error. @throws UsageError for another extension, InputError on I/O
+/// failure.
 void export_session_shape(const std::filesystem::path& path, const SessionShape& shape,
                           const CollectionContext& ctx);
 

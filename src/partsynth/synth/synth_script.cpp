@@ -28,21 +28,38 @@ struct Field {
 
 const std::map<std::string, std::map<std::string, Field>>& schema() {
   static const std::map<std::string, std::map<std::string, Field>> s = {
-      {"select_shape", {{"shape", {Type::string}}, {"first_with_labels", {Type::strings}},
-                        {"without_labels", {Type::strings}}}},
+      {"select_shape",
+       {{"shape", {Type::string}},
+        {"first_with_labels", {Type::strings}},
+        {"without_labels", {Type::strings}}}},
       {"select_edge", {{"edge", {Type::refpair, true}}}},
-      {"set_parameters", {{"values", {Type::numbers}}, {"delta", {Type::numbers}},
-                          {"range_fraction", {Type::numbers}}}},
-      {"gizmo", {{"translate", {Type::vec3}}, {"rotate", {Type::rotate}}, {"scale", {Type::number}}}},
-      {"best_fit", {{"all_relations", {Type::boolean}}, {"omega", {Type::number}}, {"k", {Type::integer}},
-                    {"exclude_self", {Type::boolean}}}},
-      {"copy_part", {{"part", {Type::ref, true}}, {"to", {Type::ref, true}}, {"translate", {Type::vec3}},
-                     {"rotate", {Type::rotate}}, {"scale", {Type::number}}, {"label", {Type::string}}}},
+      {"set_parameters",
+       {{"values", {Type::numbers}},
+        {"delta", {Type::numbers}},
+        {"range_fraction", {Type::numbers}}}},
+      {"gizmo",
+       {{"translate", {Type::vec3}}, {"rotate", {Type::rotate}}, {"scale", {Type::number}}}},
+      {"best_fit",
+       {{"all_relations", {Type::boolean}},
+        {"omega", {Type::number}},
+        {"k", {Type::integer}},
+        {"exclude_self", {Type::boolean}}}},
+      {"copy_part",
+       {{"part", {Type::ref, true}},
+        {"to", {Type::ref, true}},
+        {"translate", {Type::vec3}},
+        {"rotate", {Type::rotate}},
+        {"scale", {Type::number}},
+        {"label", {Type::string}}}},
       {"relabel_part", {{"part", {Type::ref, true}}, {"label", {Type::string, true}}}},
       {"delete_edge", {{"edge", {Type::refpair}}}},
       {"delete_part", {{"part", {Type::ref, true}}}},
-      {"exchange", {{"shape", {Type::string}}, {"best_fit", {Type::integer}}, {"donor_edge", {Type::integer}},
-                    {"replace_symmetric", {Type::boolean}}}},
+      {"exchange",
+       {{"shape", {Type::string}},
+        {"best_fit", {Type::integer}},
+        {"donor_edge", {Type::integer}},
+        {"replace_symmetric", {Type::boolean}},
+        {"scale", {Type::string}}}},
       {"undo", {{"count", {Type::integer}}}},
       {"redo", {{"count", {Type::integer}}}},
       {"export", {{"path", {Type::string, true}}}},
@@ -51,7 +68,8 @@ const std::map<std::string, std::map<std::string, Field>>& schema() {
 }
 
 bool is_ref(const json& v) {
-  return (v.is_number_integer() && v.get<long>() >= 0) || (v.is_string() && !v.get<std::string>().empty());
+  return (v.is_number_integer() && v.get<long>() >= 0) ||
+         (v.is_string() && !v.get<std::string>().empty());
 }
 
 bool is_vec3(const json& v) {
@@ -61,17 +79,23 @@ bool is_vec3(const json& v) {
 
 std::string check_type(const json& v, Type t) {
   switch (t) {
-    case Type::string: return v.is_string() ? "" : "must be a string";
-    case Type::ref: return is_ref(v) ? "" : "must be a part index (>= 0), a label name or \"last\"";
-    case Type::number: return v.is_number() && std::isfinite(v.get<double>()) ? "" : "must be a number";
-    case Type::integer: return v.is_number_integer() ? "" : "must be an integer";
-    case Type::boolean: return v.is_boolean() ? "" : "must be true or false";
+    case Type::string:
+      return v.is_string() ? "" : "must be a string";
+    case Type::ref:
+      return is_ref(v) ? "" : "must be a part index (>= 0), a label name or \"last\"";
+    case Type::number:
+      return v.is_number() && std::isfinite(v.get<double>()) ? "" : "must be a number";
+    case Type::integer:
+      return v.is_number_integer() ? "" : "must be an integer";
+    case Type::boolean:
+      return v.is_boolean() ? "" : "must be true or false";
     case Type::numbers:
       return v.is_array() && (v.size() == 1 || v.size() == 2) &&
                      std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); })
                  ? ""
                  : "must be an array of one or two numbers";
-    case Type::vec3: return is_vec3(v) ? "" : "must be an array of three numbers";
+    case Type::vec3:
+      return is_vec3(v) ? "" : "must be an array of three numbers";
     case Type::rotate:
       return v.is_object() && v.contains("axis") && is_vec3(v["axis"]) &&
                      ((v.contains("degrees") && v["degrees"].is_number()) ||
@@ -83,9 +107,12 @@ std::string check_type(const json& v, Type t) {
       if (v.is_string()) {
         const std::string s = v.get<std::string>();
         const auto c = s.find(':');
-        return c != std::string::npos && c > 0 && c + 1 < s.size() ? "" : "must be \"P:Q\" or [P, Q]";
+        return c != std::string::npos && c > 0 && c + 1 < s.size() ? ""
+                                                                   : "must be \"P:Q\" or [P, Q]";
       }
-      return v.is_array() && v.size() == 2 && is_ref(v[0]) && is_ref(v[1]) ? "" : "must be \"P:Q\" or [P, Q]";
+      return v.is_array() && v.size() == 2 && is_ref(v[0]) && is_ref(v[1])
+                 ? ""
+                 : "must be \"P:Q\" or [P, Q]";
     case Type::strings:
       return v.is_array() && !v.empty() &&
                      std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_string(); })
@@ -95,7 +122,9 @@ std::string check_type(const json& v, Type t) {
   return "";
 }
 
-std::string ref_text(const json& v) { return v.is_string() ? v.get<std::string>() : std::to_string(v.get<long>()); }
+std::string ref_text(const json& v) {
+  return v.is_string() ? v.get<std::string>() : std::to_string(v.get<long>());
+}
 
 std::pair<std::string, std::string> pair_refs(const json& v) {
   if (v.is_string()) {
@@ -112,7 +141,9 @@ Eigen::VectorXd numbers(const json& v) {
   return y;
 }
 
-Eigen::Vector3d vec3(const json& v) { return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()}; }
+Eigen::Vector3d vec3(const json& v) {
+  return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+}
 
 Eigen::Matrix3d rotation(const json& args) {
   if (!args.contains("rotate")) return Eigen::Matrix3d::Identity();
@@ -150,9 +181,15 @@ json edge_json(const Session& s) {
 json exchange_json(const ExchangeResult& r, const CollectionContext& ctx) {
   json q = json::array();
   for (const ExchangeQuality& x : r.quality)
-    q.push_back({{"part", x.part}, {"anchor", x.anchor}, {"center_gap", x.center_gap},
-                 {"normal_angle", x.normal_angle}, {"surface_gap", x.surface_gap},
-                 {"same_side", x.same_side}, {"mirrored", x.mirrored}, {"scale", x.scale}});
+    q.push_back({{"part", x.part},
+                 {"anchor", x.anchor},
+                 {"center_gap", x.center_gap},
+                 {"normal_angle", x.normal_angle},
+                 {"surface_gap", x.surface_gap},
+                 {"same_side", x.same_side},
+                 {"mirrored", x.mirrored},
+                 {"scale", x.scale},
+                 {"scale_mode", exchange_scale_name(x.scale_mode)}});
   return {{"donor", ctx.shapes[static_cast<size_t>(r.donor_shape)].name},
           {"donor_part", r.donor_part},
           {"donor_edge", r.donor_edge},
@@ -165,10 +202,10 @@ json exchange_json(const ExchangeResult& r, const CollectionContext& ctx) {
 }  // namespace
 
 const std::vector<std::string>& script_operations() {
-  static const std::vector<std::string> ops{"select_shape", "select_edge", "set_parameters", "gizmo",
-                                            "best_fit",     "copy_part",   "relabel_part",   "delete_edge",
-                                            "delete_part",  "exchange",    "undo",           "redo",
-                                            "export"};
+  static const std::vector<std::string> ops{
+      "select_shape", "select_edge",  "set_parameters", "gizmo",       "best_fit",
+      "copy_part",    "relabel_part", "delete_edge",    "delete_part", "exchange",
+      "undo",         "redo",         "export"};
   return ops;
 }
 
@@ -177,13 +214,15 @@ Script parse_script(const std::string& text, const std::string& file) {
   try {
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
-    throw InputError(file, "byte " + std::to_string(e.byte), std::string("not valid JSON: ") + e.what());
+    throw InputError(file, "byte " + std::to_string(e.byte),
+                     std::string("not valid JSON: ") + e.what());
   }
   const json* steps = &doc;
   if (doc.is_object()) {
     for (auto it = doc.begin(); it != doc.end(); ++it)
       if (it.key() != "steps" && it.key() != "comment" && it.key() != "version")
-        throw InputError(file, "", "unknown top-level field '" + it.key() + "' (expected \"steps\")");
+        throw InputError(file, "",
+                         "unknown top-level field '" + it.key() + "' (expected \"steps\")");
     if (!doc.contains("steps")) throw InputError(file, "", "missing \"steps\": [...]");
     steps = &doc["steps"];
   }
@@ -200,16 +239,19 @@ Script parse_script(const std::string& text, const std::string& file) {
     const std::string op = st["op"].get<std::string>();
     const std::string element = where + " (" + op + ")";
     const auto it = schema().find(op);
-    if (it == schema().end()) throw InputError(file, element, "unknown operation '" + op + "' (known: " + known + ")");
+    if (it == schema().end())
+      throw InputError(file, element, "unknown operation '" + op + "' (known: " + known + ")");
     for (auto f = st.begin(); f != st.end(); ++f) {
       if (f.key() == "op" || f.key() == "comment") continue;
       const auto fi = it->second.find(f.key());
-      if (fi == it->second.end()) throw InputError(file, element, "unknown field '" + f.key() + "'");
+      if (fi == it->second.end())
+        throw InputError(file, element, "unknown field '" + f.key() + "'");
       const std::string problem = check_type(f.value(), fi->second.type);
       if (!problem.empty()) throw InputError(file, element, "'" + f.key() + "' " + problem);
     }
     for (const auto& [name, field] : it->second)
-      if (field.required && !st.contains(name)) throw InputError(file, element, "missing '" + name + "'");
+      if (field.required && !st.contains(name))
+        throw InputError(file, element, "missing '" + name + "'");
     auto count = [&](std::initializer_list<const char*> names) {
       int n = 0;
       for (const char* x : names) n += st.contains(x);
@@ -225,17 +267,25 @@ Script parse_script(const std::string& text, const std::string& file) {
       throw InputError(file, element, "give at least one of 'translate', 'rotate', 'scale'");
     if (op == "exchange" && count({"shape", "best_fit"}) != 1)
       throw InputError(file, element, "give exactly one of 'shape' or 'best_fit' (a rank)");
-    if ((op == "gizmo" || op == "copy_part") && st.contains("scale") && !(st["scale"].get<double>() > 0))
+    if ((op == "gizmo" || op == "copy_part") && st.contains("scale") &&
+        !(st["scale"].get<double>() > 0))
       throw InputError(file, element, "'scale' must be > 0");
     if (op == "best_fit" && st.contains("k") && st["k"].get<long>() < 1)
       throw InputError(file, element, "'k' must be >= 1");
     if (op == "best_fit" && st.contains("omega") && !(st["omega"].get<double>() >= 0))
       throw InputError(file, element, "'omega' must be >= 0");
+    if (op == "exchange" && st.contains("scale")) {
+      const std::string m = st["scale"].get<std::string>();
+      if (m != "auto" && m != "contact" && m != "anchor" && m != "none")
+        throw InputError(file, element,
+                         "'scale' must be \"auto\", \"contact\", \"anchor\" or \"none\"");
+    }
     if (op == "exchange" && st.contains("best_fit") && st["best_fit"].get<long>() < 1)
       throw InputError(file, element, "'best_fit' is a rank >= 1");
     if (op == "export") {
       std::string ext = std::filesystem::path(st["path"].get<std::string>()).extension().string();
-      std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+      std::transform(ext.begin(), ext.end(), ext.begin(),
+                     [](unsigned char c) { return std::tolower(c); });
       if (ext != ".obj" && ext != ".ply" && ext != ".glb")
         throw InputError(file, element, "'path' must end in .obj, .ply or .glb");
     }
@@ -269,20 +319,26 @@ ScriptRun run_script(Session& s, const Script& script, const std::filesystem::pa
           s.select_shape(a["shape"].get<std::string>());
         } else {
           std::vector<int> with, without;
-          for (const auto& l : a["first_with_labels"]) with.push_back(ctx.label_index(l.get<std::string>()));
+          for (const auto& l : a["first_with_labels"])
+            with.push_back(ctx.label_index(l.get<std::string>()));
           if (a.contains("without_labels"))
-            for (const auto& l : a["without_labels"]) without.push_back(ctx.label_index(l.get<std::string>()));
+            for (const auto& l : a["without_labels"])
+              without.push_back(ctx.label_index(l.get<std::string>()));
           int found = -1;
           for (int i = 0; i < ctx.num_shapes() && found < 0; ++i) {
-            const std::vector<int> present = ctx.analysis.graphs[static_cast<size_t>(i)].labels_present();
+            const std::vector<int> present =
+                ctx.analysis.graphs[static_cast<size_t>(i)].labels_present();
             auto has = [&](int l) { return std::binary_search(present.begin(), present.end(), l); };
-            if (std::all_of(with.begin(), with.end(), has) && std::none_of(without.begin(), without.end(), has))
+            if (std::all_of(with.begin(), with.end(), has) &&
+                std::none_of(without.begin(), without.end(), has))
               found = i;
           }
           if (found < 0) throw UsageError("no shape of the collection has those labels");
           s.select_shape(found);
         }
-        rep.result = {{"shape", s.shape().name}, {"parts", s.shape().num_parts()}, {"edges", s.shape().num_edges()}};
+        rep.result = {{"shape", s.shape().name},
+                      {"parts", s.shape().num_parts()},
+                      {"edges", s.shape().num_edges()}};
       } else if (step.op == "select_edge") {
         const auto [p, q] = pair_refs(a["edge"]);
         s.select_edge(to_index_ref(s, p), to_index_ref(s, q));
@@ -297,17 +353,20 @@ ScriptRun run_script(Session& s, const Script& script, const std::filesystem::pa
         } else if (a.contains("delta")) {
           y = numbers(a["delta"]);
           if (y.size() != sh.parameters[e].size())
-            throw UsageError("'delta' has " + std::to_string(y.size()) + " value(s), the edge has " +
-                             std::to_string(sh.parameters[e].size()) + " parameter(s)");
+            throw UsageError("'delta' has " + std::to_string(y.size()) +
+                             " value(s), the edge has " + std::to_string(sh.parameters[e].size()) +
+                             " parameter(s)");
           y += sh.parameters[e];
         } else {
           const Eigen::VectorXd f = numbers(a["range_fraction"]);
           const int r = sh.edge_relation[e];
-          if (r < 0) throw UsageError("the selected edge's label pair does not occur in the collection");
+          if (r < 0)
+            throw UsageError("the selected edge's label pair does not occur in the collection");
           const Relation& rel = ctx.analysis.relations[static_cast<size_t>(r)];
           if (f.size() != rel.num_params)
-            throw UsageError("'range_fraction' has " + std::to_string(f.size()) + " value(s), relation " +
-                             ctx.relation_name(r) + " has " + std::to_string(rel.num_params) + " parameter(s)");
+            throw UsageError("'range_fraction' has " + std::to_string(f.size()) +
+                             " value(s), relation " + ctx.relation_name(r) + " has " +
+                             std::to_string(rel.num_params) + " parameter(s)");
           y = rel.score_min + f.cwiseProduct(rel.score_max - rel.score_min);
         }
         const ParameterEdit edit = s.set_parameters(y);
@@ -317,8 +376,9 @@ ScriptRun run_script(Session& s, const Script& script, const std::filesystem::pa
         if (!s.selection()) throw UsageError("no edge selected (select an edge first)");
         const int m = moving_part(s.shape().graph, *s.selection());
         const Obb& drawn = s.shape().display_obbs[static_cast<size_t>(m)];
-        const Similarity T = Similarity::about(drawn.center, a.value("scale", 1.0), rotation(a),
-                                               a.contains("translate") ? vec3(a["translate"]) : Eigen::Vector3d::Zero());
+        const Similarity T = Similarity::about(
+            drawn.center, a.value("scale", 1.0), rotation(a),
+            a.contains("translate") ? vec3(a["translate"]) : Eigen::Vector3d::Zero());
         const ParameterEdit edit = s.apply_gizmo(T);
         rep.result = parameter_edit_to_json(edit);
         rep.notices = edit.notices;
@@ -335,9 +395,9 @@ ScriptRun run_script(Session& s, const Script& script, const std::filesystem::pa
       } else if (step.op == "copy_part") {
         const int p = resolve_part(s, ref_text(a["part"]));
         const int q = resolve_part(s, ref_text(a["to"]));
-        const Similarity T = transform_about_part(s.shape(), p,
-                                                  a.contains("translate") ? vec3(a["translate"]) : Eigen::Vector3d::Zero(),
-                                                  rotation(a), a.value("scale", 1.0));
+        const Similarity T = transform_about_part(
+            s.shape(), p, a.contains("translate") ? vec3(a["translate"]) : Eigen::Vector3d::Zero(),
+            rotation(a), a.value("scale", 1.0));
         std::optional<int> label;
         if (a.contains("label")) label = ctx.label_index(a["label"].get<std::string>());
         const PartEdit edit = s.copy_part(p, q, T, label);
@@ -368,12 +428,18 @@ ScriptRun run_script(Session& s, const Script& script, const std::filesystem::pa
           const long rank = a["best_fit"].get<long>();
           if (last_fits.empty()) throw UsageError("'best_fit' needs an earlier best_fit step");
           if (rank > static_cast<long>(last_fits.size()))
-            throw UsageError("the last best_fit step found only " + std::to_string(last_fits.size()) + " shape(s)");
+            throw UsageError("the last best_fit step found only " +
+                             std::to_string(last_fits.size()) + " shape(s)");
           donor = last_fits[static_cast<size_t>(rank - 1)];
         }
         ExchangeOptions o;
         o.donor_edge = a.value("donor_edge", -1);
         o.replace_symmetric = a.value("replace_symmetric", true);
+        const std::string mode = a.value("scale", std::string("auto"));
+        o.scale = mode == "contact"  ? ExchangeScale::contact_diameter
+                  : mode == "anchor" ? ExchangeScale::anchor_size
+                  : mode == "none"   ? ExchangeScale::none
+                                     : ExchangeScale::automatic;
         const ExchangeResult r = exchange_part(s, donor, o);
         rep.result = exchange_json(r, ctx);
         rep.notices = r.notices;
@@ -381,7 +447,8 @@ ScriptRun run_script(Session& s, const Script& script, const std::filesystem::pa
         const long n = a.value("count", 1L);
         for (long i = 0; i < n; ++i)
           if (!(step.op == "undo" ? s.undo() : s.redo()))
-            throw UsageError("nothing to " + step.op + " (" + std::to_string(i) + " of " + std::to_string(n) + " done)");
+            throw UsageError("nothing to " + step.op + " (" + std::to_string(i) + " of " +
+                             std::to_string(n) + " done)");
         rep.result = {{"history_size", s.history_size()}};
       } else if (step.op == "export") {
         std::filesystem::path p = a["path"].get<std::string>();
@@ -390,9 +457,11 @@ ScriptRun run_script(Session& s, const Script& script, const std::filesystem::pa
         rep.result = {{"path", p.string()}};
       }
     } catch (const UsageError& e) {
-      throw UsageError(script.file + ": step " + std::to_string(step.index) + " (" + step.op + "): " + e.what());
+      throw UsageError(script.file + ": step " + std::to_string(step.index) + " (" + step.op +
+                       "): " + e.what());
     } catch (const InputError& e) {
-      throw UsageError(script.file + ": step " + std::to_string(step.index) + " (" + step.op + "): " + e.what());
+      throw UsageError(script.file + ": step " + std::to_string(step.index) + " (" + step.op +
+                       "): " + e.what());
     }
     run.steps.push_back(std::move(rep));
   }

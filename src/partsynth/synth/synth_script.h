@@ -3,11 +3,10 @@
 /// set parameters, gizmo, best fit, copy, relabel, delete, exchange, export), replayed on a
 /// session. docs/SCRIPT.md documents the format.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "partsynth/explore/session.h"
 
@@ -59,7 +58,8 @@ struct ScriptRun {
 /// @throws UsageError("FILE: step N (op): problem") for a step that cannot be applied (unknown
 ///         shape, parts that are not adjacent, no suitable donor …); the session then holds the
 ///         states up to the failing step.
-ScriptRun run_script(Session& session, const Script& script, const std::filesystem::path& base_dir = ".");
+ScriptRun run_script(Session& session, const Script& script,
+                     const std::filesystem::path& base_dir = ".");
 
 /// Write the collected exports (export_session_shape for each).
 void write_exports(const ScriptRun& run, const CollectionContext& ctx);
