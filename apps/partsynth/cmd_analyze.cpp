@@ -6,6 +6,7 @@
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
+#include "partsynth/up_axis.h"
 #include "partsynth/core/error.h"
 #include "partsynth/param/analyze_database.h"
 
@@ -21,18 +22,8 @@ struct AnalyzeSettings {
   bool verbose = false;
 };
 
-Eigen::Vector3d parse_up(const std::string& s) {
-  if (s == "y" || s == "+y") return Eigen::Vector3d::UnitY();
-  if (s == "-y") return -Eigen::Vector3d::UnitY();
-  if (s == "z" || s == "+z") return Eigen::Vector3d::UnitZ();
-  if (s == "-z") return -Eigen::Vector3d::UnitZ();
-  if (s == "x" || s == "+x") return Eigen::Vector3d::UnitX();
-  if (s == "-x") return -Eigen::Vector3d::UnitX();
-  throw UsageError("--up must be one of x, y, z, -x, -y, -z (got '" + s + "')");
-}
-
 int run_analyze(AnalyzeSettings s) {
-  s.options.features.up = parse_up(s.up);
+  s.options.features.up = parse_up_axis(s.up);
   s.options.relations.standardized = !s.raw;
   if (s.options.graph.gap_fraction < 0 || s.options.graph.gap_fraction > 0.5)
     throw UsageError("--gap must be in [0, 0.5]");

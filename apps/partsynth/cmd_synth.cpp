@@ -8,6 +8,7 @@
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
+#include "partsynth/up_axis.h"
 #include "partsynth/core/error.h"
 #include "partsynth/synth/export_session_shape.h"
 #include "partsynth/synth/synth_script.h"
@@ -56,16 +57,6 @@ void print_step(const StepReport& r, const CollectionContext& ctx) {
   (void)ctx;
 }
 
-/// The up axis as `analyze --up` takes it.
-Eigen::Vector3d up_axis(const std::string& s) {
-  const double sign = !s.empty() && s[0] == '-' ? -1.0 : 1.0;
-  const std::string a = !s.empty() && (s[0] == '-' || s[0] == '+') ? s.substr(1) : s;
-  if (a == "x") return sign * Eigen::Vector3d::UnitX();
-  if (a == "y") return sign * Eigen::Vector3d::UnitY();
-  if (a == "z") return sign * Eigen::Vector3d::UnitZ();
-  throw UsageError("--up must be one of x, y, z, -x, -y, -z (got '" + s + "')");
-}
-
 int run_synth(const SynthSettings& s) {
   std::string ext = s.out.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -76,7 +67,7 @@ int run_synth(const SynthSettings& s) {
   Database db = Database::open(s.db);
   auto ctx = std::make_shared<const CollectionContext>(load_collection_context(db, [&] {
     SpatialFeatureOptions f;
-    f.up = up_axis(s.up);
+    f.up = parse_up_axis(s.up);
     return f;
   }()));
   Session session(ctx);
