@@ -1,5 +1,6 @@
 // `partsynth explore` and `partsynth synth` as a user runs them (the built binary; skipped when it
 // has not been built), on a small analyzed sample database.
+#include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -14,10 +15,12 @@
 namespace partsynth {
 namespace {
 
-/// A database of 40 sample chairs, imported and analyzed once per test binary run.
+/// A database of 40 sample chairs, imported and analyzed once per test process. ctest runs each
+/// test in its own process, in parallel: the folder is unique per process.
 std::filesystem::path chair_db() {
   static std::filesystem::path path = [] {
-    const auto dir = std::filesystem::path(PARTSYNTH_BINARY_DIR) / "test-scratch" / "synth-cli-db";
+    const auto dir = std::filesystem::path(PARTSYNTH_BINARY_DIR) / "test-scratch" /
+                     ("synth-cli-db-" + std::to_string(getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     const auto file = dir / "chairs.psdb";
@@ -39,7 +42,7 @@ std::filesystem::path chair_db() {
       GTEST_SKIP() << "partsynth binary not built at " << testing::cli_binary(); \
   } while (0)
 
-std::string q(const std::filesystem::path& p) { return testing::shell_quote(p.string()); }
+using testing::q;
 
 TEST(CliExplore, PrintsBestFitsAsJson) {
   REQUIRE_BINARY();
