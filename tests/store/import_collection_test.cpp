@@ -256,7 +256,8 @@ TEST(ImportCollection, SurvivesSigkillAtManyMoments) {
               histogram[0], histogram[1], histogram[2]);
 }
 
-TEST(ImportCollection, WritesFourHundredShapesOfFiveThousandFacesQuickly) {
+// Timings are printed for information only: speed is measured by bench/import_bench.cpp.
+TEST(ImportCollection, WritesSkipsAndLoadsFourHundredShapesOfFiveThousandFaces) {
   const Collection c = box_collection(400, 20);  // 4800 faces each
   Database db = Database::create_or_open(partsynth::testing::scratch_dir() / "c.psdb");
   const auto t0 = Clock::now();
@@ -273,9 +274,4 @@ TEST(ImportCollection, WritesFourHundredShapesOfFiveThousandFacesQuickly) {
   EXPECT_EQ(back.shapes.size(), 400u);
   std::printf("400 shapes x 4800 faces: write %.3f s, re-run (all skipped) %.3f s, load %.3f s\n",
               write, skip, load);
-#ifdef NDEBUG
-  // About 0.4 s / 0.1 s on an idle 2-core machine; the bounds leave room for a loaded CI host.
-  EXPECT_LT(write, 3.0);
-  EXPECT_LT(skip, 1.5);
-#endif
 }
