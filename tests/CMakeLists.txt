@@ -33,6 +33,9 @@ partsynth_test_suite(param    DEPS partsynth_param partsynth_io partsynth_sample
 partsynth_test_suite(explore  DEPS partsynth_explore partsynth_io partsynth_sample)
 partsynth_test_suite(synth    DEPS partsynth_synth partsynth_sample)
 partsynth_test_suite(cli      DEPS partsynth_core partsynth_io nlohmann_json::nlohmann_json)
-if(TARGET test_cli)
-  add_dependencies(test_cli partsynth)
-endif()
+# Suites that run the built binary as a user would.
+foreach(suite test_cli test_synth)
+  if(TARGET ${suite})
+    add_dependencies(${suite} partsynth)
+  endif()
+endforeach()
