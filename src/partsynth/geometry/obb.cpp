@@ -12,13 +12,6 @@
 namespace partsynth {
 namespace {
 
-void canonical_sign(Eigen::Vector3d& v) {
-  int k = 0;
-  for (int i = 1; i < 3; ++i)
-    if (std::abs(v[i]) > std::abs(v[k])) k = i;
-  if (v[k] < 0) v = -v;
-}
-
 void check_dir(const Eigen::Vector3d& dir, const char* where) {
   if (!dir.allFinite() || dir.squaredNorm() == 0.0)
     throw UsageError(std::string(where) + ": direction must be non-zero and finite");
@@ -132,8 +125,8 @@ bool refine_pair(const Eigen::MatrixXd& V, const std::vector<int>* ids, const Ei
   variances[i] = std::max(vi, 0.0);
   variances[j] = std::max(vj, 0.0);
   Eigen::Vector3d a0 = axes.col(0), a1 = axes.col(1);
-  canonical_sign(a0);
-  canonical_sign(a1);
+  canonical_axis_sign(a0);
+  canonical_axis_sign(a1);
   axes.col(0) = a0;
   axes.col(1) = a1;
   axes.col(2) = a0.cross(a1);

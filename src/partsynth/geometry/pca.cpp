@@ -10,15 +10,16 @@
 #include "partsynth/core/error.h"
 
 namespace partsynth {
-namespace {
 
-/// Flip v so that its largest-magnitude component is positive (lowest index on ties).
-void canonical_sign(Eigen::Vector3d& v) {
+void canonical_axis_sign(Eigen::Vector3d& v) {
   int k = 0;
   for (int i = 1; i < 3; ++i)
     if (std::abs(v[i]) > std::abs(v[k])) k = i;
   if (v[k] < 0) v = -v;
 }
+
+namespace {
+
 
 /// A unit vector orthogonal to unit vector a: a × (coordinate axis least aligned with a).
 Eigen::Vector3d canonical_orthogonal(const Eigen::Vector3d& a) {
@@ -60,8 +61,8 @@ Pca3 from_eigen(const Eigen::Vector3d& mean,
     const double len = a1.norm();
     a1 = len > 1e-6 ? Eigen::Vector3d(a1 / len) : canonical_orthogonal(a0);
   }
-  canonical_sign(a0);
-  canonical_sign(a1);
+  canonical_axis_sign(a0);
+  canonical_axis_sign(a1);
   out.axes.col(0) = a0;
   out.axes.col(1) = a1;
   out.axes.col(2) = a0.cross(a1);

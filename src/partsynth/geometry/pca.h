@@ -25,6 +25,10 @@ struct Pca3 {
   Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();
 };
 
+/// Flip v so that its largest-magnitude component is positive (lowest index on ties): the sign
+/// convention of Pca3's first two axes, shared with the OBB refinement.
+void canonical_axis_sign(Eigen::Vector3d& v);
+
 /// PCA of a point set (thesis §4.3.1: "We use PCA on the points of the part").
 /// @param points  #N by 3, N >= 1, finite.
 /// @throws UsageError when points does not have 3 columns, is empty or is not finite.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "partsynth/io/atomic_write.h"
+#include "partsynth/io/little_endian.h"
 #include "partsynth/io/shape_parts.h"
 
 namespace partsynth {
@@ -19,15 +20,6 @@ constexpr int k_float = 5126;
 constexpr int k_uint = 5125;
 constexpr int k_array_buffer = 34962;
 constexpr int k_element_array_buffer = 34963;
-
-template <class T>
-void put_le(std::string& out, T v) {
-  unsigned char b[sizeof(T)];
-  std::memcpy(b, &v, sizeof(T));
-  if constexpr (std::endian::native == std::endian::big)
-    for (size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
-  out.append(reinterpret_cast<const char*>(b), sizeof(T));
-}
 
 void pad4(std::string& s, char fill) {
   while (s.size() % 4) s += fill;

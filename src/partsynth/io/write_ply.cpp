@@ -6,22 +6,11 @@
 #include <string>
 
 #include "partsynth/io/atomic_write.h"
+#include "partsynth/io/little_endian.h"
 #include "partsynth/io/shape_parts.h"
 #include "partsynth/io/text_scan.h"
 
 namespace partsynth {
-namespace {
-
-template <class T>
-void put_le(std::string& out, T v) {
-  unsigned char b[sizeof(T)];
-  std::memcpy(b, &v, sizeof(T));
-  if constexpr (std::endian::native == std::endian::big)
-    for (size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
-  out.append(reinterpret_cast<const char*>(b), sizeof(T));
-}
-
-}  // namespace
 
 void write_ply(const std::filesystem::path& path, const Shape& shape, const LabelSet& labels,
                bool ascii) {
