@@ -11,8 +11,11 @@ target_compile_definitions(partsynth_testing INTERFACE
   PARTSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 function(partsynth_test_suite name)
-  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_test.cpp)
+  cmake_parse_arguments(ARG "" "DIR" "DEPS" ${ARGN})
+  if(NOT ARG_DIR)
+    set(ARG_DIR ${name})
+  endif()
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_DIR}/*_test.cpp)
   if(NOT sources)
     return()
   endif()
@@ -32,6 +35,9 @@ partsynth_test_suite(graph    DEPS partsynth_graph partsynth_io partsynth_sample
 partsynth_test_suite(param    DEPS partsynth_param partsynth_io partsynth_sample)
 partsynth_test_suite(explore  DEPS partsynth_explore partsynth_io partsynth_sample)
 partsynth_test_suite(synth    DEPS partsynth_synth partsynth_sample)
+partsynth_test_suite(features     DIR coanalysis/features     DEPS partsynth_coanalysis partsynth_io partsynth_sample)
+partsynth_test_suite(segmentation DIR coanalysis/segmentation DEPS partsynth_coanalysis partsynth_io partsynth_sample)
+partsynth_test_suite(clustering   DIR coanalysis/clustering   DEPS partsynth_coanalysis partsynth_io partsynth_sample)
 partsynth_test_suite(cli      DEPS partsynth_core partsynth_io nlohmann_json::nlohmann_json)
 # Suites that run the built binary as a user would.
 foreach(suite test_cli test_synth)

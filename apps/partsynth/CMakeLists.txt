@@ -3,7 +3,7 @@ list(FILTER cli_sources EXCLUDE REGEX ".*/main\\.cpp$")
 # The subcommands as a library, so tests can call them in-process; main.cpp only dispatches.
 add_library(partsynth_cli STATIC ${cli_sources})
 target_include_directories(partsynth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(partsynth_cli PUBLIC partsynth_io partsynth_store partsynth_sample
+target_link_libraries(partsynth_cli PUBLIC partsynth_io partsynth_store partsynth_sample partsynth_coanalysis
   partsynth_graph partsynth_param partsynth_explore partsynth_synth CLI11::CLI11
   nlohmann_json::nlohmann_json PRIVATE partsynth_warnings)
 add_executable(partsynth main.cpp)

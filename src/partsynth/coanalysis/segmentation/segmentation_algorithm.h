@@ -1,0 +1,22 @@
+#pragma once
+/// Individual segmentation (thesis §4.2.2, §5.2 ISegmentationAlgorithm): one shape at a time,
+/// faces to segment ids. Algorithms are pluggable: make_segmentation_algorithm(name).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "partsynth/core/shape.h"
+
+namespace partsynth {
+
+class SegmentationAlgorithm {
+ public:
+  virtual ~SegmentationAlgorithm() = default;
+  /// Short name used on the command line ("ncuts", "ncuts-recursive", "labels", …).
+  virtual std::string name() const = 0;
+  /// Segment ids 0..n-1 for every face of `shape` (#F entries, every id used at least once).
+  /// `n_segments` is the requested count; algorithms that derive segments from data ignore it.
+  virtual std::vector<int> segment(const Shape& shape, int n_segments) const = 0;
+};
+
+}  // namespace partsynth
