@@ -7,3 +7,7 @@ foreach(src ${bench_sources})
   target_compile_definitions(${name} PRIVATE
     PARTSYNTH_DATASETS_DEFAULT="${PROJECT_SOURCE_DIR}/../shared/datasets")
 endforeach()
+# features_bench compares our SDF with CGAL::sdf_values: only it links CGAL.
+if(TARGET features_bench AND TARGET CGAL::CGAL)
+  target_link_libraries(features_bench PRIVATE CGAL::CGAL)
+endif()

@@ -40,8 +40,27 @@ partsynth_test_suite(segmentation DIR coanalysis/segmentation DEPS partsynth_coa
 partsynth_test_suite(clustering   DIR coanalysis/clustering   DEPS partsynth_coanalysis partsynth_io partsynth_sample)
 partsynth_test_suite(cli      DEPS partsynth_core partsynth_io nlohmann_json::nlohmann_json)
 # Suites that run the built binary as a user would.
+if(TARGET test_clustering)
+  add_dependencies(test_clustering partsynth)  # the co-analysis CLI tests run the binary
+endif()
 foreach(suite test_cli test_synth)
   if(TARGET ${suite})
     add_dependencies(${suite} partsynth)
   endif()
 endforeach()
+# `partsynth serve` over HTTP, in-process and as the built binary.
+partsynth_test_suite(server   DEPS partsynth_cli PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+if(TARGET test_server)
+  add_dependencies(test_server partsynth)
+endif()
+# The SDF correlation test of test_features compares with CGAL::sdf_values (one file).
+if(TARGET test_features AND TARGET CGAL::CGAL)
+  target_link_libraries(test_features PRIVATE CGAL::CGAL)
+endif()
+# Browser tests (tests/e2e): the viewer (web/) in Debian's chromium through npm playwright-core,
+# against `partsynth serve` on the 400-chair sample. They fail with a clear message when
+# /usr/bin/chromium or node_modules/playwright-core is missing (make test installs both).
+add_test(NAME e2e_viewer
+         COMMAND node ${PROJECT_SOURCE_DIR}/tests/e2e/viewer.test.mjs $<TARGET_FILE:partsynth>
+                 ${PROJECT_BINARY_DIR}/e2e-artifacts)
+set_tests_properties(e2e_viewer PROPERTIES TIMEOUT 900 RESOURCE_LOCK browser)

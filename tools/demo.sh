@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job on the built-in sample collection: generate -> import -> info (-> analyze -> relations
-# -> synthesize -> serve, as those stages land). Never waits for input when SERVE=0.
+# -> synthesize -> serve). SERVE=1 (default) ends by serving the viewer in the foreground;
+# SERVE=0 never waits for input.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
@@ -24,3 +25,7 @@ if "$PS" synth --help >/dev/null 2>&1 && [ -f docs/examples/chair.json ]; then
   "$PS" synth "$OUT/chairs.psdb" --script docs/examples/chair.json -o "$OUT/synthesized-chair.glb"
 fi
 echo "== done: outputs in $OUT/ =="
+if [ "$SERVE" = 1 ]; then
+  echo "== browse the collection: open http://127.0.0.1:8080/ (Ctrl-C stops the server) =="
+  exec "$PS" serve "$OUT/chairs.psdb" --port 8080
+fi

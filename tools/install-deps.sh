@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(cmake g++ make pkg-config libeigen3-dev libtbb-dev libsqlite3-dev nlohmann-json3-dev
   libcli11-dev libtinyobjloader-dev libtinygltf-dev libnanoflann-dev libcpp-httplib-dev
   libspectra-dev libembree-dev libcgal-dev libsuitesparse-dev libgtest-dev libgmock-dev
-  libbenchmark-dev)
+  libbenchmark-dev chromium)
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)
 
@@ -26,7 +26,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# npm packages (the glTF validator for tests; the viewer's three.js once it exists).
+# npm packages (the glTF validator for tests; three.js for the viewer; playwright-core drives
+# Debian's chromium in the browser tests).
 if [ -f package-lock.json ]; then
   stamp=node_modules/.partsynth-lock
   if [ ! -f "$stamp" ] || ! cmp -s package-lock.json "$stamp"; then

@@ -30,6 +30,11 @@ int run(int argc, char** argv) {
   add_relations_command(app, global, action);
   add_explore_command(app, global, action);
   add_synth_command(app, global, action);
+  add_coanalyze_command(app, global, action);
+  add_eval_command(app, global, action);
+  add_serve_command(app, global, action);
+  add_features_command(app, global, action);
+  add_segment_command(app, global, action);
 
   try {
     app.parse(argc, argv);

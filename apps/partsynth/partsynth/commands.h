@@ -23,5 +23,10 @@ void add_analyze_command(CLI::App& root, const GlobalOptions& global, Action& ac
 void add_relations_command(CLI::App& root, const GlobalOptions& global, Action& action);
 void add_explore_command(CLI::App& root, const GlobalOptions& global, Action& action);
 void add_synth_command(CLI::App& root, const GlobalOptions& global, Action& action);
+void add_coanalyze_command(CLI::App& root, const GlobalOptions& global, Action& action);
+void add_eval_command(CLI::App& root, const GlobalOptions& global, Action& action);
+void add_serve_command(CLI::App& root, const GlobalOptions& global, Action& action);
+void add_features_command(CLI::App& root, const GlobalOptions& global, Action& action);
+void add_segment_command(CLI::App& root, const GlobalOptions& global, Action& action);
 
 }  // namespace partsynth::cli

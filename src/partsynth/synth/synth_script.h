@@ -35,8 +35,17 @@ const std::vector<std::string>& script_operations();
 ///         operation, missing or mistyped fields.
 Script parse_script(const std::string& text, const std::string& file = "<script>");
 
+/// Parse and validate one step object (what parse_script does for each element of "steps");
+/// `index` is its position, for messages and the StepReport. A viewer sends steps one at a time
+/// (`partsynth serve`, docs/API.md). @throws InputError(file, "step N (op)", problem).
+ScriptStep parse_step(const nlohmann::json& step, int index = 0,
+                      const std::string& file = "<script>");
+
 /// Read and parse a script file. @throws InputError when unreadable or malformed.
 Script load_script(const std::filesystem::path& path);
+
+/// The shape that an export step will write (path relative to the runner's base folder).
+using ScriptExport = std::pair<std::filesystem::path, SessionShape>;
 
 /// What one step did (for printing or a viewer's log).
 struct StepReport {
@@ -46,11 +55,41 @@ struct StepReport {
   std::vector<std::string> notices;
 };
 
+/// {"index", "op", "result", "notices"}: a step's report as `synth --json` and `serve` send it.
+nlohmann::json step_report_to_json(const StepReport& report);
+
 /// The outcome of a replay.
 struct ScriptRun {
   std::vector<StepReport> steps;
   /// export steps, in order: where the shape of that moment goes (written by write_exports).
-  std::vector<std::pair<std::filesystem::path, SessionShape>> exports;
+  std::vector<ScriptExport> exports;
+};
+
+/// Runs validated steps on a session one at a time, with the memory steps share: the fits of the
+/// last best_fit step (for exchange's "best_fit": rank) and the exports collected so far.
+/// run_script is a loop over run_step; `partsynth serve` calls it once per step it receives.
+class ScriptRunner {
+ public:
+  /// Steps run on `session` (which must outlive the runner); `file` prefixes error messages and
+  /// export paths are relative to `base_dir`.
+  explicit ScriptRunner(Session& session, std::string file = "<script>",
+                        std::filesystem::path base_dir = ".");
+
+  /// Run one step. @throws UsageError("FILE: step N (op): problem") when the step cannot be
+  /// applied; the session then holds the states up to the failing step.
+  StepReport run_step(const ScriptStep& step);
+
+  /// The ranked fits of the last best_fit step (empty before one).
+  const std::vector<ShapeFit>& last_fits() const { return last_fits_; }
+  /// The export steps run so far (moved out).
+  std::vector<ScriptExport> take_exports() { return std::move(exports_); }
+
+ private:
+  Session& session_;
+  std::string file_;
+  std::filesystem::path base_dir_;
+  std::vector<ShapeFit> last_fits_;
+  std::vector<ScriptExport> exports_;
 };
 
 /// Replay `script` on `session`. Nothing is written: exports are collected in the result (with

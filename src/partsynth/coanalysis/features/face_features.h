@@ -13,6 +13,9 @@ struct FaceFeatures {
   std::vector<std::string> names;  ///< column names: "agd", "gc", "cf", "sdf", "sc", "normal", "base"
   std::vector<int> categories;     ///< per column: 0 = continuous, k > 0 = categorical 0..k-1
   Eigen::MatrixXd values;          ///< #F × names.size(); finite everywhere
+  /// Raw Shape Context histograms (#F × bins) before the collection-level quantization; filled
+  /// only by compute_shape_features (and when asked to keep them), else empty.
+  Eigen::MatrixXf sc_histograms;
 
   int num_faces() const { return static_cast<int>(values.rows()); }
   int num_features() const { return static_cast<int>(names.size()); }

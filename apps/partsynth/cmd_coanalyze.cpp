@@ -1,0 +1,125 @@
+// `partsynth coanalyze DB`: the co-analysis stage (thesis §4.2): features, segmentation,
+// clustering, optional refinement; writes consistent per-face labels into the database.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "partsynth/cli.h"
+#include "partsynth/commands.h"
+#include "partsynth/up_axis.h"
+#include "partsynth/coanalysis/clustering/make_clustering_algorithm.h"
+#include "partsynth/coanalysis/coanalyze.h"
+#include "partsynth/coanalysis/segmentation/segmentation_registry.h"
+#include "partsynth/core/error.h"
+#include "partsynth/store/database.h"
+
+namespace partsynth::cli {
+namespace {
+
+struct CoanalyzeSettings {
+  std::filesystem::path db;
+  CoanalysisOptions options;
+  std::string up = "y";
+  std::string weights;
+  bool json = false;
+};
+
+/// "agd=1,sdf=0.5" -> weights per feature name (known names only, values >= 0).
+std::map<std::string, double> parse_weights(const std::string& text) {
+  std::map<std::string, double> w;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw UsageError("--weights: expected NAME=VALUE, got '" + item + "'");
+    const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
+    const auto& known = feature_names();
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw UsageError("--weights: unknown feature '" + name + "' (known: " + list + ")");
+    }
+    double v = 0;
+    try {
+      size_t used = 0;
+      v = std::stod(value, &used);
+      if (used != value.size()) throw std::invalid_argument(value);
+    } catch (const std::exception&) {
+      throw UsageError("--weights: '" + value + "' is not a number (feature " + name + ")");
+    }
+    if (!(v >= 0) || !std::isfinite(v)) throw UsageError("--weights: " + name + " must be >= 0");
+    w[name] = v;
+  }
+  return w;
+}
+
+int run_coanalyze(CoanalyzeSettings s) {
+  s.options.features.up = parse_up_axis(s.up);
+  s.options.features.weights = parse_weights(s.weights);
+  Database db = Database::open(s.db);
+  const CoanalyzeReport r = coanalyze_database(db, s.options);
+  if (s.json) {
+    nlohmann::json j = {{"database", s.db.string()},
+                        {"shapes", r.shapes},
+                        {"labels", r.label_names},
+                        {"features_computed", r.features.computed},
+                        {"features_cached", r.features.cached},
+                        {"seconds", {{"features", r.seconds_features},
+                                     {"segmentation", r.seconds_segmentation},
+                                     {"clustering", r.seconds_clustering},
+                                     {"refinement", r.seconds_refinement}}}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return k_ok;
+  }
+  std::string names;
+  for (const auto& n : r.label_names) names += (names.empty() ? "" : ", ") + n;
+  std::printf("%s: %d shapes co-analyzed into %d labels (%s); features %d computed, %d cached; "
+              "%.1f s features, %.1f s segmentation, %.1f s clustering, %.1f s refinement\n",
+              s.db.string().c_str(), r.shapes, r.num_labels, names.c_str(), r.features.computed,
+              r.features.cached, r.seconds_features, r.seconds_segmentation, r.seconds_clustering,
+              r.seconds_refinement);
+  std::fprintf(stderr, "note: labels changed: run `partsynth analyze %s` again\n", s.db.string().c_str());
+  return k_ok;
+}
+
+}  // namespace
+
+void add_coanalyze_command(CLI::App& root, const GlobalOptions&, Action& action) {
+  auto s = std::make_shared<CoanalyzeSettings>();
+  CLI::App* cmd = root.add_subcommand(
+      "coanalyze", "Co-analysis (thesis §4.2): features, segmentation, segment clustering and "
+                   "optional refinement; writes consistent labels into the database");
+  cmd->add_option("db", s->db, "Collection database")->required();
+  std::string seg_names, cl_names;
+  for (const auto& n : segmentation_algorithm_names()) seg_names += (seg_names.empty() ? "" : ", ") + n;
+  for (const auto& n : clustering_algorithm_names()) cl_names += (cl_names.empty() ? "" : ", ") + n;
+  cmd->add_option("--segment", s->options.segmentation, "Segmentation method: " + seg_names)
+      ->capture_default_str();
+  cmd->add_option("--segments", s->options.segments, "Segments per shape")->capture_default_str();
+  cmd->add_option("--cluster", s->options.clustering, "Clustering method: " + cl_names)
+      ->capture_default_str();
+  cmd->add_option("--clusters", s->options.clusters, "Number of labels")->capture_default_str();
+  cmd->add_flag("--auto-clusters", s->options.auto_clusters,
+                "Estimate the number of labels from the eigengap");
+  cmd->add_flag("--refine", s->options.refine,
+                "Refine the labels with a per-label feature model and graph cuts");
+  cmd->add_option("--smoothness", s->options.refinement.smoothness.smoothness,
+                  "Refinement: weight of the boundary term")->capture_default_str();
+  cmd->add_option("--iterations", s->options.refinement.iterations,
+                  "Refinement: model/graph-cut rounds")->capture_default_str();
+  cmd->add_option("--weights", s->weights,
+                  "Feature weights NAME=VALUE,... (agd, gc, cf, sdf, sc, normal, base; missing = 1, 0 = off)");
+  cmd->add_option("--up", s->up, "Up axis of the shapes: x, y, z, -x, -y, -z")->capture_default_str();
+  cmd->add_flag("--keep-names", s->options.keep_names,
+                "Name new labels after the stored labels they overlap most");
+  cmd->add_flag("--json", s->json, "Report as JSON");
+  cmd->callback([s, &action] { action = [s] { return run_coanalyze(*s); }; });
+}
+
+}  // namespace partsynth::cli

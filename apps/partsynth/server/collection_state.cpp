@@ -1,0 +1,80 @@
+#include "server/collection_state.h"
+
+#include "partsynth/core/error.h"
+#include "server/collection_json.h"
+#include "server/http_json.h"
+
+namespace partsynth::server {
+
+CollectionState::CollectionState(std::filesystem::path db_file, SpatialFeatureOptions features)
+    : db_file_(std::move(db_file)), features_(std::move(features)) {
+  const Database db = open();
+  try {
+    reload_context(db);
+  } catch (const UsageError&) {
+    // Not analyzed, or the shapes changed since: served with analyzed = false.
+    stale_ = db.meta("analysis_settings").has_value();
+  }
+}
+
+Database CollectionState::open() const { return Database::open(db_file_); }
+
+std::shared_ptr<const CollectionContext> CollectionState::context() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return context_;
+}
+
+std::shared_ptr<const CollectionContext> CollectionState::require_context() const {
+  auto ctx = context();
+  if (!ctx)
+    throw HttpError(409, db_file_.filename().string() +
+                             " is not analyzed yet: run an analyze job (POST /api/jobs "
+                             "{\"kind\": \"analyze\"}) or `partsynth analyze`");
+  return ctx;
+}
+
+void CollectionState::reload_context(const Database& db) {
+  auto ctx = std::make_shared<const CollectionContext>(load_collection_context(db, features_));
+  std::lock_guard<std::mutex> lock(mutex_);
+  context_ = std::move(ctx);
+  stale_ = false;
+  ++generation_;
+}
+
+bool CollectionState::analysis_stale() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stale_;
+}
+
+void CollectionState::shapes_changed() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stale_ = true;
+  ++generation_;
+}
+
+void CollectionState::labels_changed() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++generation_;
+}
+
+nlohmann::json CollectionState::collection_json() const {
+  std::shared_ptr<const CollectionContext> ctx;
+  bool stale;
+  long generation;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (cached_ && cached_generation_ == generation_) return *cached_;
+    ctx = context_;
+    stale = stale_;
+    generation = generation_;
+  }
+  nlohmann::json j = build_collection_json(open(), ctx.get(), stale);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (generation == generation_) {
+    cached_ = j;
+    cached_generation_ = generation;
+  }
+  return j;
+}
+
+}  // namespace partsynth::server

@@ -1,0 +1,87 @@
+#include "server/job_runner.h"
+
+#include <algorithm>
+#include <exception>
+
+#include "server/http_json.h"
+#include "server/random_id.h"
+
+namespace partsynth::server {
+
+nlohmann::json JobStatus::to_json() const {
+  return {{"job", id},           {"kind", kind},   {"state", state}, {"progress", progress},
+          {"message", message}, {"error", error}};
+}
+
+/// Forwards a job's reports into its status.
+class JobRunner::Reporter : public JobProgress {
+ public:
+  Reporter(JobRunner& runner, std::string id) : runner_(runner), id_(std::move(id)) {}
+  void report(double fraction, const std::string& message) override {
+    std::lock_guard<std::mutex> lock(runner_.mutex_);
+    JobStatus& s = runner_.jobs_[id_];
+    s.progress = std::clamp(fraction, 0.0, 1.0);
+    s.message = message;
+  }
+
+ private:
+  JobRunner& runner_;
+  std::string id_;
+};
+
+JobRunner::~JobRunner() {
+  if (thread_.joinable()) thread_.join();
+}
+
+std::string JobRunner::start(const std::string& kind, Work work) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!running_.empty())
+    throw HttpError(409, "job " + running_ + " (" + jobs_[running_].kind + ") is still running");
+  if (thread_.joinable()) thread_.join();  // the previous job has finished
+  const std::string id = random_hex_id();
+  JobStatus& s = jobs_[id];
+  s.id = id;
+  s.kind = kind;
+  s.message = "starting";
+  running_ = id;
+  thread_ = std::thread([this, id, work = std::move(work)] {
+    Reporter reporter(*this, id);
+    std::string error;
+    try {
+      work(reporter);
+    } catch (const std::exception& e) {
+      error = e.what();
+      if (error.empty()) error = "the job failed";
+    } catch (...) {
+      error = "the job failed";
+    }
+    finish(id, error);
+  });
+  return id;
+}
+
+void JobRunner::finish(const std::string& id, const std::string& error) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  JobStatus& s = jobs_[id];
+  s.state = error.empty() ? "done" : "failed";
+  s.error = error;
+  if (error.empty()) {
+    s.progress = 1.0;
+    s.message = "done";
+  }
+  running_.clear();
+}
+
+std::optional<JobStatus> JobRunner::status(const std::string& id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = jobs_.find(id);
+  if (it == jobs_.end()) return std::nullopt;
+  return it->second;
+}
+
+bool JobRunner::running() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !running_.empty();
+}
+
+}  // namespace partsynth::server

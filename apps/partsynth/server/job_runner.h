@@ -1,0 +1,62 @@
+#pragma once
+/// Long work of `partsynth serve` (the parameterization, later the co-analysis) on a background
+/// thread, one job at a time, so the server keeps answering while it runs (docs/API.md "Jobs").
+#include <functional>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <thread>
+
+namespace partsynth::server {
+
+/// What a job reports while it runs.
+class JobProgress {
+ public:
+  virtual ~JobProgress() = default;
+  /// Progress in [0, 1] and a readable message ("analyzing 400 shapes").
+  virtual void report(double fraction, const std::string& message) = 0;
+};
+
+/// A job's status as GET /api/jobs/{id} answers it.
+struct JobStatus {
+  std::string id;
+  std::string kind;
+  std::string state = "running";  ///< "running", "done" or "failed"
+  double progress = 0.0;
+  std::string message;
+  std::string error;
+
+  nlohmann::json to_json() const;
+};
+
+class JobRunner {
+ public:
+  using Work = std::function<void(JobProgress&)>;
+
+  JobRunner() = default;
+  /// Waits for a running job to finish.
+  ~JobRunner();
+  JobRunner(const JobRunner&) = delete;
+  JobRunner& operator=(const JobRunner&) = delete;
+
+  /// Start `work` as a job of `kind` on its own thread; returns the job id. An exception thrown
+  /// by `work` fails the job with its message. @throws HttpError 409 while another job runs.
+  std::string start(const std::string& kind, Work work);
+  /// The status of job `id`, or nullopt.
+  std::optional<JobStatus> status(const std::string& id) const;
+  /// True while a job runs.
+  bool running() const;
+
+ private:
+  class Reporter;
+  void finish(const std::string& id, const std::string& error);
+
+  mutable std::mutex mutex_;
+  std::map<std::string, JobStatus> jobs_;  ///< every job of this server (a few per session)
+  std::string running_;                    ///< id of the running job, "" when idle
+  std::thread thread_;
+};
+
+}  // namespace partsynth::server

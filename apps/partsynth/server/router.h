@@ -1,0 +1,48 @@
+#pragma once
+/// Routes of `partsynth serve` over httplib: every handler runs inside one error boundary that
+/// answers a JSON error (docs/API.md "Conventions") and never lets an exception reach the
+/// server; bodies over a route's limit are 413; a known path with another method is 405 and
+/// an unknown one goes to the fallback (static files) or 404.
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "server/http.h"
+
+#include "server/http_json.h"
+
+namespace partsynth::server {
+
+class Router {
+ public:
+  using Handler = std::function<void(const httplib::Request&, httplib::Response&)>;
+
+  explicit Router(httplib::Server& http) : http_(http) {}
+
+  /// Register `handler` for `method` ("GET", "POST", "PUT", "DELETE") and the path regex
+  /// `pattern` (httplib syntax: the whole path must match; groups land in req.matches).
+  void add(const std::string& method, const std::string& pattern, Handler handler,
+           size_t body_limit = k_json_body_limit);
+
+  /// Register the catch-alls, after every route: GET/HEAD try `static_get` (which returns false
+  /// when it has no such file), then 405 for a path another method knows, else 404.
+  void finish(std::function<bool(const httplib::Request&, httplib::Response&)> static_get);
+
+  /// Run `fn` inside the error boundary: HttpError → its status, InputError and JSON type
+  /// errors → 400, UsageError → 422, anything else → 500.
+  static void guarded(const httplib::Request& req, httplib::Response& res, const Handler& fn);
+
+ private:
+  struct Route {
+    std::string method;
+    std::regex pattern;
+  };
+  httplib::Server& http_;
+  /// Shared with the catch-all handlers, which outlive this object.
+  std::shared_ptr<std::vector<Route>> routes_ = std::make_shared<std::vector<Route>>();
+};
+
+}  // namespace partsynth::server

@@ -1,0 +1,101 @@
+#include "server/server.h"
+
+#include <sys/socket.h>
+
+#include "partsynth/core/error.h"
+#include "partsynth/io/file_bytes.h"
+#include "server/routes.h"
+
+namespace partsynth::server {
+
+std::filesystem::path default_web_dir() { return PARTSYNTH_WEB_DIR; }
+std::filesystem::path default_node_modules_dir() { return PARTSYNTH_NODE_MODULES_DIR; }
+
+ServerState::ServerState(const ServerOptions& o)
+    : collection(o.db, o.features),
+      files(o.web_dir.empty() ? default_web_dir() : o.web_dir,
+            o.node_modules_dir.empty() ? default_node_modules_dir() : o.node_modules_dir) {}
+
+namespace {
+
+/// A whitelisted static file (docs/API.md "Static files"); false when there is none.
+bool serve_static(StaticFiles& files, const httplib::Request& req, httplib::Response& res) {
+  const auto file = files.find(req.path);
+  if (!file) return false;
+  std::string bytes;
+  try {
+    bytes = read_file_bytes(file->path);
+  } catch (const InputError&) {
+    return false;  // removed since the walk
+  }
+  // three.js files change only with package-lock.json: let the browser keep them for an hour;
+  // the viewer's own files are revalidated on every load (they change while developing).
+  const bool library = req.path.rfind("/node_modules/", 0) == 0;
+  res.set_header("Cache-Control", library ? "public, max-age=3600" : "no-cache");
+  res.set_content(bytes, file->mime);
+  res.status = 200;
+  return true;
+}
+
+}  // namespace
+
+ViewerServer::ViewerServer(ServerOptions options)
+    : options_(std::move(options)), state_(std::make_unique<ServerState>(options_)) {
+  http_.set_payload_max_length(k_mesh_body_limit);
+  // A slider streams small requests: without TCP_NODELAY each answer waits for a delayed ACK
+  // (~40 ms), and httplib's default of 5 requests per connection keeps reconnecting.
+  http_.set_tcp_nodelay(true);
+  http_.set_keep_alive_max_count(10000);
+  // httplib's default also sets SO_REUSEPORT, which lets a second server share a busy port
+  // silently; SO_REUSEADDR alone still allows a quick restart.
+  http_.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
+  Router router(http_);
+  add_collection_routes(router, *state_);
+  add_session_routes(router, *state_);
+  add_job_routes(router, *state_);
+  router.finish([this](const httplib::Request& req, httplib::Response& res) {
+    return serve_static(state_->files, req, res);
+  });
+  // Errors httplib answers itself (413 over the upload limit, 400 unparsable requests) and
+  // exceptions that escaped a handler also get a JSON body.
+  http_.set_error_handler([](const httplib::Request&, httplib::Response& res) {
+    if (!res.body.empty()) return;
+    send_error(res, res.status,
+               res.status == 413 ? "the request body is larger than " +
+                                       std::to_string(k_mesh_body_limit >> 20) + " MiB"
+                                 : "HTTP error " + std::to_string(res.status));
+  });
+  http_.set_exception_handler([](const httplib::Request&, httplib::Response& res,
+                                 std::exception_ptr) { send_error(res, 500, "internal error"); });
+}
+
+ViewerServer::~ViewerServer() { stop(); }
+
+int ViewerServer::bind() {
+  if (options_.port == 0) {
+    port_ = http_.bind_to_any_port(options_.host);
+  } else if (http_.bind_to_port(options_.host, options_.port)) {
+    port_ = options_.port;
+  } else {
+    port_ = -1;
+  }
+  if (port_ <= 0)
+    throw UsageError("cannot listen on " + options_.host + ":" + std::to_string(options_.port) +
+                     " (address in use or not available)");
+  return port_;
+}
+
+void ViewerServer::listen() { http_.listen_after_bind(); }
+
+void ViewerServer::stop() {
+  if (http_.is_running()) http_.stop();
+}
+
+std::string ViewerServer::url() const {
+  return "http://" + options_.host + ":" + std::to_string(port_) + "/";
+}
+
+}  // namespace partsynth::server

@@ -1,0 +1,70 @@
+#pragma once
+/// `partsynth serve`: the HTTP server of the browser viewer (docs/API.md). It serves the viewer's
+/// files and a JSON API over one collection database: the collection, meshes, exploration
+/// sessions driven by script steps (thesis §4.4–4.5, docs/SCRIPT.md) and background jobs.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "server/http.h"
+
+#include "partsynth/graph/spatial_features.h"
+#include "server/collection_state.h"
+#include "server/job_runner.h"
+#include "server/session_store.h"
+#include "server/static_files.h"
+
+namespace partsynth::server {
+
+struct ServerOptions {
+  std::filesystem::path db;
+  std::string host = "127.0.0.1";
+  int port = 8080;                        ///< 0: any free port
+  std::filesystem::path web_dir;          ///< empty: default_web_dir()
+  std::filesystem::path node_modules_dir; ///< empty: default_node_modules_dir()
+  SpatialFeatureOptions features;         ///< the settings the database is analyzed with (--up)
+};
+
+/// The viewer folder and node_modules of the source tree this binary was built from.
+std::filesystem::path default_web_dir();
+std::filesystem::path default_node_modules_dir();
+
+/// Everything the routes share.
+struct ServerState {
+  explicit ServerState(const ServerOptions& options);
+  CollectionState collection;
+  SessionStore sessions;
+  StaticFiles files;
+  JobRunner jobs;  ///< last: its destructor waits for a job that still uses the others
+};
+
+class ViewerServer {
+ public:
+  /// Open the database (@throws StoreError when it is not a partsynth database) and set up
+  /// the routes.
+  explicit ViewerServer(ServerOptions options);
+  ~ViewerServer();
+  ViewerServer(const ViewerServer&) = delete;
+  ViewerServer& operator=(const ViewerServer&) = delete;
+
+  /// Bind host:port; returns the port (the chosen one for port 0).
+  /// @throws UsageError "cannot listen on HOST:PORT (in use?)" when binding fails.
+  int bind();
+  /// Answer requests until stop() (from any thread or a signal-watching thread).
+  void listen();
+  /// Stop a listening server (no effect before listen() started: call again, see running()).
+  void stop();
+  /// True while listen() answers requests.
+  bool running() const { return http_.is_running(); }
+  /// "http://HOST:PORT/" once bound.
+  std::string url() const;
+  ServerState& state() { return *state_; }
+
+ private:
+  ServerOptions options_;
+  std::unique_ptr<ServerState> state_;
+  httplib::Server http_;
+  int port_ = -1;
+};
+
+}  // namespace partsynth::server

@@ -1,0 +1,182 @@
+// Co-analysis features (thesis §4.2.1): our Embree SDF against CGAL::sdf_values (same mesh, 25
+// rays, 120° cone) on a ~10k- and a ~50k-face chair, speed ratio and Pearson correlation; and
+// all seven features of a 10k-face chair. Results: docs/BENCHMARKS.md "Co-analysis features".
+//
+//   build-features/bench/features_bench [--benchmark_repetitions=5]
+//
+// Before the Google Benchmark table, a summary (medians of repeated runs) is printed:
+// CGAL (single-threaded, as CGAL is) vs ours on 1 and on 2 threads.
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <thread>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+
+#include "../tests/coanalysis/features/cgal_sdf_peer.h"  // the one CGAL translation unit here
+#include "bench_support.h"
+#include "partsynth/coanalysis/features/compute_features.h"
+#include "partsynth/coanalysis/features/sdf.h"
+#include "partsynth/io/mesh_file.h"
+
+namespace partsynth::bench {
+namespace {
+
+/// Midpoint subdivision (each triangle into 4, same surface): 4× the faces.
+Mesh subdivide(const Mesh& m) {
+  std::map<std::pair<int, int>, int> mid;
+  std::vector<Eigen::RowVector3d> V;
+  for (int i = 0; i < m.V.rows(); ++i) V.push_back(m.V.row(i));
+  auto midpoint = [&](int a, int b) {
+    const auto key = std::minmax(a, b);
+    const auto it = mid.find(key);
+    if (it != mid.end()) return it->second;
+    V.push_back(0.5 * (V[a] + V[b]));
+    return mid[key] = static_cast<int>(V.size()) - 1;
+  };
+  Mesh out;
+  out.F.resize(4 * m.F.rows(), 3);
+  for (int f = 0; f < m.F.rows(); ++f) {
+    const int a = m.F(f, 0), b = m.F(f, 1), c = m.F(f, 2);
+    const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    out.F.row(4 * f) << a, ab, ca;
+    out.F.row(4 * f + 1) << b, bc, ab;
+    out.F.row(4 * f + 2) << c, ca, bc;
+    out.F.row(4 * f + 3) << ab, bc, ca;
+  }
+  out.V.resize(static_cast<Eigen::Index>(V.size()), 3);
+  for (size_t i = 0; i < V.size(); ++i) out.V.row(static_cast<Eigen::Index>(i)) = V[i];
+  return out;
+}
+
+struct Meshes {
+  Mesh m10k, m50k;
+  std::string name10k, name50k;
+};
+
+/// ~10k faces: COSEG chair 9 (10,704 faces). ~50k: PSB chair 77 (13,170 faces; psb.tar.xz
+/// unpacked, folder in $PARTSYNTH_PSB_SHAPES) midpoint-subdivided to 52,680 faces, else COSEG
+/// chair 12 subdivided (37,760). The built-in sample chairs when the datasets are absent.
+const Meshes& meshes() {
+  static const Meshes m = [] {
+    Meshes r;
+    const auto dir = coseg_chairs_dir() / "shapes";
+    if (std::filesystem::exists(dir / "9.off") && std::filesystem::exists(dir / "12.off")) {
+      r.m10k = read_mesh_file(dir / "9.off").shape.mesh;
+      r.name10k = "coseg 9.off";
+      const char* psb = std::getenv("PARTSYNTH_PSB_SHAPES");
+      const std::filesystem::path p77 = psb ? std::filesystem::path(psb) / "77.off" : "";
+      if (psb && std::filesystem::exists(p77)) {
+        r.m50k = subdivide(read_mesh_file(p77).shape.mesh);
+        r.name50k = "psb 77.off subdivided";
+      } else {
+        r.m50k = subdivide(read_mesh_file(dir / "12.off").shape.mesh);
+        r.name50k = "coseg 12.off subdivided";
+      }
+    } else {
+      const Collection c = sample_chairs(2);
+      r.m10k = c.shapes[0].mesh;
+      r.m50k = subdivide(subdivide(c.shapes[1].mesh));
+      r.name10k = r.name50k = "sample chair";
+    }
+    return r;
+  }();
+  return m;
+}
+
+double seconds(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double median_seconds(int runs, const std::function<void()>& f) {
+  std::vector<double> t;
+  for (int i = 0; i < runs; ++i) t.push_back(seconds(f));
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+void summary(const Mesh& mesh, const std::string& name, int cgal_runs) {
+  std::vector<int> face_of;
+  peer::CgalMesh sm = peer::to_cgal(mesh, face_of);
+  std::vector<double> theirs;
+  const double t_cgal = median_seconds(cgal_runs, [&] { theirs = peer::cgal_sdf(sm, 25, 120); });
+  Eigen::VectorXd ours;
+  double t1 = 0, t2 = 0;
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    t1 = median_seconds(5, [&] { ours = sdf_feature(mesh, {25, 120}); });
+  }
+  t2 = median_seconds(5, [&] { ours = sdf_feature(mesh, {25, 120}); });
+  std::vector<double> smoothed = peer::cgal_sdf(sm, 25, 120, true);
+  std::printf("SDF %-26s %6d faces: CGAL %.3f s | ours 1 thread %.4f s (%.1fx) | 2 threads %.4f s "
+              "(%.1fx) | Pearson r vs CGAL raw %.3f, vs CGAL postprocessed %.3f\n",
+              name.c_str(), mesh.num_faces(), t_cgal, t1, t_cgal / t1, t2, t_cgal / t2,
+              peer::sdf_correlation(ours, theirs, face_of),
+              peer::sdf_correlation(ours, smoothed, face_of));
+}
+
+void BM_SdfOurs(benchmark::State& state) {
+  const Mesh& m = state.range(0) == 10 ? meshes().m10k : meshes().m50k;
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                            static_cast<size_t>(state.range(1)));
+  for (auto _ : state) benchmark::DoNotOptimize(sdf_feature(m, {25, 120}));
+  state.counters["faces"] = m.num_faces();
+}
+BENCHMARK(BM_SdfOurs)->ArgNames({"kfaces", "threads"})->Args({10, 1})->Args({10, 2})->Args({50, 1})->Args({50, 2})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_SdfCgal(benchmark::State& state) {
+  const Mesh& m = state.range(0) == 10 ? meshes().m10k : meshes().m50k;
+  std::vector<int> face_of;
+  peer::CgalMesh sm = peer::to_cgal(m, face_of);
+  for (auto _ : state) benchmark::DoNotOptimize(peer::cgal_sdf(sm, 25, 120));
+  state.counters["faces"] = m.num_faces();
+}
+BENCHMARK(BM_SdfCgal)->ArgNames({"kfaces"})->Arg(10)->Arg(50)->Iterations(1)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_AllFeatures(benchmark::State& state) {
+  const Mesh& m = meshes().m10k;
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                            static_cast<size_t>(state.range(0)));
+  Shape s;
+  s.name = "chair";
+  s.mesh = m;
+  const std::vector<Shape> shapes{s};
+  for (auto _ : state) benchmark::DoNotOptimize(compute_collection_features(shapes, {}));
+  state.counters["faces"] = m.num_faces();
+}
+BENCHMARK(BM_AllFeatures)->ArgNames({"threads"})->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// One feature at a time on the 10k mesh, 2 threads (where the time goes).
+void BM_OneFeature(benchmark::State& state) {
+  const char* names[] = {"agd", "gc", "cf", "sdf", "sc", "normal", "base"};
+  FeatureOptions o;
+  for (const char* n : names) o.weights[n] = 0;
+  o.weights[names[state.range(0)]] = 1;
+  state.SetLabel(names[state.range(0)]);
+  for (auto _ : state) benchmark::DoNotOptimize(compute_shape_features(meshes().m10k, o));
+}
+BENCHMARK(BM_OneFeature)->DenseRange(0, 6)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace partsynth::bench
+
+int main(int argc, char** argv) {
+  using namespace partsynth::bench;
+  benchmark::Initialize(&argc, argv);
+  std::printf("features_bench: %u hardware threads\n", std::thread::hardware_concurrency());
+  summary(meshes().m10k, meshes().name10k, 3);
+  summary(meshes().m50k, meshes().name50k, 1);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

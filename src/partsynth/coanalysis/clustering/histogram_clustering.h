@@ -1,0 +1,58 @@
+#pragma once
+/// Segment clustering, first option of thesis §4.2.3 (after Sidi et al. 2011, Meng et al. 2013,
+/// without their optimization step — see refinement/ for that): area-weighted feature histograms
+/// per segment, Bhattacharyya distances (eq. 4.1), combined weighted distance (eq. 4.2),
+/// Gaussian affinity — by default with local scaling (Zelnik-Manor & Perona 2004) instead of the
+/// single σ of eq. 4.3, see HistogramClusteringOptions::affinity_neighbors — normalized cuts
+/// (§2.4).
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "partsynth/coanalysis/clustering/clustering_algorithm.h"
+#include "partsynth/coanalysis/clustering/collection_segments.h"
+#include "partsynth/coanalysis/clustering/feature_bins.h"
+#include "partsynth/coanalysis/clustering/normalized_cuts.h"
+#include "partsynth/coanalysis/clustering/segment_histograms.h"
+
+namespace partsynth {
+
+struct HistogramClusteringOptions {
+  FeatureBinningOptions binning;  ///< 16 bins per continuous feature, 1% clipped at each end
+  NormalizedCutsOptions ncuts;
+  /// k of the local-scaling affinity (local_scaling_affinity: σ_i = distance to the k-th
+  /// nearest segment); 0 = the thesis's global-σ affinity of eq. 4.3 (gaussian_affinity).
+  /// 7 is Zelnik-Manor & Perona's choice; on the COSEG chairs it lifts accuracy without
+  /// refinement 0.836 → 0.886 and with refinement 0.884 → 0.890 (docs/BENCHMARKS.md).
+  int affinity_neighbors = 7;
+};
+
+/// Everything the histogram option computes before the affinity (reused by `structural`).
+struct SegmentDistances {
+  std::vector<Eigen::VectorXd> areas;        ///< per shape: face areas
+  std::vector<CollectionSegment> segments;   ///< the collection's non-empty segments
+  FeatureBinning binning;
+  SegmentHistograms histograms;              ///< per feature: segments × bins
+  Eigen::MatrixXd distances;                 ///< eq. 4.2, segments × segments
+};
+
+/// Validate a ClusteringInput for a feature-based algorithm and compute eq. 4.1–4.2.
+/// @throws UsageError for missing shapes/segments/features, mismatched counts, no feature
+///         columns or all weights zero ("shapes with no features" cannot be clustered by
+///         histograms: use `passthrough`).
+SegmentDistances compute_segment_distances(const ClusteringInput& input,
+                                           const HistogramClusteringOptions& options);
+
+/// Turn segment clusters into per-face labels after validating k (shared by both spectral
+/// options): runs normalized cuts on `affinity`.
+std::vector<std::vector<int>> cluster_segments_spectral(const ClusteringInput& input,
+                                                        const SegmentDistances& sd,
+                                                        const Eigen::MatrixXd& affinity,
+                                                        const NormalizedCutsOptions& options);
+
+/// The `histogram` clustering algorithm. @throws UsageError when options.affinity_neighbors < 0.
+std::unique_ptr<ClusteringAlgorithm> make_histogram_clustering(
+    const HistogramClusteringOptions& options = {});
+
+}  // namespace partsynth

@@ -1,0 +1,166 @@
+#include "partsynth/coanalysis/features/feature_cache.h"
+
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include <tbb/parallel_for.h>
+
+#include "partsynth/coanalysis/features/compute_features.h"
+#include "partsynth/core/content_hash.h"
+#include "partsynth/core/error.h"
+#include "partsynth/store/database.h"
+
+namespace partsynth {
+namespace {
+
+constexpr char k_magic[8] = {'P', 'S', 'F', 'E', 'A', 'T', '1', '\n'};
+constexpr char k_matrix_magic[8] = {'P', 'S', 'M', 'A', 'T', '1', '\n', '\0'};
+
+void put_i32(std::string& s, int32_t v) { s.append(reinterpret_cast<const char*>(&v), 4); }
+
+struct Reader {
+  std::string_view b;
+  size_t at = 0;
+  bool ok = true;
+  bool take(void* out, size_t n) {
+    if (!ok || b.size() - at < n) return ok = false;
+    std::memcpy(out, b.data() + at, n);
+    at += n;
+    return true;
+  }
+  int32_t i32() {
+    int32_t v = 0;
+    take(&v, 4);
+    return v;
+  }
+};
+
+}  // namespace
+
+std::string encode_face_features(const FaceFeatures& f) {
+  std::string s(k_magic, 8);
+  put_i32(s, static_cast<int32_t>(f.names.size()));
+  for (size_t i = 0; i < f.names.size(); ++i) {
+    put_i32(s, static_cast<int32_t>(f.names[i].size()));
+    s += f.names[i];
+    put_i32(s, i < f.categories.size() ? f.categories[i] : 0);
+  }
+  put_i32(s, static_cast<int32_t>(f.values.rows()));
+  // Row-major values.
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> V = f.values;
+  s.append(reinterpret_cast<const char*>(V.data()), sizeof(double) * static_cast<size_t>(V.size()));
+  put_i32(s, static_cast<int32_t>(f.sc_histograms.rows()));
+  put_i32(s, static_cast<int32_t>(f.sc_histograms.cols()));
+  const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> H = f.sc_histograms;
+  s.append(reinterpret_cast<const char*>(H.data()), sizeof(float) * static_cast<size_t>(H.size()));
+  return s;
+}
+
+std::optional<FaceFeatures> decode_face_features(std::string_view bytes) {
+  Reader r{bytes};
+  char magic[8];
+  if (!r.take(magic, 8) || std::memcmp(magic, k_magic, 8) != 0) return std::nullopt;
+  FaceFeatures f;
+  const int32_t ncol = r.i32();
+  if (!r.ok || ncol < 0 || ncol > 64) return std::nullopt;
+  for (int32_t i = 0; i < ncol; ++i) {
+    const int32_t len = r.i32();
+    if (!r.ok || len < 0 || len > 256) return std::nullopt;
+    std::string name(static_cast<size_t>(len), '\0');
+    if (!r.take(name.data(), name.size())) return std::nullopt;
+    f.names.push_back(name);
+    f.categories.push_back(r.i32());
+  }
+  const int32_t rows = r.i32();
+  if (!r.ok || rows < 0 || static_cast<size_t>(rows) * ncol * 8 > bytes.size()) return std::nullopt;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> V(rows, ncol);
+  if (!r.take(V.data(), sizeof(double) * static_cast<size_t>(V.size()))) return std::nullopt;
+  f.values = V;
+  const int32_t hr = r.i32(), hc = r.i32();
+  if (!r.ok || hr < 0 || hc < 0 || static_cast<size_t>(hr) * hc * 4 > bytes.size()) return std::nullopt;
+  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> H(hr, hc);
+  if (!r.take(H.data(), sizeof(float) * static_cast<size_t>(H.size()))) return std::nullopt;
+  f.sc_histograms = H;
+  if (r.at != bytes.size() || !f.values.allFinite()) return std::nullopt;
+  return f;
+}
+
+std::string encode_matrix(const Eigen::MatrixXd& M) {
+  std::string s(k_matrix_magic, 8);
+  put_i32(s, static_cast<int32_t>(M.rows()));
+  put_i32(s, static_cast<int32_t>(M.cols()));
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> R = M;
+  s.append(reinterpret_cast<const char*>(R.data()), sizeof(double) * static_cast<size_t>(R.size()));
+  return s;
+}
+
+std::optional<Eigen::MatrixXd> decode_matrix(std::string_view bytes) {
+  Reader r{bytes};
+  char magic[8];
+  if (!r.take(magic, 8) || std::memcmp(magic, k_matrix_magic, 8) != 0) return std::nullopt;
+  const int32_t rows = r.i32(), cols = r.i32();
+  if (!r.ok || rows < 0 || cols < 0 || static_cast<size_t>(rows) * cols * 8 + 16 != bytes.size())
+    return std::nullopt;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> R(rows, cols);
+  if (!r.take(R.data(), sizeof(double) * static_cast<size_t>(R.size()))) return std::nullopt;
+  return Eigen::MatrixXd(R);
+}
+
+std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOptions& options,
+                                                   Progress* progress, FeatureCacheReport* report) {
+  options.validate();
+  const std::string settings = to_hex(Hasher().str(options.settings_key()).value());
+  const std::vector<Database::ShapeRow> rows = db.list_shapes();
+  const std::vector<std::string> names = options.enabled_names();
+  std::vector<FaceFeatures> out(rows.size());
+  std::vector<size_t> missing;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const auto blob = db.get_result("features", rows[i].name, settings, rows[i].content_hash);
+    std::optional<FaceFeatures> f;
+    if (blob) f = decode_face_features(*blob);
+    if (f && f->names == names && f->num_faces() == rows[i].num_faces)
+      out[i] = std::move(*f);
+    else
+      missing.push_back(i);
+  }
+  FeatureCacheReport rep;
+  rep.cached = static_cast<int>(rows.size() - missing.size());
+  rep.computed = static_cast<int>(missing.size());
+  if (!missing.empty()) {
+    std::vector<Shape> shapes;
+    shapes.reserve(missing.size());
+    for (size_t i : missing) shapes.push_back(db.load_shape(rows[i].name));
+    tbb::parallel_for(size_t(0), missing.size(), [&](size_t j) {
+      try {
+        out[missing[j]] = compute_shape_features(shapes[j].mesh, options);
+      } catch (const UsageError& e) {
+        throw InputError(shapes[j].name, "mesh", e.what());
+      }
+      if (progress) progress->tick();
+    });
+    db.transaction([&] {
+      for (size_t j = 0; j < missing.size(); ++j)
+        db.put_result("features", rows[missing[j]].name, settings, rows[missing[j]].content_hash,
+                      encode_face_features(out[missing[j]]));
+    });
+  }
+  if (options.enabled("sc")) {
+    Hasher h;
+    for (const auto& r : rows) h.str(r.name).str(r.content_hash);
+    const std::string collection_hash = h.hex();
+    std::optional<Eigen::MatrixXd> centers;
+    if (const auto blob = db.get_result("features", "", settings, collection_hash))
+      centers = decode_matrix(*blob);
+    if (!centers) {
+      centers = fit_shape_context_centers(out, options);
+      rep.quantization_computed = true;
+      db.put_result("features", "", settings, collection_hash, encode_matrix(*centers));
+    }
+    apply_shape_context_centers(out, *centers);
+  }
+  if (report) *report = rep;
+  return out;
+}
+
+}  // namespace partsynth

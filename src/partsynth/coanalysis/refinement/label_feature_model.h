@@ -1,0 +1,43 @@
+#pragma once
+/// The statistical model of the label refinement (after Sidi et al. 2011 / Meng et al. 2013):
+/// per label, per feature an area-weighted histogram of the face feature values, combined as a
+/// weighted naive-Bayes likelihood with the labels' area fractions as prior.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "partsynth/coanalysis/clustering/feature_bins.h"
+
+namespace partsynth {
+
+struct LabelModelOptions {
+  FeatureBinningOptions binning{24, 0.01};
+  /// Pseudo-count added to every normalized bin before renormalizing (no zero probability).
+  double pseudo_count = 1e-3;
+  /// Exponent per feature column (empty = all 1; 0 ignores the feature). Meng et al. weight
+  /// extrinsic features higher in refinement than in clustering.
+  std::vector<double> feature_weights;
+};
+
+struct LabelFeatureModel {
+  FeatureBinning binning;
+  std::vector<Eigen::MatrixXd> log_p;  ///< per feature: #labels × bins, log P(bin | label)
+  Eigen::VectorXd log_prior;           ///< #labels, log of the label's area fraction (floored)
+  std::vector<double> weights;         ///< per feature exponent
+  int num_labels() const { return static_cast<int>(log_prior.size()); }
+};
+
+/// Fit the model to the current labels of the whole collection. A label no face carries gets
+/// uniform feature histograms and a prior of pseudo_count (it can still be chosen, rarely).
+/// @param labels  per shape, a label in [0, num_labels) per face
+/// @throws UsageError on mismatched sizes, labels out of range, bad options.
+LabelFeatureModel fit_label_model(const std::vector<FaceFeatures>& features,
+                                  const std::vector<Eigen::VectorXd>& areas,
+                                  const std::vector<std::vector<int>>& labels, int num_labels,
+                                  const LabelModelOptions& options = {});
+
+/// −log P(label | features) of every face of one shape (#F × #labels, finite, >= 0): the
+/// posterior of the model, normalized per face over the labels.
+Eigen::MatrixXd label_costs(const LabelFeatureModel& model, const FaceFeatures& features);
+
+}  // namespace partsynth

@@ -1,0 +1,65 @@
+#include "partsynth/coanalysis/refinement/refine_labels.h"
+
+#include <tbb/parallel_for.h>
+
+#include <string>
+
+#include "partsynth/coanalysis/clustering/collection_segments.h"
+#include "partsynth/core/error.h"
+#include "partsynth/geometry/dual_graph.h"
+
+namespace partsynth {
+
+std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
+                                            const std::vector<FaceFeatures>& features,
+                                            const std::vector<std::vector<int>>& initial,
+                                            int num_labels, const RefinementOptions& options,
+                                            Progress* progress) {
+  if (features.size() != shapes.size() || initial.size() != shapes.size())
+    throw UsageError("refinement: " + std::to_string(shapes.size()) + " shapes, " +
+                     std::to_string(features.size()) + " feature sets, " +
+                     std::to_string(initial.size()) + " labelings");
+  if (options.iterations < 0) throw UsageError("refinement: iterations must be >= 0");
+  if (shapes.empty() || options.iterations == 0) return initial;
+  for (size_t s = 0; s < shapes.size(); ++s)
+    if (features[s].num_faces() != shapes[s].num_faces() || features[s].num_features() == 0)
+      throw UsageError("refinement: shape " + shapes[s].name + " has no features for its " +
+                       std::to_string(shapes[s].num_faces()) + " faces");
+  const std::vector<Eigen::VectorXd> areas = collection_face_areas(shapes);
+  // The smoothness term depends only on the geometry: build it once per shape.
+  std::vector<FaceSmoothness> smooth(shapes.size());
+  face_smoothness(DualGraph{}, options.smoothness);  // validates the options up front
+  tbb::parallel_for(size_t(0), shapes.size(), [&](size_t s) {
+    smooth[s] = face_smoothness(dual_graph(shapes[s].mesh.V, shapes[s].mesh.F), options.smoothness);
+  });
+  std::vector<std::vector<int>> labels = initial;
+  for (int it = 0; it < options.iterations; ++it) {
+    const LabelFeatureModel model = fit_label_model(features, areas, labels, num_labels, options.model);
+    std::vector<char> changed(shapes.size(), 0);
+    tbb::parallel_for(size_t(0), shapes.size(), [&](size_t s) {
+      const int nf = shapes[s].num_faces();
+      if (nf == 0) return;
+      PottsEnergy e;
+      e.unary = label_costs(model, features[s]);
+      const double mean_area = areas[s].sum() / nf;
+      for (int f = 0; f < nf; ++f)
+        e.unary.row(f) *= mean_area > 0 ? areas[s][f] / mean_area : 1.0;
+      e.edges = smooth[s].edges;
+      e.weights = smooth[s].weights;
+      Eigen::VectorXi init = Eigen::Map<const Eigen::VectorXi>(labels[s].data(), nf);
+      const Eigen::VectorXi out = alpha_expansion(e, init, options.expansion);
+      for (int f = 0; f < nf; ++f)
+        if (out[f] != labels[s][static_cast<size_t>(f)]) {
+          labels[s][static_cast<size_t>(f)] = out[f];
+          changed[s] = 1;
+        }
+      if (progress) progress->tick();
+    });
+    bool any = false;
+    for (char c : changed) any = any || c;
+    if (!any) break;
+  }
+  return labels;
+}
+
+}  // namespace partsynth

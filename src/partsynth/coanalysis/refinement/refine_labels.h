@@ -1,0 +1,38 @@
+#pragma once
+/// Refinement of an initial co-segmentation (beyond the thesis, which leaves it out of §4.2.3;
+/// after Sidi et al. 2011 and, iterated, Meng et al. 2013): fit a statistical model of the face
+/// features per label over the whole collection (label_feature_model.h), then per shape minimize
+///   E(l) = Σ_f (a_f / ā) · (−log P(l_f | x_f)) + Σ_{(f,g) adjacent} w_fg [l_f ≠ l_g]
+/// (data term area-weighted relative to the shape's mean face area; w_fg from face_smoothness.h)
+/// by alpha expansion (alpha_expansion.h), re-estimate the model from the new labels, repeat.
+#include <vector>
+
+#include "partsynth/coanalysis/features/face_features.h"
+#include "partsynth/coanalysis/refinement/alpha_expansion.h"
+#include "partsynth/coanalysis/refinement/face_smoothness.h"
+#include "partsynth/coanalysis/refinement/label_feature_model.h"
+#include "partsynth/core/progress.h"
+#include "partsynth/core/shape.h"
+
+namespace partsynth {
+
+struct RefinementOptions {
+  int iterations = 3;  ///< model fit + graph cut rounds; stops early when no label changes
+  LabelModelOptions model;
+  SmoothnessOptions smoothness;
+  AlphaExpansionOptions expansion;
+};
+
+/// Refined labels per shape (same label count; a label may vanish from a shape).
+/// Shapes run in parallel (TBB). One-face shapes and shapes without adjacency are labeled by the
+/// data term alone. `progress` ticks once per shape and iteration.
+/// @param initial  per shape a label in [0, num_labels) per face (e.g. the clustering output)
+/// @throws UsageError on mismatched sizes, labels out of range, shapes without feature columns
+///         or bad options.
+std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
+                                            const std::vector<FaceFeatures>& features,
+                                            const std::vector<std::vector<int>>& initial,
+                                            int num_labels, const RefinementOptions& options = {},
+                                            Progress* progress = nullptr);
+
+}  // namespace partsynth

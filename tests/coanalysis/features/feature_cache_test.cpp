@@ -1,0 +1,91 @@
+// The database cache of features (the thesis's feature export/import, §4.2.1).
+#include <gtest/gtest.h>
+
+#include "feature_meshes.h"
+#include "partsynth/coanalysis/features/compute_features.h"
+#include "partsynth/coanalysis/features/feature_cache.h"
+#include "partsynth/sample/generate.h"
+#include "partsynth/store/database.h"
+#include "test_data.h"
+
+namespace partsynth {
+namespace {
+
+using namespace partsynth::testing;
+
+Database sample_db(int count) {
+  Database db = Database::create_or_open(scratch_dir() / "f.psdb");
+  sample::SampleOptions so;
+  so.count = count;
+  so.resolution = 8;
+  const Collection c = sample::generate_collection(sample::Family::chairs, so);
+  db.put_labels(c.labels);
+  for (const Shape& s : c.shapes) db.put_shape(s);
+  return db;
+}
+
+TEST(FeatureCache, BlobRoundTrip) {
+  FeatureOptions o;
+  const FaceFeatures f = compute_shape_features(tetrahedron(), o);
+  const auto g = decode_face_features(encode_face_features(f));
+  ASSERT_TRUE(g.has_value());
+  EXPECT_EQ(g->names, f.names);
+  EXPECT_EQ(g->categories, f.categories);
+  EXPECT_EQ(g->values, f.values);
+  EXPECT_EQ(g->sc_histograms, f.sc_histograms);
+  EXPECT_FALSE(decode_face_features("garbage").has_value());
+  std::string cut = encode_face_features(f);
+  cut.pop_back();
+  EXPECT_FALSE(decode_face_features(cut).has_value());
+}
+
+TEST(FeatureCache, SecondCallComputesNothingAndEqualsTheFirst) {
+  Database db = sample_db(4);
+  FeatureOptions o;
+  FeatureCacheReport r1, r2;
+  const auto a = load_or_compute_features(db, o, nullptr, &r1);
+  EXPECT_EQ(r1.computed, 4);
+  EXPECT_EQ(r1.cached, 0);
+  EXPECT_TRUE(r1.quantization_computed);
+  const auto b = load_or_compute_features(db, o, nullptr, &r2);
+  EXPECT_EQ(r2.computed, 0);
+  EXPECT_EQ(r2.cached, 4);
+  EXPECT_FALSE(r2.quantization_computed);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].names, b[i].names);
+    EXPECT_EQ(a[i].values, b[i].values);
+  }
+  // Same as the uncached computation.
+  const Collection c = db.load_collection();
+  const auto direct = compute_collection_features(c.shapes, o);
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(direct[i].values, a[i].values);
+  }
+}
+
+TEST(FeatureCache, ChangedShapeOrSettingsAreRecomputed) {
+  Database db = sample_db(3);
+  FeatureOptions o;
+  load_or_compute_features(db, o);
+  Shape s = db.load_shape(db.list_shapes()[1].name);
+  s.mesh.V *= 2.0;
+  db.put_shape(s);
+  FeatureCacheReport r;
+  load_or_compute_features(db, o, nullptr, &r);
+  EXPECT_EQ(r.computed, 1);
+  EXPECT_EQ(r.cached, 2);
+  EXPECT_TRUE(r.quantization_computed);  // the collection changed
+  FeatureOptions p = o;
+  p.weights["cf"] = 0;
+  const auto f = load_or_compute_features(db, p, nullptr, &r);
+  EXPECT_EQ(r.computed, 3);
+  EXPECT_EQ(f[0].column("cf"), -1);
+  // Non-zero weight changes do not invalidate.
+  p.weights["agd"] = 3;
+  load_or_compute_features(db, p, nullptr, &r);
+  EXPECT_EQ(r.computed, 0);
+}
+
+}  // namespace
+}  // namespace partsynth

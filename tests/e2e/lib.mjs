@@ -1,0 +1,114 @@
+// Helpers of the browser tests: prerequisites, the sample collection, `partsynth serve`, and
+// Debian's chromium driven by playwright-core (launched as docs/TOOLCHAIN "Browser tests" says).
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { spawn, spawnSync } from 'node:child_process';
+import { createRequire } from 'node:module';
+import { fileURLToPath } from 'node:url';
+
+export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+export const CHROMIUM = process.env.PARTSYNTH_CHROMIUM || '/usr/bin/chromium';
+
+export class Failure extends Error {}
+
+/** playwright-core from the repository's node_modules, or a clear failure. */
+export function loadPlaywright() {
+  if (!fs.existsSync(CHROMIUM))
+    throw new Failure(`${CHROMIUM} is missing: install Debian's chromium (apt-get install -y chromium, ` +
+      'or run `make test`, which installs it through tools/install-deps.sh)');
+  const require = createRequire(path.join(ROOT, 'package.json'));
+  try {
+    return require('playwright-core');
+  } catch {
+    throw new Failure(`${ROOT}/node_modules/playwright-core is missing: run \`npm ci\` in ${ROOT} ` +
+      '(or `make test`, which runs tools/install-deps.sh)');
+  }
+}
+
+/** Run the CLI; returns stdout, throws with stderr on failure. */
+export function run(bin, args, { cwd } = {}) {
+  const r = spawnSync(bin, args, { cwd, encoding: 'utf8', maxBuffer: 64 << 20 });
+  if (r.error) throw new Failure(`${bin} ${args.join(' ')}: ${r.error.message}`);
+  if (r.status !== 0)
+    throw new Failure(`${path.basename(bin)} ${args.join(' ')} exited ${r.status}:\n${r.stderr}`);
+  return r.stdout;
+}
+
+/** The 400-chair sample collection, imported and analyzed, in a fresh temp dir. */
+export function makeCollection(bin, { count = 400 } = {}) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'partsynth-e2e-'));
+  const t0 = Date.now();
+  run(bin, ['-q', 'sample', '--family', 'chairs', '--count', String(count), '--seed', '1', '-o', path.join(dir, 'chairs')]);
+  const db = path.join(dir, 'chairs.psdb');
+  run(bin, ['-q', 'import', path.join(dir, 'chairs'), '-o', db]);
+  run(bin, ['-q', 'analyze', db]);
+  return { dir, db, seconds: (Date.now() - t0) / 1000 };
+}
+
+/** Start `partsynth serve DB --port 0`; resolves {url, proc, log} once it prints its URL. */
+export function startServer(bin, db, { timeoutMs = 60000 } = {}) {
+  return new Promise((resolve, reject) => {
+    const proc = spawn(bin, ['serve', db, '--port', '0'], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const log = [];
+    let out = '';
+    const timer = setTimeout(() => {
+      proc.kill('SIGTERM');
+      reject(new Failure(`partsynth serve printed no 'serving http://HOST:PORT/' line within ${timeoutMs / 1000} s:\n${log.join('')}`));
+    }, timeoutMs);
+    const onData = (chunk) => {
+      const s = chunk.toString();
+      log.push(s);
+      out += s;
+      const m = out.match(/serving (http:\/\/[^\s/]+(?::\d+)?\/)/);
+      if (m) {
+        clearTimeout(timer);
+        proc.stdout.off('data', onData);
+        proc.stdout.on('data', (c) => log.push(c.toString()));
+        resolve({ url: m[1], proc, log });
+      }
+    };
+    proc.stdout.on('data', onData);
+    proc.stderr.on('data', (c) => log.push(c.toString()));
+    proc.on('error', (e) => { clearTimeout(timer); reject(new Failure(`cannot start partsynth serve: ${e.message}`)); });
+    proc.on('exit', (code, sig) => {
+      clearTimeout(timer);
+      reject(new Failure(`partsynth serve exited (${code ?? sig}) before listening:\n${log.join('')}`));
+    });
+  });
+}
+
+/** Debian's chromium, headless, software WebGL (SwiftShader), a fresh profile. */
+export async function launchBrowser(playwright) {
+  const profile = fs.mkdtempSync('/tmp/udd-');
+  const context = await playwright.chromium.launchPersistentContext(profile, {
+    executablePath: CHROMIUM,
+    headless: true,
+    acceptDownloads: true,
+    viewport: { width: 1280, height: 860 },
+    args: ['--no-sandbox', '--no-first-run', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync', '--disable-quic', '--use-angle=swiftshader',
+      '--enable-unsafe-swiftshader'],
+  });
+  return { context, profile };
+}
+
+export function median(xs) {
+  const v = xs.filter((x) => typeof x === 'number' && Number.isFinite(x)).sort((a, b) => a - b);
+  if (!v.length) return null;
+  const m = v.length >> 1;
+  return v.length % 2 ? v[m] : (v[m - 1] + v[m]) / 2;
+}
+
+export async function poll(fn, { timeoutMs = 20000, intervalMs = 50, what = 'condition' } = {}) {
+  const end = Date.now() + timeoutMs;
+  let last;
+  for (;;) {
+    try {
+      last = await fn();
+      if (last) return last;
+    } catch (e) { last = e; }
+    if (Date.now() > end) throw new Failure(`timed out after ${timeoutMs / 1000} s waiting for ${what}${last instanceof Error ? ': ' + last.message : ''}`);
+    await new Promise((r) => setTimeout(r, intervalMs));
+  }
+}

@@ -1,0 +1,548 @@
+// The partsynth viewer: wires the model viewer, the panels and the server session together.
+// The browser renders and collects input; every exploration/synthesis action is a script step
+// sent to the server (docs/API.md), which does the math.
+import * as THREE from 'three';
+import { api, ApiError } from './api.js';
+import { decodeMesh } from './mesh.js';
+import { MeshCache } from './meshcache.js';
+import { SessionClient } from './session.js';
+import { setStatus, showError, setTiming } from './status.js';
+import { Thumbnails } from './thumbnails.js';
+import { Viewer, drawnObb } from './viewer.js';
+import { setupRenderingPanel } from './panels/rendering.js';
+import { CollectionPanel } from './panels/collection.js';
+import { ExplorePanel, adjacentParts, findEdge } from './panels/explore.js';
+import { JobRunner } from './jobs.js';
+
+const t_start = performance.now();
+
+// ------------------------------------------------------------------ model of the page
+const ui = {
+  collection: null,
+  palette: [],
+  relations: new Map(), // name -> relation
+  p: null,              // selected part (may be picked before q)
+  q: null,
+  fits: [],             // the k best fits shown
+  chosenFit: 0,         // index into fits of the previewed fit
+  editing: null,        // null | 'gizmo' | 'copy'
+  shapeKey: null,       // identity of the displayed session mesh
+};
+
+const hook = {
+  ready: false,
+  state: null,
+  lastFits: [],
+  lastTiming: null,
+  timings: [],
+  preview: null,        // {shape, name} of the previewed fit
+  sessionId: null,
+  errors: [],
+  get busy() { return session.busy || pendingPreview > 0; },
+  pickFace: (face, opts = {}) => onPick({ face, part: viewer.current?.mesh.parts[face] ?? -1, shift: !!opts.shift }),
+  canvasPointForPart: (part) => viewer.canvasPointForPart(part),
+  gizmoHandlePoint: (name) => viewer.gizmoHandlePoint(name),
+  selection: () => ({ p: ui.p, q: ui.q }),
+  loadMs: null,
+};
+window.partsynth = hook;
+
+const viewer = new Viewer(document.getElementById('viewer'));
+hook._viewer = viewer;
+const thumbs = new Thumbnails(viewer.renderer);
+const meshes = new MeshCache();
+const session = new SessionClient();
+let pendingPreview = 0;
+
+session.addEventListener('busy', (e) => {
+  if (e.detail && !document.getElementById('status').classList.contains('error')) setStatus('working…', { busy: true });
+});
+
+// ------------------------------------------------------------------ panels
+setupRenderingPanel(viewer);
+
+const collectionPanel = new CollectionPanel({
+  onSelect: (s) => selectShape(s.name),
+  onAdd: (file) => addShape(file),
+  onRemove: (s) => removeShape(s),
+});
+
+const explore = new ExplorePanel({
+  onPickP: (p) => pickPart(p),
+  onPickQ: (q) => selectEdge(ui.p, q),
+  onSlide: (values) => slide(values),
+  onFitOptions: () => refreshFits(),
+  onChooseFit: (i) => chooseFit(i),
+  onSelectFit: () => exchange(),
+  onEdit: (kind) => startEdit(kind),
+  onAccept: () => acceptEdit(),
+  onCancel: () => cancelEdit(),
+  onGizmoMode: (m) => viewer.setGizmoMode(m),
+  onDeleteEdge: () => act([{ op: 'delete_edge' }], 'edge deleted'),
+  onUndo: () => act([{ op: 'undo' }], 'undone'),
+  onRedo: () => act([{ op: 'redo' }], 'redone'),
+  onExport: (format) => exportShape(format),
+  onAnalyze: () => jobs.analyze(),
+});
+
+const jobs = new JobRunner({
+  onProgress: (job) => explore.setAnalyzeState(`${job.message || job.state} ${Math.round((job.progress || 0) * 100)}%`,
+    { running: true, progress: job.progress || 0 }),
+  onDone: async () => {
+    explore.setAnalyzeState('parameterization done');
+    await loadCollection();
+    if (!session.id) { // the page started before the collection was analyzed
+      await session.open();
+      hook.sessionId = session.id;
+      applyState(session.state);
+    }
+    // Sessions keep the old context until they select a shape again.
+    const name = session.state?.shape?.origin_shape || ui.collection.shapes?.[0]?.name;
+    if (name) await selectShape(name);
+    setStatus('parameterization done: the collection can be explored');
+  },
+  onFailed: (job) => {
+    explore.setAnalyzeState('parameterization failed');
+    showError(new Error(job.error || job.message || 'the job failed'), 'parameterization');
+  },
+  onError: (e) => { explore.setAnalyzeState(''); showError(e, 'parameterization'); },
+});
+
+viewer.addEventListener('pick', (e) => onPick(e.detail));
+
+window.addEventListener('keydown', (e) => {
+  if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement) return;
+  if (ui.editing) {
+    const mode = { w: 'translate', e: 'rotate', r: 'scale' }[e.key.toLowerCase()];
+    if (mode) { viewer.setGizmoMode(mode); explore.setGizmoMode(mode); }
+    if (e.key === 'Enter') acceptEdit();
+    if (e.key === 'Escape') cancelEdit();
+  } else if ((e.ctrlKey || e.metaKey) && e.key.toLowerCase() === 'z') {
+    e.preventDefault();
+    act([{ op: e.shiftKey ? 'redo' : 'undo' }]);
+  }
+});
+
+// ------------------------------------------------------------------ state → page
+session.addEventListener('state', (e) => applyState(e.detail));
+
+function currentShape() { return session.state?.shape || null; }
+
+function applyState(state) {
+  hook.state = state;
+  const shape = state?.shape || null;
+  const sel = shape?.selection || null;
+  if (sel) {
+    ui.p = sel.moving;
+    ui.q = sel.anchor;
+  } else {
+    ui.q = null;
+  }
+  if (shape && ui.p != null && !shape.parts.some((x) => x.index === ui.p)) { ui.p = null; ui.q = null; }
+  if (!shape) { ui.p = null; ui.q = null; }
+  renderState();
+}
+
+function selectedEdge() {
+  const shape = currentShape();
+  const sel = shape?.selection;
+  if (!sel || sel.edge == null) return null;
+  return shape.edges.find((e) => e.index === sel.edge) || null;
+}
+
+function renderState() {
+  const state = session.state;
+  const shape = currentShape();
+  document.getElementById('shape-name').textContent = shape ? shape.name : '(no shape)';
+  document.getElementById('caption-current').textContent = shape ? `current: ${shape.name}` : '';
+  document.getElementById('history-info').textContent = state
+    ? `history ${state.history ?? 0}${state.cursor != null && state.cursor >= 0 ? ` · at ${state.cursor + 1}` : ''}` : '';
+  collectionPanel.setCurrent(shape?.origin_shape || null);
+  explore.setParts(shape, ui.p, ui.q);
+  const edge = ui.q != null ? selectedEdge() : null;
+  explore.setEdge(edge, edge?.relation ? ui.relations.get(edge.relation) : null);
+  explore.setHistory(state);
+  viewer.setOverlay(state, { p: ui.p, q: ui.q });
+  updateButtons();
+}
+
+function updateButtons() {
+  const state = session.state;
+  explore.setButtons({
+    hasShape: !!state?.has_shape,
+    hasEdge: !!selectedEdge() && ui.q != null,
+    hasP: ui.p != null,
+    hasFit: ui.fits.length > 0,
+    canUndo: !!state?.can_undo,
+    canRedo: !!state?.can_redo,
+    editing: !!ui.editing,
+    analyzed: !!ui.collection?.analyzed,
+  });
+}
+
+// ------------------------------------------------------------------ collection
+async function loadCollection() {
+  const c = await api.collection();
+  ui.collection = c;
+  ui.palette = [];
+  for (const l of c.labels || []) ui.palette[l.index] = new THREE.Color(l.color);
+  ui.relations = new Map((c.relations || []).map((r) => [r.name, r]));
+  viewer.setPalette(ui.palette);
+  thumbs.clear();
+  collectionPanel.setShapes(c.shapes || []);
+  explore.setLabels(c.labels || []);
+  document.getElementById('collection-name').textContent =
+    `${c.name}${c.family ? ' · ' + c.family : ''} · ${c.analyzed ? (c.analysis_stale ? 'analysis stale' : 'analyzed') : 'not analyzed'}`;
+  explore.setAnalyzeState(c.analyzed ? (c.analysis_stale ? 'stale: run it again' : 'done') : 'needed before exploring');
+  renderLegend(c.labels || []);
+}
+
+function renderLegend(labels) {
+  const el = document.getElementById('viewer-legend');
+  el.replaceChildren(...labels.map((l) => {
+    const s = document.createElement('span');
+    const sw = document.createElement('span');
+    sw.className = 'swatch';
+    sw.style.background = l.color;
+    s.append(sw, document.createTextNode(l.name));
+    return s;
+  }));
+}
+
+async function addShape(file) {
+  const ext = (file.name.split('.').pop() || '').toLowerCase();
+  const name = file.name.replace(/\.[^.]+$/, '');
+  try {
+    setStatus(`adding ${file.name}…`, { busy: true });
+    const r = await api.addShape(name, ext, await file.arrayBuffer());
+    await loadCollection();
+    setStatus(`added ${r?.name ?? name}; run the parameterization to explore with it`);
+  } catch (e) { showError(e, `add ${file.name}`); }
+}
+
+async function removeShape(s) {
+  try {
+    await api.removeShape(s.index);
+    meshes.clear();
+    await loadCollection();
+    setStatus(`removed ${s.name}`);
+  } catch (e) { showError(e, `remove ${s.name}`); }
+}
+
+// ------------------------------------------------------------------ session mesh
+async function reloadSessionMesh({ refit = false } = {}) {
+  const shape = currentShape();
+  if (!shape) { viewer.clearCurrent(); return; }
+  const buf = await api.sessionMesh(session.id);
+  viewer.setCurrentMesh(decodeMesh(buf), { refit: refit || !viewer.current });
+  ui.shapeKey = `${shape.name}/${session.state.cursor}`;
+}
+
+/** Run steps; refresh the mesh when the server says so. Errors go to the status bar. */
+async function act(steps, done = null, { refit = false, fits = true } = {}) {
+  if (ui.editing) cancelEdit();
+  try {
+    const res = await session.run(steps);
+    if (res.mesh_changed) await reloadSessionMesh({ refit });
+    if (fits) await refreshFits({ quiet: true });
+    if (done) setStatus(done);
+    else setStatus('ready');
+    reportTiming(res);
+    return res;
+  } catch (e) {
+    showError(e, steps.map((s) => s.op).join(', '));
+    hook.errors.push(e.message);
+    // The session keeps the states before a failing step: show them.
+    try { await session.refresh(); await reloadSessionMesh(); } catch { /* keep the message */ }
+    return null;
+  }
+}
+
+async function selectShape(name) {
+  ui.p = null; ui.q = null; ui.fits = []; ui.chosenFit = 0;
+  viewer.clearPreview();
+  hook.preview = null;
+  explore.setFits([], 0);
+  await act([{ op: 'select_shape', shape: name }], `shape ${name}`, { refit: true, fits: false });
+}
+
+// ------------------------------------------------------------------ picking and edges
+function onPick({ part, shift }) {
+  if (ui.editing) return;
+  if (part == null || part < 0) {
+    if (!shift) pickPart(null);
+    return;
+  }
+  if (shift && ui.p != null && part !== ui.p) {
+    if (!adjacentParts(currentShape(), ui.p).includes(part)) {
+      setStatus(`parts ${ui.p} and ${part} are not adjacent`, { error: true });
+      return;
+    }
+    selectEdge(ui.p, part);
+    return;
+  }
+  pickPart(part);
+}
+
+function pickPart(p) {
+  ui.p = p;
+  ui.q = null;
+  const shape = currentShape();
+  const part = shape?.parts.find((x) => x.index === p);
+  renderState();
+  if (part) setStatus(`part ${p} (${part.label_name}) selected: shift-click an adjacent part or pick q`);
+}
+
+async function selectEdge(p, q) {
+  if (p == null || q == null) return;
+  ui.p = p; ui.q = q;
+  const r = await act([{ op: 'select_edge', edge: [p, q] }], null, { fits: false });
+  if (r) {
+    const e = selectedEdge();
+    setStatus(`edge ${p}–${q}${e?.relation ? ' (' + e.relation + ')' : ''} selected`);
+    await refreshFits({ quiet: true });
+  }
+}
+
+// ------------------------------------------------------------------ sliders and best fits
+function bestFitStep() {
+  return { op: 'best_fit', ...explore.fitOptions() };
+}
+
+/** A slider move: coalesced, at most one request in flight, the latest values win. */
+async function slide() {
+  const tInput = performance.now();
+  let sent = null;
+  try {
+    pendingPreview++;
+    const res = await session.runLatest('slide', () => {
+      sent = { values: explore.sliderValues(), t: performance.now() };
+      return { steps: [{ op: 'set_parameters', values: sent.values }, bestFitStep()] };
+    });
+    if (!res) return; // superseded by a newer move
+    const tResponse = performance.now();
+    const fits = res.results?.[1]?.result || [];
+    await showFits(fits, 0);
+    await viewer.nextFrame();
+    const tFrame = performance.now();
+    const timing = {
+      values: sent.values,
+      server_ms: res.timing_ms?.engine ?? null,
+      request_ms: tResponse - sent.t,
+      render_ms: tFrame - tResponse,
+      total_ms: tFrame - sent.t,
+      since_input_ms: tFrame - tInput,
+      preview: hook.preview?.name ?? null,
+    };
+    hook.lastTiming = timing;
+    hook.timings.push(timing);
+    if (!session._coalesced.has('slide')) explore.setSliderValues(selectedEdge()?.parameters || []);
+    setTiming(`engine ${fmt(timing.server_ms)} ms · request ${fmt(timing.request_ms)} ms · render ${fmt(timing.render_ms)} ms`);
+    const notices = (res.results || []).flatMap((r) => r.notices || []);
+    setStatus(notices.length ? notices.join('; ') : `best fit ${hook.preview?.name ?? '—'}`);
+  } catch (e) {
+    showError(e, 'parameters');
+    hook.errors.push(e.message);
+  } finally {
+    pendingPreview--;
+  }
+}
+
+/** Best fits for the current parameters (after edge selection, option changes, edits). */
+async function refreshFits({ quiet = false } = {}) {
+  const edge = selectedEdge();
+  if (!edge || ui.q == null || !edge.relation || !(edge.parameters || []).length) {
+    ui.fits = [];
+    explore.setFits([], 0);
+    viewer.clearPreview();
+    hook.preview = null;
+    hook.lastFits = [];
+    updateButtons();
+    return;
+  }
+  try {
+    pendingPreview++;
+    const res = await session.runLatest('fits', () => ({ steps: [bestFitStep()] }));
+    if (!res) return;
+    await showFits(res.results?.[0]?.result || [], 0);
+    if (!quiet) setStatus(`best fit ${hook.preview?.name ?? '—'}`);
+  } catch (e) {
+    if (!quiet || !(e instanceof ApiError && e.status === 422)) showError(e, 'best fit');
+  } finally {
+    pendingPreview--;
+  }
+}
+
+async function showFits(fits, chosen) {
+  ui.fits = fits;
+  ui.chosenFit = Math.min(chosen, Math.max(0, fits.length - 1));
+  hook.lastFits = fits;
+  explore.setFits(fits, ui.chosenFit);
+  updateButtons();
+  await showPreview(ui.chosenFit);
+  for (const f of fits) meshes.get(f.shape).catch(() => {}); // prefetch: choosing a fit is instant
+  scheduleThumbnails();
+}
+
+async function showPreview(i) {
+  const f = ui.fits[i];
+  if (!f) { viewer.clearPreview(); hook.preview = null; return; }
+  const mesh = await meshes.get(f.shape);
+  if (ui.fits[i] !== f) return; // replaced meanwhile
+  viewer.setPreview(f.shape, mesh);
+  hook.preview = { shape: f.shape, name: f.name, rank: f.rank ?? i + 1 };
+  document.getElementById('caption-preview').textContent = `best fit ${f.rank ?? i + 1}: ${f.name}`;
+}
+
+async function chooseFit(i) {
+  ui.chosenFit = i;
+  explore.chooseFit(i);
+  try { await showPreview(i); await viewer.nextFrame(); } catch (e) { showError(e, 'preview'); }
+}
+
+let thumbTimer = null;
+function scheduleThumbnails() {
+  clearTimeout(thumbTimer);
+  thumbTimer = setTimeout(async () => {
+    const fits = ui.fits;
+    for (let i = 0; i < fits.length; ++i) {
+      if (hook.busy || fits !== ui.fits) { scheduleThumbnails(); return; }
+      try {
+        const mesh = await meshes.get(fits[i].shape);
+        const c = explore.fitCanvas(i);
+        if (c && fits === ui.fits) thumbs.draw(c, fits[i].shape, mesh, ui.palette);
+      } catch { /* a thumbnail is optional */ }
+      await new Promise((r) => setTimeout(r, 0));
+    }
+  }, 250);
+}
+
+// ------------------------------------------------------------------ synthesis
+async function exchange() {
+  const f = ui.fits[ui.chosenFit];
+  if (!f) return;
+  const rank = f.rank ?? ui.chosenFit + 1;
+  const res = await act([{ op: 'exchange', best_fit: rank }], null, { fits: false });
+  if (!res) return;
+  const r = res.results?.[0]?.result;
+  viewer.clearPreview();
+  hook.preview = null;
+  await refreshFits({ quiet: true });
+  setStatus(`exchanged with ${r?.donor ?? f.name}${r?.notices?.length ? ': ' + r.notices.join('; ') : ''}`);
+}
+
+function exportShape(format) {
+  if (!session.id) return;
+  const a = document.createElement('a');
+  a.href = api.exportUrl(session.id, format);
+  a.download = '';
+  document.body.appendChild(a);
+  a.click();
+  a.remove();
+  setStatus(`exporting ${format.toUpperCase()}…`);
+}
+
+// ------------------------------------------------------------------ edit mode (gizmo, copy)
+function startEdit(kind) {
+  const shape = currentShape();
+  const part = shape?.parts.find((x) => x.index === ui.p);
+  if (!part || ui.q == null) return;
+  ui.editing = kind;
+  viewer.startEdit(drawnObb(part), 'translate');
+  explore.setGizmoMode('translate');
+  updateButtons();
+  setStatus(kind === 'copy'
+    ? 'place the copy of the part with the gizmo (it must cross the OBB of q), then Accept'
+    : 'move, rotate or scale the OBB (W/E/R), then Accept');
+}
+
+function cancelEdit() {
+  if (!ui.editing) return;
+  ui.editing = null;
+  viewer.stopEdit();
+  updateButtons();
+  setStatus('edit cancelled');
+}
+
+async function acceptEdit() {
+  if (!ui.editing) return;
+  const kind = ui.editing;
+  let step;
+  if (kind === 'gizmo') {
+    step = { op: 'gizmo', matrix: viewer.editTransform().toArray() }; // column-major
+  } else {
+    const t = viewer.editTransformAboutCenter();
+    step = { op: 'copy_part', part: ui.p, to: ui.q, translate: t.translate, scale: t.scale };
+    if (t.rotate.radians > 1e-9) step.rotate = t.rotate;
+    const label = explore.proxyLabel();
+    if (label) step.label = label;
+  }
+  ui.editing = null;
+  viewer.stopEdit();
+  updateButtons();
+  try {
+    pendingPreview++;
+    const res = await session.run([step, bestFitStep()].filter(Boolean));
+    if (res.mesh_changed) await reloadSessionMesh();
+    explore.setSliderValues(selectedEdge()?.parameters || [], { force: true });
+    await showFits(res.results?.[1]?.result || [], 0);
+    const notices = (res.results || []).flatMap((r) => r.notices || []);
+    setStatus((kind === 'copy' ? 'part copied' : 'OBB edit accepted') + (notices.length ? ': ' + notices.join('; ') : ''));
+    reportTiming(res);
+  } catch (e) {
+    showError(e, kind === 'copy' ? 'copy part' : 'gizmo');
+    hook.errors.push(e.message);
+    try { await session.refresh(); await reloadSessionMesh(); } catch { /* keep the message */ }
+  } finally {
+    pendingPreview--;
+  }
+}
+
+// ------------------------------------------------------------------ misc
+function fmt(x) { return x == null ? '—' : Number(x).toFixed(1); }
+
+function reportTiming(res) {
+  if (res?.timing_ms?.engine != null) setTiming(`engine ${fmt(res.timing_ms.engine)} ms`);
+}
+
+// ------------------------------------------------------------------ start
+async function start() {
+  try {
+    setStatus('loading the collection…', { busy: true });
+    await loadCollection();
+    performance.mark('partsynth:collection');
+    let resumed = false;
+    try {
+      ({ resumed } = await session.open());
+    } catch (e) {
+      if (!(e instanceof ApiError) || e.status !== 409) throw e;
+      // No session without an analyzed collection: the parameterization comes first.
+      hook.ready = true;
+      hook.readyAt = performance.now();
+      setStatus(`${e.message} — run the parameterization first`, { error: true });
+      return;
+    }
+    hook.sessionId = session.id;
+    performance.mark('partsynth:session');
+    applyState(session.state);
+    if (session.state?.has_shape) {
+      await reloadSessionMesh({ refit: true });
+      if (session.state.last_fits?.length && selectedEdge()) await showFits(session.state.last_fits, 0);
+    } else if (ui.collection.shapes?.length) {
+      await selectShape(ui.collection.shapes[0].name);
+    }
+    performance.mark('partsynth:shape');
+    await viewer.nextFrame();
+    performance.mark('partsynth:ready');
+    hook.loadMs = performance.now() - t_start;
+    hook.readyAt = performance.now(); // since navigation start
+    hook.ready = true;
+    setStatus(`${resumed ? 'session resumed' : 'new session'} · ${ui.collection.analyzed ? 'click a part, shift-click an adjacent one' : 'run the parameterization to explore'}`);
+    document.body.dataset.ready = '1';
+  } catch (e) {
+    showError(e, 'start');
+    hook.errors.push(e.message);
+  }
+}
+
+start();
