@@ -62,6 +62,13 @@ int run_serve(ServeSettings& s, const GlobalOptions& global) {
       if (stopping) srv.stop();  // repeated: a signal may come before listen() runs
     }
   });
+  // Build the /api/collection answer (it reads every shape: 1.3 s for 400 chairs) before the
+  // URL is announced, so a browser's first page load does not wait for it.
+  try {
+    (void)srv.state().collection.collection_json();
+  } catch (const std::exception&) {
+    // the first request reports the problem as a JSON error
+  }
   std::printf("serving %s\n", srv.url().c_str());
   std::fflush(stdout);
   if (!global.quiet) {
