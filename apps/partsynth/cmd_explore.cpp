@@ -7,7 +7,7 @@
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
-#include "partsynth/up_axis.h"
+#include "partsynth/session_context.h"
 #include "partsynth/core/error.h"
 #include "partsynth/explore/explore_json.h"
 #include "partsynth/explore/session.h"
@@ -61,12 +61,7 @@ int run_explore(const ExploreSettings& s) {
   const auto colon = s.edge.find(':');
   if (colon == std::string::npos || colon == 0 || colon + 1 == s.edge.size())
     throw UsageError("--edge expects P:Q (part indices or label names), got '" + s.edge + "'");
-  Database db = Database::open(s.db);
-  auto ctx = std::make_shared<const CollectionContext>(load_collection_context(db, [&] {
-    SpatialFeatureOptions f;
-    f.up = parse_up_axis(s.up);
-    return f;
-  }()));
+  const auto ctx = open_session_context(s.db, s.up);
   Session session(ctx);
   session.select_shape(s.shape);
   const EdgeSelection sel = session.select_edge(s.edge.substr(0, colon), s.edge.substr(colon + 1));

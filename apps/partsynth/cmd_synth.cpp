@@ -8,7 +8,7 @@
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
-#include "partsynth/up_axis.h"
+#include "partsynth/session_context.h"
 #include "partsynth/core/error.h"
 #include "partsynth/synth/export_session_shape.h"
 #include "partsynth/synth/synth_script.h"
@@ -64,12 +64,7 @@ int run_synth(const SynthSettings& s) {
   if (ext != ".obj" && ext != ".ply" && ext != ".glb")
     throw UsageError("-o must name a .obj, .ply or .glb file (got '" + s.out.string() + "')");
   const Script script = load_script(s.script);  // validated before anything runs
-  Database db = Database::open(s.db);
-  auto ctx = std::make_shared<const CollectionContext>(load_collection_context(db, [&] {
-    SpatialFeatureOptions f;
-    f.up = parse_up_axis(s.up);
-    return f;
-  }()));
+  const auto ctx = open_session_context(s.db, s.up);
   Session session(ctx);
   const ScriptRun run = run_script(session, script, std::filesystem::current_path());
   if (!session.has_shape()) throw UsageError(s.script.string() + ": the script selects no shape");
@@ -79,8 +74,7 @@ int run_synth(const SynthSettings& s) {
   if (s.json) {
     nlohmann::json steps = nlohmann::json::array();
     for (const StepReport& r : run.steps)
-      steps.push_back(
-          {{"index", r.index}, {"op", r.op}, {"result", r.result}, {"notices", r.notices}});
+      steps.push_back(step_report_to_json(r));
     std::printf("%s\n", nlohmann::json({{"steps", steps},
                                         {"output", s.out.string()},
                                         {"faces", session.shape().mesh().num_faces()},
