@@ -33,10 +33,9 @@ const Chairs& chairs() {
   return c;
 }
 
-/// The settings of tests/coanalysis/clustering/coseg_chairs_test.cpp (defaults, no gc/cf).
+/// The settings of tests/coanalysis/clustering/coseg_chairs_test.cpp: the defaults.
 CoanalysisOptions chair_options(bool refine) {
   CoanalysisOptions o;
-  o.features.weights = {{"gc", 0}, {"cf", 0}};
   o.refine = refine;
   return o;
 }

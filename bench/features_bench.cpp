@@ -5,9 +5,11 @@
 //   build-features/bench/features_bench [--benchmark_repetitions=5]
 //
 // Before the Google Benchmark table, a summary (medians of repeated runs) is printed:
-// CGAL (single-threaded, as CGAL is) vs ours on 1 and on 2 threads.
+// CGAL (single-threaded, as CGAL is) vs ours on 1 and on 2 threads, wall clock, and the CPU-time
+// ratio on 1 thread (steadier on a loaded machine).
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
@@ -96,10 +98,26 @@ double seconds(const std::function<void()>& f) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-double median_seconds(int runs, const std::function<void()>& f) {
-  std::vector<double> t;
-  for (int i = 0; i < runs; ++i) t.push_back(seconds(f));
+/// CPU time of the whole process (all threads), in seconds.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// Median wall-clock time of `runs` calls of f; `cpu` (optional) gets the median process CPU
+/// time of the same calls (on a loaded machine, less disturbed by other processes than the wall
+/// clock).
+double median_seconds(int runs, const std::function<void()>& f, double* cpu = nullptr) {
+  std::vector<double> t, c;
+  for (int i = 0; i < runs; ++i) {
+    const double c0 = cpu_seconds();
+    t.push_back(seconds(f));
+    c.push_back(cpu_seconds() - c0);
+  }
   std::sort(t.begin(), t.end());
+  std::sort(c.begin(), c.end());
+  if (cpu) *cpu = c[c.size() / 2];
   return t[t.size() / 2];
 }
 
@@ -107,18 +125,22 @@ void summary(const Mesh& mesh, const std::string& name, int cgal_runs) {
   std::vector<int> face_of;
   peer::CgalMesh sm = peer::to_cgal(mesh, face_of);
   std::vector<double> theirs;
-  const double t_cgal = median_seconds(cgal_runs, [&] { theirs = peer::cgal_sdf(sm, 25, 120); });
+  double c_cgal = 0, c1 = 0;
+  const double t_cgal =
+      median_seconds(cgal_runs, [&] { theirs = peer::cgal_sdf(sm, 25, 120); }, &c_cgal);
   Eigen::VectorXd ours;
   double t1 = 0, t2 = 0;
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-    t1 = median_seconds(5, [&] { ours = sdf_feature(mesh, {25, 120}); });
+    t1 = median_seconds(5, [&] { ours = sdf_feature(mesh, {25, 120}); }, &c1);
   }
   t2 = median_seconds(5, [&] { ours = sdf_feature(mesh, {25, 120}); });
   std::vector<double> smoothed = peer::cgal_sdf(sm, 25, 120, true);
   std::printf("SDF %-26s %6d faces: CGAL %.3f s | ours 1 thread %.4f s (%.1fx) | 2 threads %.4f s "
-              "(%.1fx) | Pearson r vs CGAL raw %.3f, vs CGAL postprocessed %.3f\n",
-              name.c_str(), mesh.num_faces(), t_cgal, t1, t_cgal / t1, t2, t_cgal / t2,
+              "(%.1fx) | CPU time CGAL %.3f s, ours 1 thread %.4f s (%.1fx) | Pearson r vs CGAL raw "
+              "%.3f, vs CGAL postprocessed %.3f\n",
+              name.c_str(), mesh.num_faces(), t_cgal, t1, t_cgal / t1, t2, t_cgal / t2, c_cgal, c1,
+              c_cgal / c1,
               peer::sdf_correlation(ours, theirs, face_of),
               peer::sdf_correlation(ours, smoothed, face_of));
 }

@@ -64,3 +64,15 @@ add_test(NAME e2e_viewer
          COMMAND node ${PROJECT_SOURCE_DIR}/tests/e2e/viewer.test.mjs $<TARGET_FILE:partsynth>
                  ${PROJECT_BINARY_DIR}/e2e-artifacts)
 set_tests_properties(e2e_viewer PROPERTIES TIMEOUT 900 RESOURCE_LOCK browser)
+# The co-analysis panels (feature color map, coanalyze job with progress, label painting by
+# click / shift-click / ctrl-click, save and reload) on a 12-chair sample.
+add_test(NAME e2e_coanalysis
+         COMMAND node ${PROJECT_SOURCE_DIR}/tests/e2e/coanalysis.test.mjs $<TARGET_FILE:partsynth>
+                 ${PROJECT_BINARY_DIR}/e2e-coanalysis-artifacts)
+set_tests_properties(e2e_coanalysis PROPERTIES TIMEOUT 900 RESOURCE_LOCK browser)
+# The editing and collection features of the viewer (copy, proxy, delete edge, upload, remove,
+# the parameterization job, fit options, gizmo modes, error messages) on a 40-chair sample.
+add_test(NAME e2e_viewer_edit
+         COMMAND node ${PROJECT_SOURCE_DIR}/tests/e2e/viewer_edit.test.mjs $<TARGET_FILE:partsynth>
+                 ${PROJECT_BINARY_DIR}/e2e-edit-artifacts)
+set_tests_properties(e2e_viewer_edit PROPERTIES TIMEOUT 900 RESOURCE_LOCK browser)

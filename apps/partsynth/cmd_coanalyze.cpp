@@ -1,17 +1,15 @@
 // `partsynth coanalyze DB`: the co-analysis stage (thesis §4.2): features, segmentation,
 // clustering, optional refinement; writes consistent per-face labels into the database.
-#include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
 #include "partsynth/up_axis.h"
+#include "partsynth/weights_option.h"
 #include "partsynth/coanalysis/clustering/make_clustering_algorithm.h"
 #include "partsynth/coanalysis/coanalyze.h"
 #include "partsynth/coanalysis/segmentation/segmentation_registry.h"
@@ -29,39 +27,9 @@ struct CoanalyzeSettings {
   bool json = false;
 };
 
-/// "agd=1,sdf=0.5" -> weights per feature name (known names only, values >= 0).
-std::map<std::string, double> parse_weights(const std::string& text) {
-  std::map<std::string, double> w;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
-    const auto eq = item.find('=');
-    if (eq == std::string::npos) throw UsageError("--weights: expected NAME=VALUE, got '" + item + "'");
-    const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
-    const auto& known = feature_names();
-    if (std::find(known.begin(), known.end(), name) == known.end()) {
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw UsageError("--weights: unknown feature '" + name + "' (known: " + list + ")");
-    }
-    double v = 0;
-    try {
-      size_t used = 0;
-      v = std::stod(value, &used);
-      if (used != value.size()) throw std::invalid_argument(value);
-    } catch (const std::exception&) {
-      throw UsageError("--weights: '" + value + "' is not a number (feature " + name + ")");
-    }
-    if (!(v >= 0) || !std::isfinite(v)) throw UsageError("--weights: " + name + " must be >= 0");
-    w[name] = v;
-  }
-  return w;
-}
-
 int run_coanalyze(CoanalyzeSettings s) {
   s.options.features.up = parse_up_axis(s.up);
-  s.options.features.weights = parse_weights(s.weights);
+  s.options.features.weights = parse_weights_option(s.weights, coanalysis_feature_weights());
   Database db = Database::open(s.db);
   const CoanalyzeReport r = coanalyze_database(db, s.options);
   if (s.json) {
@@ -114,7 +82,8 @@ void add_coanalyze_command(CLI::App& root, const GlobalOptions&, Action& action)
   cmd->add_option("--iterations", s->options.refinement.iterations,
                   "Refinement: model/graph-cut rounds")->capture_default_str();
   cmd->add_option("--weights", s->weights,
-                  "Feature weights NAME=VALUE,... (agd, gc, cf, sdf, sc, normal, base; missing = 1, 0 = off)");
+                  "Feature weights NAME=VALUE,... (agd, gc, cf, sdf, sc, normal, base; 0 = off); "
+                  "defaults: gc=0, cf=0, every other feature 1");
   cmd->add_option("--up", s->up, "Up axis of the shapes: x, y, z, -x, -y, -z")->capture_default_str();
   cmd->add_flag("--keep-names", s->options.keep_names,
                 "Name new labels after the stored labels they overlap most");

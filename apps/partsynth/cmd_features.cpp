@@ -15,6 +15,7 @@
 #include "partsynth/core/error.h"
 #include "partsynth/store/database.h"
 #include "partsynth/up_axis.h"
+#include "partsynth/weights_option.h"
 
 namespace partsynth::cli {
 namespace {
@@ -27,25 +28,9 @@ struct FeaturesSettings {
   FeatureOptions options;
 };
 
-/// "name=value,name=value" into options.weights. @throws UsageError naming --weights.
+/// --weights into options.weights (missing = 1), validated. @throws UsageError naming --weights.
 void parse_weights(const std::string& text, FeatureOptions& o) {
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item.empty()) continue;
-    const size_t eq = item.find('=');
-    if (eq == std::string::npos) throw UsageError("--weights: expected NAME=VALUE, got '" + item + "'");
-    const std::string name = item.substr(0, eq);
-    double w = 0;
-    try {
-      size_t used = 0;
-      w = std::stod(item.substr(eq + 1), &used);
-      if (used != item.size() - eq - 1) throw std::invalid_argument("trailing");
-    } catch (const std::exception&) {
-      throw UsageError("--weights: '" + item.substr(eq + 1) + "' is not a number (" + name + ")");
-    }
-    o.weights[name] = w;
-  }
+  o.weights = parse_weights_option(text, o.weights);
   try {
     o.validate();
   } catch (const UsageError& e) {

@@ -131,6 +131,7 @@ async function scenario(context, url, db) {
 
   // ---------------------------------------------------------------- 4. drag the slider
   const slider = page.locator('#param-0');
+  await slider.scrollIntoViewIfNeeded();
   const box = await slider.boundingBox();
   const [min, max, val] = await slider.evaluate((el) => [Number(el.min), Number(el.max), Number(el.value)]);
   const thumbX = box.x + 5 + ((val - min) / (max - min)) * (box.width - 10);
@@ -254,12 +255,17 @@ async function scenario(context, url, db) {
   const all = timings;
   const fig = {
     machine: `${os.cpus().length}-core ${os.cpus()[0]?.model ?? ''}`.trim(),
+    load_average: os.loadavg(),
     load_ready_ms: Math.round(readyAt),
     load_wall_ms: loadWall,
     slider_moves: all.length,
     server_engine_ms_median: median(all.map((t) => t.server_ms)),
+    server_total_ms_median: median(all.map((t) => t.server_total_ms)),
     request_ms_median: median(all.map((t) => t.request_ms)),
+    page_ms_median: median(all.map((t) => t.apply_ms)),
     render_ms_median: median(all.map((t) => t.render_ms)),
+    preview_mesh_fetched: all.filter((t) => t.mesh_fetched).length,
+    first_shape_render_ms: await H(page, () => window.partsynth._viewer.renderStats.firstShapeMs ?? null),
     total_ms_median: median(all.map((t) => t.total_ms)),
     total_ms_max: Math.max(...all.map((t) => t.total_ms)),
   };
@@ -267,7 +273,10 @@ async function scenario(context, url, db) {
   console.log('speed (not asserted):');
   console.log(`  page load to ready: ${fig.load_ready_ms} ms (navigation start to window.partsynth.ready; wall ${loadWall} ms)`);
   console.log(`  slider change to preview on screen, median of ${fig.slider_moves}: total ${fig.total_ms_median.toFixed(1)} ms ` +
-    `(request ${fig.request_ms_median.toFixed(1)} ms incl. engine ${fig.server_engine_ms_median?.toFixed(2)} ms; render ${fig.render_ms_median.toFixed(1)} ms); max ${fig.total_ms_max.toFixed(1)} ms`);
+    `(request ${fig.request_ms_median.toFixed(1)} ms incl. server ${fig.server_total_ms_median?.toFixed(2)} ms of which engine ${fig.server_engine_ms_median?.toFixed(2)} ms; ` +
+    `page update ${fig.page_ms_median?.toFixed(1)} ms; render to the next frame ${fig.render_ms_median.toFixed(1)} ms); max ${fig.total_ms_max.toFixed(1)} ms; ` +
+    `${fig.preview_mesh_fetched} moves fetched a preview mesh`);
+  console.log(`  load average ${os.loadavg().map((x) => x.toFixed(1)).join(' ')}; first render of the shape ${fig.first_shape_render_ms?.toFixed(0)} ms`);
 }
 
 /** The previewed best fit equals what `partsynth explore … --set VALUES --json` reports. */

@@ -21,6 +21,7 @@ TEST(JobsApi, AnalyzeJobRunsWhileTheServerAnswers) {
   EXPECT_EQ(job.size(), 32u);
 
   bool saw_running = false, answered_while_running = false;
+  double last_progress = 0.0;
   json status;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
   while (std::chrono::steady_clock::now() < deadline) {
@@ -30,6 +31,8 @@ TEST(JobsApi, AnalyzeJobRunsWhileTheServerAnswers) {
     const double progress = status["progress"];
     EXPECT_GE(progress, 0.0);
     EXPECT_LE(progress, 1.0);
+    EXPECT_GE(progress, last_progress) << "progress went back";  // real, monotone fractions
+    last_progress = progress;
     if (status["state"] != "running") break;
     if (!saw_running) {
       saw_running = true;

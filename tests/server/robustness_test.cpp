@@ -61,10 +61,11 @@ TEST(Robustness, BadStepRequests) {
   // A session without a shape has no mesh yet.
   const std::string other = body_json(c.Post("/api/sessions"))["session"];
   EXPECT_EQ(error_status(c.Get(("/api/sessions/" + other + "/mesh").c_str())), 409);
-  // Jobs: unknown kind, not-yet-implemented kind.
+  // Jobs: unknown kind; a coanalyze job with a bad field is refused before it starts (this
+  // database is shared: a job must not run on it).
   EXPECT_EQ(error_status(post_json(c, "/api/jobs", {{"kind", "dance"}})), 400);
-  EXPECT_EQ(error_status(post_json(c, "/api/jobs", {{"kind", "coanalyze"}})), 501);
-  EXPECT_EQ(error_status(c.Get("/api/coanalysis/options")), 501);
+  EXPECT_EQ(error_status(post_json(c, "/api/jobs", {{"kind", "coanalyze"}, {"segments", 0}})), 400);
+  EXPECT_FALSE(srv.server().state().jobs.running());
   // Still alive.
   EXPECT_EQ(c.Get("/api/collection")->status, 200);
 }

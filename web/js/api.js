@@ -21,7 +21,9 @@ async function request(method, path, { json, body, headers = {}, binary = false 
   }
   let res;
   try {
-    res = await fetch(path, init);
+    // boot.js may have sent this GET already while the modules loaded.
+    const early = method === 'GET' ? window.partsynthBoot?.take?.(`GET ${path}`) : null;
+    res = await (early ? early.catch(() => fetch(path, init)) : fetch(path, init));
   } catch (e) {
     throw new ApiError(`cannot reach the server (${method} ${path}): ${e.message}`, 0, null);
   }
@@ -42,7 +44,20 @@ async function request(method, path, { json, body, headers = {}, binary = false 
   if (binary) return res.arrayBuffer();
   if (res.status === 204) return null;
   const text = await res.text();
-  return text ? JSON.parse(text) : null;
+  const parsed = text ? JSON.parse(text) : null;
+  const st = res.headers.get('Server-Timing');
+  if (st && parsed && typeof parsed === 'object') parsed.client_timing = { parsed: performance.now(), ...serverTiming(st) };
+  return parsed;
+}
+
+/** `Server-Timing: engine;dur=0.1, total;dur=0.9` -> {server_engine_ms: 0.1, server_total_ms: 0.9}. */
+function serverTiming(header) {
+  const out = {};
+  for (const part of header.split(',')) {
+    const m = part.trim().match(/^([\w-]+)\s*;.*?dur=([\d.]+)/);
+    if (m) out[`server_${m[1]}_ms`] = Number(m[2]);
+  }
+  return out;
 }
 
 export const api = {
@@ -55,11 +70,19 @@ export const api = {
 
   startJob: (kind, options = {}) => request('POST', '/api/jobs', { json: { kind, ...options } }),
   job: (id) => request('GET', `/api/jobs/${encodeURIComponent(id)}`),
+  cancelJob: (id) => request('DELETE', `/api/jobs/${encodeURIComponent(id)}`),
+
+  coanalysisOptions: () => request('GET', '/api/coanalysis/options'),
+  shapeFeature: (index, feature) =>
+    request('GET', `/api/shapes/${index}/features?feature=${encodeURIComponent(feature)}`),
+  putLabels: (index, labels) => request('PUT', `/api/shapes/${index}/labels`, { json: { labels } }),
+  addLabel: (name) => request('POST', '/api/labels', { json: { name } }),
 
   createSession: () => request('POST', '/api/sessions'),
   session: (id) => request('GET', `/api/sessions/${id}`),
   sessionMesh: (id) => request('GET', `/api/sessions/${id}/mesh`, { binary: true }),
-  steps: (id, steps) =>
-    request('POST', `/api/sessions/${id}/steps`, { json: Array.isArray(steps) ? { steps } : steps }),
+  /** `headers`: e.g. {'X-Preview-Mesh': '3,17'} (docs/API.md: the answer may carry the preview's mesh). */
+  steps: (id, steps, headers = {}) =>
+    request('POST', `/api/sessions/${id}/steps`, { json: Array.isArray(steps) ? { steps } : steps, headers }),
   exportUrl: (id, format) => `/api/sessions/${id}/export?format=${encodeURIComponent(format)}`,
 };

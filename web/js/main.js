@@ -3,18 +3,20 @@
 // sent to the server (docs/API.md), which does the math.
 import * as THREE from 'three';
 import { api, ApiError } from './api.js';
-import { decodeMesh } from './mesh.js';
+import { decodeMesh, base64ToBuffer } from './mesh.js';
 import { MeshCache } from './meshcache.js';
 import { SessionClient } from './session.js';
 import { setStatus, showError, setTiming } from './status.js';
-import { Thumbnails } from './thumbnails.js';
+import { Thumbnails, thumbnailKey } from './thumbnails.js';
 import { Viewer, drawnObb } from './viewer.js';
 import { setupRenderingPanel } from './panels/rendering.js';
 import { CollectionPanel } from './panels/collection.js';
 import { ExplorePanel, adjacentParts, findEdge } from './panels/explore.js';
 import { JobRunner } from './jobs.js';
+import { CoanalysisPanel } from './panels/coanalysis.js';
 
 const t_start = performance.now();
+performance.mark('partsynth:main'); // the modules are loaded and evaluated
 
 // ------------------------------------------------------------------ model of the page
 const ui = {
@@ -26,6 +28,7 @@ const ui = {
   fits: [],             // the k best fits shown
   chosenFit: 0,         // index into fits of the previewed fit
   editing: null,        // null | 'gizmo' | 'copy'
+  changing: 0,          // shape uploads / removals in progress
   shapeKey: null,       // identity of the displayed session mesh
 };
 
@@ -42,6 +45,9 @@ const hook = {
   pickFace: (face, opts = {}) => onPick({ face, part: viewer.current?.mesh.parts[face] ?? -1, shift: !!opts.shift }),
   canvasPointForPart: (part) => viewer.canvasPointForPart(part),
   gizmoHandlePoint: (name) => viewer.gizmoHandlePoint(name),
+  gizmoMode: () => viewer.gizmoMode(),
+  jobProgress: [],      // {state, progress, message} as the page showed them
+  thumbnailsRendered: () => thumbs.rendered,
   selection: () => ({ p: ui.p, q: ui.q }),
   loadMs: null,
 };
@@ -49,7 +55,11 @@ window.partsynth = hook;
 
 const viewer = new Viewer(document.getElementById('viewer'));
 hook._viewer = viewer;
-const thumbs = new Thumbnails(viewer.renderer);
+performance.mark('partsynth:viewer');
+viewer.precompile();
+performance.mark('partsynth:precompile');
+// Not while the collection changes: shape indices shift when one is removed.
+const thumbs = new Thumbnails(viewer.renderer, { isBusy: () => hook.busy || !hook.ready || ui.changing > 0 });
 const meshes = new MeshCache();
 const session = new SessionClient();
 let pendingPreview = 0;
@@ -62,7 +72,16 @@ session.addEventListener('busy', (e) => {
 setupRenderingPanel(viewer);
 
 const collectionPanel = new CollectionPanel({
-  onSelect: (s) => selectShape(s.name),
+  thumbnails: {
+    url: (s) => thumbs.url(shapeThumbKey(s)),
+    request: (s, done) => thumbs.request(shapeThumbKey(s), () => {
+      // By name at load time: indices shift when a shape is removed meanwhile.
+      const cur = ui.collection?.shapes?.find((x) => x.name === s.name);
+      if (!cur) return Promise.reject(new Error(`${s.name} was removed`));
+      return meshes.peek(cur.index) || api.shapeMesh(cur.index).then(decodeMesh);
+    }, ui.palette, (url) => done(url)),
+  },
+  onSelect: (s) => { coanalysis.setShape(s.index); if (session.id) selectShape(s.name); },
   onAdd: (file) => addShape(file),
   onRemove: (s) => removeShape(s),
 });
@@ -86,18 +105,25 @@ const explore = new ExplorePanel({
 });
 
 const jobs = new JobRunner({
-  onProgress: (job) => explore.setAnalyzeState(`${job.message || job.state} ${Math.round((job.progress || 0) * 100)}%`,
-    { running: true, progress: job.progress || 0 }),
-  onDone: async () => {
-    explore.setAnalyzeState('parameterization done');
+  onProgress: (job) => {
+    hook.jobProgress.push({ state: job.state, progress: job.progress || 0, message: job.message });
+    explore.setAnalyzeState(`${job.message || job.state} ${Math.round((job.progress || 0) * 100)}%`,
+      { running: true, progress: job.progress || 0 });
+  },
+  onDone: async (job) => {
+    hook.jobProgress.push({ state: job.state, progress: job.progress, message: job.message });
     await loadCollection();
+    explore.setAnalyzeState('parameterization done', { progress: 1 }); // the bar stays at 100 %
     if (!session.id) { // the page started before the collection was analyzed
       await session.open();
       hook.sessionId = session.id;
       applyState(session.state);
     }
     // Sessions keep the old context until they select a shape again.
-    const name = session.state?.shape?.origin_shape || ui.collection.shapes?.[0]?.name;
+    // (The shape shown before may have been removed meanwhile: then the first one.)
+    const names = new Set((ui.collection.shapes || []).map((s) => s.name));
+    const origin = session.state?.shape?.origin_shape;
+    const name = origin && names.has(origin) ? origin : ui.collection.shapes?.[0]?.name;
     if (name) await selectShape(name);
     setStatus('parameterization done: the collection can be explored');
   },
@@ -108,7 +134,18 @@ const jobs = new JobRunner({
   onError: (e) => { explore.setAnalyzeState(''); showError(e, 'parameterization'); },
 });
 
-viewer.addEventListener('pick', (e) => onPick(e.detail));
+// Co-analysis panels (features, segmentation, clustering, label painting): while its view is
+// on, the viewer shows the stored collection shape and painting takes the clicks.
+const coanalysis = new CoanalysisPanel({
+  viewer,
+  palette: () => ui.palette,
+  onView: (on) => { if (!on) reloadSessionMesh().then(() => renderState()).catch((e) => showError(e, 'session mesh')); },
+  onCollectionChanged: async () => { meshes.clear(); viewer.clearPreviewCache(); await loadCollection(); },
+});
+hook.coanalysis = coanalysis;
+coanalysis.init();
+
+viewer.addEventListener('pick', (e) => { if (!coanalysis.handlePick(e.detail)) onPick(e.detail); });
 
 window.addEventListener('keydown', (e) => {
   if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement) return;
@@ -158,6 +195,7 @@ function renderState() {
   document.getElementById('history-info').textContent = state
     ? `history ${state.history ?? 0}${state.cursor != null && state.cursor >= 0 ? ` · at ${state.cursor + 1}` : ''}` : '';
   collectionPanel.setCurrent(shape?.origin_shape || null);
+  coanalysis.setShapeByName(shape?.origin_shape || null);
   explore.setParts(shape, ui.p, ui.q);
   const edge = ui.q != null ? selectedEdge() : null;
   explore.setEdge(edge, edge?.relation ? ui.relations.get(edge.relation) : null);
@@ -183,6 +221,7 @@ function updateButtons() {
 // ------------------------------------------------------------------ collection
 async function loadCollection() {
   const c = await api.collection();
+  performance.mark('partsynth:collection-fetched');
   ui.collection = c;
   ui.palette = [];
   for (const l of c.labels || []) ui.palette[l.index] = new THREE.Color(l.color);
@@ -191,6 +230,7 @@ async function loadCollection() {
   thumbs.clear();
   collectionPanel.setShapes(c.shapes || []);
   explore.setLabels(c.labels || []);
+  coanalysis.setCollection(c);
   document.getElementById('collection-name').textContent =
     `${c.name}${c.family ? ' · ' + c.family : ''} · ${c.analyzed ? (c.analysis_stale ? 'analysis stale' : 'analyzed') : 'not analyzed'}`;
   explore.setAnalyzeState(c.analyzed ? (c.analysis_stale ? 'stale: run it again' : 'done') : 'needed before exploring');
@@ -212,26 +252,30 @@ function renderLegend(labels) {
 async function addShape(file) {
   const ext = (file.name.split('.').pop() || '').toLowerCase();
   const name = file.name.replace(/\.[^.]+$/, '');
+  ui.changing++;
   try {
     setStatus(`adding ${file.name}…`, { busy: true });
     const r = await api.addShape(name, ext, await file.arrayBuffer());
     await loadCollection();
     setStatus(`added ${r?.name ?? name}; run the parameterization to explore with it`);
-  } catch (e) { showError(e, `add ${file.name}`); }
+  } catch (e) { showError(e, `add ${file.name}`); } finally { ui.changing--; }
 }
 
 async function removeShape(s) {
+  ui.changing++;
   try {
     await api.removeShape(s.index);
-    meshes.clear();
+    meshes.clear(); // shape indices after the removed one shift
+    viewer.clearPreviewCache();
     await loadCollection();
     setStatus(`removed ${s.name}`);
-  } catch (e) { showError(e, `remove ${s.name}`); }
+  } catch (e) { showError(e, `remove ${s.name}`); } finally { ui.changing--; }
 }
 
 // ------------------------------------------------------------------ session mesh
 async function reloadSessionMesh({ refit = false } = {}) {
   const shape = currentShape();
+  if (coanalysis.active) return; // the co-analysis view shows the stored shape
   if (!shape) { viewer.clearCurrent(); return; }
   const buf = await api.sessionMesh(session.id);
   viewer.setCurrentMesh(decodeMesh(buf), { refit: refit || !viewer.current });
@@ -312,32 +356,43 @@ function bestFitStep() {
 /** A slider move: coalesced, at most one request in flight, the latest values win. */
 async function slide() {
   const tInput = performance.now();
+  thumbs.noteActivity();
   let sent = null;
   try {
     pendingPreview++;
     const res = await session.runLatest('slide', () => {
       sent = { values: explore.sliderValues(), t: performance.now() };
-      return { steps: [{ op: 'set_parameters', values: sent.values }, bestFitStep()] };
+      // The answer carries the new best fit's mesh when the page does not have it yet.
+      return { steps: [{ op: 'set_parameters', values: sent.values }, bestFitStep()], headers: previewMeshHeader() };
     });
     if (!res) return; // superseded by a newer move
-    const tResponse = performance.now();
+    const tApplied = performance.now(); // the state is applied to the panels and the overlay
     const fits = res.results?.[1]?.result || [];
+    const shipped = res.preview_mesh || null; // kept by the 'response' listener
+    const fetched = fits[0] ? !meshes.has(fitIndex(fits[0])) : false;
     await showFits(fits, 0);
-    await viewer.nextFrame();
+    // Draw the changed layers (overlay; preview when the best fit changed) now; the preview is
+    // on screen in the animation frame that follows.
+    await viewer.paintNow();
     const tFrame = performance.now();
+    const t = res.client_timing || {};
     const timing = {
       values: sent.values,
       server_ms: res.timing_ms?.engine ?? null,
-      request_ms: tResponse - sent.t,
-      render_ms: tFrame - tResponse,
+      server_total_ms: t.server_total_ms ?? null,
+      request_ms: (t.parsed ?? tApplied) - sent.t,
+      apply_ms: tApplied - (t.parsed ?? tApplied),
+      render_ms: tFrame - tApplied,
       total_ms: tFrame - sent.t,
       since_input_ms: tFrame - tInput,
       preview: hook.preview?.name ?? null,
+      mesh_fetched: fetched,
+      mesh_shipped: !!shipped,
     };
     hook.lastTiming = timing;
     hook.timings.push(timing);
     if (!session._coalesced.has('slide')) explore.setSliderValues(selectedEdge()?.parameters || []);
-    setTiming(`engine ${fmt(timing.server_ms)} ms · request ${fmt(timing.request_ms)} ms · render ${fmt(timing.render_ms)} ms`);
+    setTiming(`engine ${fmt(timing.server_ms)} ms · request ${fmt(timing.request_ms)} ms · page ${fmt(timing.apply_ms)} ms · render ${fmt(timing.render_ms)} ms`);
     const notices = (res.results || []).flatMap((r) => r.notices || []);
     setStatus(notices.length ? notices.join('; ') : `best fit ${hook.preview?.name ?? '—'}`);
   } catch (e) {
@@ -347,6 +402,24 @@ async function slide() {
     pendingPreview--;
   }
 }
+
+/** Asks the server to send the best fit's mesh along unless the page has it (docs/API.md). */
+/**
+ * The collection (database) index of a best fit: fits carry the index of the session's analysis,
+ * which differs after a shape was removed and before the parameterization runs again.
+ */
+function fitIndex(f) {
+  const s = ui.collection?.shapes?.find((x) => x.name === f.name);
+  return s ? s.index : f.shape;
+}
+
+function previewMeshHeader() { return { 'X-Preview-Mesh': meshes.keys().join(',') || 'none' }; }
+
+/** Keep the mesh an answer carried (before the next coalesced request lists what the page has). */
+session.addEventListener('response', (e) => {
+  const m = e.detail?.preview_mesh;
+  if (m && !meshes.has(m.shape)) meshes.put(m.shape, decodeMesh(base64ToBuffer(m.psm1)));
+});
 
 /** Best fits for the current parameters (after edge selection, option changes, edits). */
 async function refreshFits({ quiet = false } = {}) {
@@ -362,7 +435,7 @@ async function refreshFits({ quiet = false } = {}) {
   }
   try {
     pendingPreview++;
-    const res = await session.runLatest('fits', () => ({ steps: [bestFitStep()] }));
+    const res = await session.runLatest('fits', () => ({ steps: [bestFitStep()], headers: previewMeshHeader() }));
     if (!res) return;
     await showFits(res.results?.[0]?.result || [], 0);
     if (!quiet) setStatus(`best fit ${hook.preview?.name ?? '—'}`);
@@ -380,16 +453,23 @@ async function showFits(fits, chosen) {
   explore.setFits(fits, ui.chosenFit);
   updateButtons();
   await showPreview(ui.chosenFit);
-  for (const f of fits) meshes.get(f.shape).catch(() => {}); // prefetch: choosing a fit is instant
+  // Prefetch the other fits and build their preview objects: choosing one, or a slider move that
+  // makes it the best fit, only swaps which kept object is visible.
+  const gen = meshes.generation;
+  for (const f of fits) {
+    const i = fitIndex(f);
+    meshes.get(i).then((m) => gen === meshes.generation && viewer.preparePreview(i, m), () => {});
+  }
   scheduleThumbnails();
 }
 
 async function showPreview(i) {
   const f = ui.fits[i];
   if (!f) { viewer.clearPreview(); hook.preview = null; return; }
-  const mesh = await meshes.get(f.shape);
+  const index = fitIndex(f);
+  const mesh = await meshes.get(index);
   if (ui.fits[i] !== f) return; // replaced meanwhile
-  viewer.setPreview(f.shape, mesh);
+  viewer.setPreview(index, mesh);
   hook.preview = { shape: f.shape, name: f.name, rank: f.rank ?? i + 1 };
   document.getElementById('caption-preview').textContent = `best fit ${f.rank ?? i + 1}: ${f.name}`;
 }
@@ -400,22 +480,26 @@ async function chooseFit(i) {
   try { await showPreview(i); await viewer.nextFrame(); } catch (e) { showError(e, 'preview'); }
 }
 
-let thumbTimer = null;
+/** Thumbnails of the k best fits: drawn at once when cached, else queued for a quiet moment. */
 function scheduleThumbnails() {
-  clearTimeout(thumbTimer);
-  thumbTimer = setTimeout(async () => {
-    const fits = ui.fits;
-    for (let i = 0; i < fits.length; ++i) {
-      if (hook.busy || fits !== ui.fits) { scheduleThumbnails(); return; }
-      try {
-        const mesh = await meshes.get(fits[i].shape);
-        const c = explore.fitCanvas(i);
-        if (c && fits === ui.fits) thumbs.draw(c, fits[i].shape, mesh, ui.palette);
-      } catch { /* a thumbnail is optional */ }
-      await new Promise((r) => setTimeout(r, 0));
-    }
-  }, 250);
+  const fits = ui.fits;
+  const keys = new Set();
+  fits.forEach((f, i) => {
+    const s = ui.collection?.shapes?.find((x) => x.name === f.name);
+    if (!s) return;
+    const key = shapeThumbKey(s);
+    keys.add(key);
+    const c = explore.fitCanvas(i);
+    if (c && thumbs.paint(c, key)) return;
+    thumbs.request(key, () => meshes.get(s.index), ui.palette, () => {
+      const cc = ui.fits === fits ? explore.fitCanvas(i) : null;
+      if (cc) thumbs.paint(cc, key);
+      collectionPanel.thumbnailReady(s);
+    });
+  });
 }
+
+function shapeThumbKey(s) { return thumbnailKey(ui.collection?.name ?? '', s, ui.collection?.labels); }
 
 // ------------------------------------------------------------------ synthesis
 async function exchange() {
@@ -517,6 +601,7 @@ async function start() {
     } catch (e) {
       if (!(e instanceof ApiError) || e.status !== 409) throw e;
       // No session without an analyzed collection: the parameterization comes first.
+      await coanalysis.setActive(true); // the stored shapes can still be co-analyzed and painted
       hook.ready = true;
       hook.readyAt = performance.now();
       setStatus(`${e.message} — run the parameterization first`, { error: true });
@@ -539,6 +624,8 @@ async function start() {
     hook.ready = true;
     setStatus(`${resumed ? 'session resumed' : 'new session'} · ${ui.collection.analyzed ? 'click a part, shift-click an adjacent one' : 'run the parameterization to explore'}`);
     document.body.dataset.ready = '1';
+    // Not needed for the first paint: the preview's renderer and shader, before the first fit.
+    setTimeout(() => viewer.warmUpPreview().catch(() => {}), 0);
   } catch (e) {
     showError(e, 'start');
     hook.errors.push(e.message);

@@ -22,6 +22,15 @@ export function decodeMesh(buffer) {
   return { nv, nf, positions, indices, labels, parts };
 }
 
+/** The bytes of a base64 string (a mesh inside a JSON answer) as an ArrayBuffer. */
+export function base64ToBuffer(text) {
+  if (Uint8Array.fromBase64) return Uint8Array.fromBase64(text).buffer;
+  const bin = atob(text);
+  const out = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; ++i) out[i] = bin.charCodeAt(i);
+  return out.buffer;
+}
+
 /** Non-indexed geometry with normals and a color attribute (filled by colorGeometry). */
 export function buildGeometry(mesh) {
   const { nf, positions: P, indices: I } = mesh;

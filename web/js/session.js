@@ -48,7 +48,8 @@ export class SessionClient extends EventTarget {
 
   /**
    * Coalesced run: while a request is in flight, later calls with the same key replace the
-   * pending one; `build()` is called when the request is actually sent. Resolves with the
+   * pending one; `build()` is called when the request is actually sent and returns the steps
+   * (or {steps, headers}). Resolves with the
    * response of the request that carried this call's (or a newer) values, or null when
    * superseded.
    */
@@ -65,7 +66,7 @@ export class SessionClient extends EventTarget {
       this._enqueue(async () => {
         this._coalesced.delete(key);
         const req = entry.build();
-        return api.steps(this.id, req.steps ?? req).then((res) => ({ res, req }));
+        return api.steps(this.id, req.steps ?? req, req.headers).then((res) => ({ res, req }));
       }).then(({ res, req }) => {
         entry.waiters.forEach((w, i) => w.resolve(i === entry.waiters.length - 1 ? { ...res, request: req } : null));
       }, (err) => entry.waiters.forEach((w) => w.reject(err)));
@@ -81,6 +82,8 @@ export class SessionClient extends EventTarget {
       if (!this._busy) this.dispatchEvent(new CustomEvent('busy', { detail: false }));
     });
     return p.then((res) => {
+      // Before the next queued request is built (it may depend on what this answer carried).
+      if (res && res.res) this.dispatchEvent(new CustomEvent('response', { detail: res.res }));
       if (res && res.res && res.res.state) this._setState(res.res.state);
       else if (res && res.state) this._setState(res.state);
       return res;

@@ -2,12 +2,17 @@
 // the best-fit preview beside it, the OBBs of the selected part p and its symmetric parts, a line
 // between the OBB centers of p and q, contact centers, and the OBB gizmo of edit mode.
 // It only draws what the engine computed (OBB transforms come from the server) and renders on
-// demand (software WebGL: no animation loop, antialias off, no shadows).
+// demand (software WebGL: no animation loop, antialias off, no shadows), and only the layer that
+// changed: the current shape (main canvas) or the top layer with the preview and the OBB overlay
+// (preview.js, overlay.js). A slider move redraws the top layer; the current shape is not
+// re-rendered.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { buildGeometry, colorGeometry, facesByPart } from './mesh.js';
-import { obbMatrix, obbBox, obbCenter } from './obb.js';
+import { obbMatrix, obbBox } from './obb.js';
+import { OverlayLines, overlayItems } from './overlay.js';
+import { PreviewView } from './preview.js';
 
 const COLORS = { p: 0xffd23f, sym: 0xff8c42, q: 0x3fd2ff, line: 0xffffff, contact: 0xff3fb4,
   edit: 0x7cff6b };
@@ -38,16 +43,15 @@ export class Viewer extends EventTarget {
     this.controls.addEventListener('change', () => this.requestRender());
 
     this.material = new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide });
-    this.previewMaterial = new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide,
-      transparent: true, opacity: 0.92 });
+    this.previewMaterial = new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide });
     this.wireMaterial = new THREE.MeshBasicMaterial({ color: 0x111111, wireframe: true,
       transparent: true, opacity: 0.35 });
 
     this.current = null;   // { mesh (decoded), geometry, object, wire, partFaces }
-    this.preview = null;   // { shapeIndex, mesh, geometry, object, wire }
-    this.overlay = new THREE.Group();
-    this.contacts = new THREE.Group();
-    this.scene.add(this.overlay, this.contacts);
+    this.preview = null;   // { shapeIndex, mesh, geometry, object, wire } of the shown preview
+    this.overlay = new OverlayLines();
+    this.previewView = new PreviewView(container, { material: this.previewMaterial,
+      wireMaterial: this.wireMaterial, overlay: this.overlay });
 
     this.palette = [];
     this.flags = { labels: true, obbs: true, contacts: false, wireframe: false, preview: true };
@@ -58,29 +62,15 @@ export class Viewer extends EventTarget {
     this.gizmoTarget = new THREE.Object3D();
     this.gizmoBox = new THREE.LineSegments(obbBox(), new THREE.LineBasicMaterial({ color: COLORS.edit }));
     this.gizmoTarget.add(this.gizmoBox);
-    this.gizmo = new TransformControls(this.camera, this.canvas);
-    this.gizmo.setSize(0.9);
-    this.gizmoHelper = this.gizmo.getHelper();
-    this.gizmo.addEventListener('change', () => this.requestRender());
-    this.gizmo.addEventListener('dragging-changed', (e) => {
-      this.controls.enabled = !e.value;
-      if (e.value) this._gizmoDragged = true;
-    });
-    this.gizmo.addEventListener('objectChange', () => {
-      if (this.gizmo.mode === 'scale') { // similarity transforms only: keep the scale uniform
-        const s = this.gizmoTarget.scale;
-        const d = [s.x, s.y, s.z].map((v) => Math.abs(v - this._lastScale));
-        const u = [s.x, s.y, s.z][d.indexOf(Math.max(...d))];
-        s.setScalar(Math.max(u, 1e-3));
-        this._lastScale = s.x;
-      }
-      this.dispatchEvent(new CustomEvent('gizmochange'));
-    });
+    this.gizmo = null; // TransformControls, created on the first edit (0.2–0.5 s of set-up)
+    this.gizmoHelper = null;
     this.editing = false;
 
     this.raycaster = new THREE.Raycaster();
     this._renderQueued = false;
+    this._dirty = new Set();  // 'main', 'top' (preview and overlay): what the next frame redraws
     this._frameWaiters = [];
+    this.renderStats = { main: 0, top: 0 }; // layers drawn (tests, timing)
     this._setupPicking();
     new ResizeObserver(() => this.resize()).observe(container);
     this.resize();
@@ -90,55 +80,93 @@ export class Viewer extends EventTarget {
   resize() {
     const w = Math.max(1, this.container.clientWidth), h = Math.max(1, this.container.clientHeight);
     this.renderer.setSize(w, h, false);
+    this.previewView.setSize(w, h);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
     this.requestRender();
   }
 
-  requestRender() {
+  /**
+   * Redraw `layers` ('main', 'top'; default both: the camera moved) in the next animation frame;
+   * several requests before it are drawn once.
+   */
+  requestRender(layers = ['main', 'top']) {
+    for (const l of layers) this._dirty.add(l);
     if (this._renderQueued) return;
     this._renderQueued = true;
     requestAnimationFrame(() => {
       this._renderQueued = false;
-      this.renderer.render(this.scene, this.camera);
+      this.renderNow();
       const waiters = this._frameWaiters;
       this._frameWaiters = [];
       for (const w of waiters) w();
     });
   }
 
-  /** Resolves after the next frame with the current scene has been drawn. */
-  nextFrame() {
-    return new Promise((resolve) => { this._frameWaiters.push(resolve); this.requestRender(); });
+  /**
+   * Compile the current shape's shader program now, without waiting for it: the GPU process
+   * compiles it while the page waits for its first requests, instead of in the first frame.
+   */
+  precompile() {
+    const g = new THREE.BufferGeometry();
+    for (const a of ['position', 'normal', 'color']) g.setAttribute(a, new THREE.BufferAttribute(new Float32Array(9), 3));
+    const m = new THREE.Mesh(g, this.material);
+    this.scene.add(m);
+    try { this.renderer.compile(this.scene, this.camera); } finally { this.scene.remove(m); g.dispose(); }
   }
 
-  setPalette(palette) { this.palette = palette; this.recolor(); }
+  /** Draw the layers marked dirty now (synchronously), e.g. right after a slider's answer. */
+  renderNow() {
+    const d = this._dirty;
+    this._dirty = new Set();
+    if (d.has('main')) {
+      const t = performance.now();
+      this.renderer.render(this.scene, this.camera);
+      this.renderStats.main++;
+      if (this.current && this.renderStats.firstShapeMs == null) this.renderStats.firstShapeMs = performance.now() - t;
+    }
+    if (d.has('top')) { this.previewView.render(this.camera); this.renderStats.top++; }
+  }
+
+  /** Resolves in the animation frame after the pending layers have been drawn. */
+  nextFrame() {
+    return new Promise((resolve) => {
+      this._frameWaiters.push(() => requestAnimationFrame(() => resolve()));
+      this.requestRender([]);
+    });
+  }
+
+  /** Resolves in the next animation frame (after drawing pending layers synchronously now). */
+  async paintNow() {
+    this.renderNow();
+    await new Promise((r) => requestAnimationFrame(r));
+  }
+
+  setPalette(palette) { this.palette = palette; this.recolor(); this.previewView.recolor(palette, this.flags); }
 
   setFlags(flags) {
+    const labelsChanged = flags.labels !== undefined && flags.labels !== this.flags.labels;
     Object.assign(this.flags, flags);
     this.recolor();
+    if (labelsChanged) this.previewView.recolor(this.palette, this.flags);
     if (this.current) this.current.wire.visible = this.flags.wireframe;
-    if (this.preview) {
-      this.preview.wire.visible = this.flags.wireframe;
-      this.preview.object.visible = this.flags.preview;
-    }
-    this.overlay.visible = this.flags.obbs;
-    this.contacts.visible = this.flags.contacts;
+    this.previewView.setFlags(this.flags);
+    this.overlay.setFlags({ obbs: this.flags.obbs, contacts: this.flags.contacts });
     this.requestRender();
   }
 
   recolor() {
     const hl = this.selection.p != null ? new Set([this.selection.p]) : null;
-    if (this.current) colorGeometry(this.current.geometry, this.current.mesh, this.palette,
+    // colorOverride(geometry, mesh) (the co-analysis panel's feature map) returns true when it colored.
+    if (this.current && !this.colorOverride?.(this.current.geometry, this.current.mesh)) colorGeometry(this.current.geometry, this.current.mesh, this.palette,
       { labels: this.flags.labels, highlight: hl });
-    if (this.preview) colorGeometry(this.preview.geometry, this.preview.mesh, this.palette,
-      { labels: this.flags.labels });
-    this.requestRender();
+    this.requestRender(['main']);
   }
 
   // ---------------------------------------------------------------- the current shape
   /** Show a decoded session mesh; refit the camera when `refit`. */
   setCurrentMesh(mesh, { refit = true } = {}) {
+    this.requestRender();
     if (this.current) this._dispose(this.current);
     const geometry = buildGeometry(mesh);
     const object = new THREE.Mesh(geometry, this.material);
@@ -189,30 +217,39 @@ export class Viewer extends EventTarget {
   }
 
   // ---------------------------------------------------------------- the preview
+  /**
+   * Build (once) the preview object of collection shape `shapeIndex` (decoded mesh) so that
+   * showing it later is a visibility swap.
+   */
+  preparePreview(shapeIndex, mesh) {
+    this.previewView.prepare(shapeIndex, mesh, this.palette, this.flags);
+  }
+
+  /** Warm the preview renderer up (its WebGL context and shader) before the first fit. */
+  warmUpPreview() { return this.previewView.warmUp(); }
+
   /** Show collection shape `shapeIndex` (decoded mesh) beside the current shape. */
   setPreview(shapeIndex, mesh) {
     if (this.preview && this.preview.shapeIndex === shapeIndex) return false;
-    this.clearPreview();
-    const geometry = buildGeometry(mesh);
-    const object = new THREE.Mesh(geometry, this.previewMaterial);
-    object.raycast = () => {};
-    const wire = new THREE.Mesh(geometry, this.wireMaterial);
-    wire.visible = this.flags.wireframe;
-    wire.raycast = () => {};
-    object.add(wire);
-    object.visible = this.flags.preview;
-    this.scene.add(object);
-    this.preview = { shapeIndex, mesh, geometry, object, wire };
-    colorGeometry(geometry, mesh, this.palette, { labels: this.flags.labels });
+    const item = this.previewView.prepare(shapeIndex, mesh, this.palette, this.flags);
+    this.preview = { shapeIndex, ...item };
+    this.previewView.show(shapeIndex);
     this._placePreview();
-    this.requestRender();
+    this.requestRender(['top']);
     return true;
   }
 
   clearPreview() {
-    if (this.preview) this._dispose(this.preview);
+    if (!this.preview) return;
+    this.previewView.show(null);
     this.preview = null;
-    this.requestRender();
+    this.requestRender(['top']);
+  }
+
+  /** Forget the kept preview objects (the collection changed). */
+  clearPreviewCache() {
+    this.clearPreview();
+    this.previewView.clear();
   }
 
   _placePreview() {
@@ -220,6 +257,7 @@ export class Viewer extends EventTarget {
     const a = this.current.geometry.boundingBox, b = this.preview.geometry.boundingBox;
     const ca = a.getCenter(new THREE.Vector3()), cb = b.getCenter(new THREE.Vector3());
     this.preview.object.position.set(a.max.x + this._gap() - b.min.x, a.min.y - b.min.y, ca.z - cb.z);
+    this.requestRender(['top']);
   }
 
   _dispose(item) {
@@ -235,52 +273,37 @@ export class Viewer extends EventTarget {
   setOverlay(state, selection) {
     this.state = state;
     this.selection = { ...selection };
-    for (const g of [this.overlay, this.contacts]) {
-      for (const c of [...g.children]) { g.remove(c); c.geometry?.dispose(); c.material?.dispose(); }
-    }
-    const shape = state?.shape;
-    if (shape) {
-      const { p, q } = this.selection;
-      const parts = shape.parts || [];
-      const box = (part, color) => {
-        const line = new THREE.LineSegments(obbBox(), new THREE.LineBasicMaterial({ color, depthTest: false }));
-        line.renderOrder = 2;
-        line.matrixAutoUpdate = false;
-        line.matrix.copy(obbMatrix(drawnObb(part)));
-        line.userData.part = part.index;
-        this.overlay.add(line);
-      };
-      if (p != null && parts[p]) {
-        for (const s of symmetricParts(shape, p)) if (s !== p && parts[s]) box(parts[s], COLORS.sym);
-        box(parts[p], COLORS.p);
-      }
-      if (q != null && parts[q]) {
-        box(parts[q], COLORS.q);
-        if (p != null && parts[p]) {
-          const g = new THREE.BufferGeometry().setFromPoints([obbCenter(drawnObb(parts[p])), obbCenter(drawnObb(parts[q]))]);
-          const line = new THREE.Line(g, new THREE.LineBasicMaterial({ color: COLORS.line, depthTest: false }));
-          line.renderOrder = 3;
-          this.overlay.add(line);
-        }
-      }
-      const pts = [];
-      for (const e of shape.edges || []) if (e.contact?.center) pts.push(new THREE.Vector3(...e.contact.center));
-      if (pts.length) {
-        const g = new THREE.BufferGeometry().setFromPoints(pts);
-        const m = new THREE.PointsMaterial({ color: COLORS.contact, size: 7, sizeAttenuation: false, depthTest: false });
-        const points = new THREE.Points(g, m);
-        points.renderOrder = 4;
-        this.contacts.add(points);
-      }
-    }
-    this.overlay.visible = this.flags.obbs;
-    this.contacts.visible = this.flags.contacts;
-    // Recolor (a color buffer upload) only when the highlighted part changed.
+    this.overlay.setItems(overlayItems(state?.shape, this.selection, COLORS, drawnObb, symmetricParts));
+    // Recolor (a color buffer upload and a main redraw) only when the highlighted part changed.
     if (this._colored !== this.selection.p) { this._colored = this.selection.p; this.recolor(); }
-    else this.requestRender();
+    this.requestRender(['top']);
   }
 
   // ---------------------------------------------------------------- edit mode (gizmo)
+  /** The TransformControls gizmo, created on first use (not needed for the first paint). */
+  _ensureGizmo() {
+    if (this.gizmo) return this.gizmo;
+    this.gizmo = new TransformControls(this.camera, this.canvas);
+    this.gizmo.setSize(0.9);
+    this.gizmoHelper = this.gizmo.getHelper();
+    this.gizmo.addEventListener('change', () => this.requestRender());
+    this.gizmo.addEventListener('dragging-changed', (e) => {
+      this.controls.enabled = !e.value;
+      if (e.value) this._gizmoDragged = true;
+    });
+    this.gizmo.addEventListener('objectChange', () => {
+      if (this.gizmo.mode === 'scale') { // similarity transforms only: keep the scale uniform
+        const s = this.gizmoTarget.scale;
+        const d = [s.x, s.y, s.z].map((v) => Math.abs(v - this._lastScale));
+        const u = [s.x, s.y, s.z][d.indexOf(Math.max(...d))];
+        s.setScalar(Math.max(u, 1e-3));
+        this._lastScale = s.x;
+      }
+      this.dispatchEvent(new CustomEvent('gizmochange'));
+    });
+    return this.gizmo;
+  }
+
   /** Attach the gizmo to `obb` (p's drawn OBB). */
   startEdit(obb, mode = 'translate') {
     const m = obbMatrix(obb);
@@ -294,14 +317,14 @@ export class Viewer extends EventTarget {
     this._editStart = this.gizmoTarget.matrixWorld.clone();
     this._lastScale = 1;
     this.scene.add(this.gizmoTarget);
-    this.gizmo.attach(this.gizmoTarget);
+    this._ensureGizmo().attach(this.gizmoTarget);
     this.gizmo.setMode(mode);
     this.scene.add(this.gizmoHelper);
     this.editing = true;
     this.requestRender();
   }
 
-  setGizmoMode(mode) { this.gizmo.setMode(mode); this.requestRender(); }
+  setGizmoMode(mode) { this.gizmo?.setMode(mode); this.requestRender(); }
 
   /** The similarity transform (world) from the start of the edit to now, a THREE.Matrix4. */
   editTransform() {
@@ -325,8 +348,8 @@ export class Viewer extends EventTarget {
   }
 
   stopEdit() {
-    this.gizmo.detach();
-    this.scene.remove(this.gizmoHelper);
+    this.gizmo?.detach();
+    if (this.gizmoHelper) this.scene.remove(this.gizmoHelper);
     this.scene.remove(this.gizmoTarget);
     this.editing = false;
     this.controls.enabled = true;
@@ -344,8 +367,26 @@ export class Viewer extends EventTarget {
     if (!handle) return null;
     handle.geometry.computeBoundingBox();
     const c = handle.geometry.boundingBox.getCenter(new THREE.Vector3()).applyMatrix4(handle.matrixWorld);
-    return this.toClient(c);
+    const first = (pt) => { // the handle a press at client point pt grabs, as TransformControls picks
+      const r = this.canvas.getBoundingClientRect();
+      this.raycaster.setFromCamera(new THREE.Vector2(((pt.x - r.left) / r.width) * 2 - 1, -((pt.y - r.top) / r.height) * 2 + 1), this.camera);
+      return this.raycaster.intersectObject(picker, true)[0]?.object.name ?? null;
+    };
+    const center = this.toClient(c);
+    if (first(center) === name) return center;
+    // Rings (rotate mode): the box center is the gizmo center; use a point on the ring itself.
+    const pos = handle.geometry.getAttribute('position');
+    const v = new THREE.Vector3();
+    for (let i = 0; i < pos.count; i += Math.max(1, Math.floor(pos.count / 200))) {
+      const pt = this.toClient(v.fromBufferAttribute(pos, i).applyMatrix4(handle.matrixWorld));
+      const q = { x: Math.round(pt.x), y: Math.round(pt.y) };
+      if (first(q) === name) return q;
+    }
+    return center;
   }
+
+  /** The gizmo's mode ('translate', 'rotate', 'scale'), or null outside edit mode. */
+  gizmoMode() { return this.editing ? this.gizmo.mode : null; }
 
   // ---------------------------------------------------------------- picking
   _setupPicking() {
@@ -358,10 +399,10 @@ export class Viewer extends EventTarget {
       if (!down) return;
       const moved = Math.hypot(e.clientX - down.x, e.clientY - down.y);
       down = null;
-      if (moved > 4 || e.button !== 0 || this._gizmoDragged || this.gizmo.dragging) return;
-      if (this.editing && this.gizmo.axis) return; // a click on the gizmo
+      if (moved > 4 || e.button !== 0 || this._gizmoDragged || this.gizmo?.dragging) return;
+      if (this.editing && this.gizmo?.axis) return; // a click on the gizmo
       const hit = this.pick(e.clientX, e.clientY);
-      this.dispatchEvent(new CustomEvent('pick', { detail: { ...(hit || { face: -1, part: -1 }), shift: e.shiftKey } }));
+      this.dispatchEvent(new CustomEvent('pick', { detail: { ...(hit || { face: -1, part: -1 }), shift: e.shiftKey, ctrl: e.ctrlKey || e.metaKey } }));
     });
   }
 

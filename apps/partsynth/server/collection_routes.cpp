@@ -8,8 +8,8 @@
 #include "partsynth/io/mesh_file.h"
 #include "partsynth/store/import_collection.h"
 #include "server/collection_json.h"
-#include "server/mesh_binary.h"
 #include "server/routes.h"
+#include "server/shape_mesh.h"
 #include "server/temp_folder.h"
 
 namespace partsynth::server {
@@ -24,17 +24,6 @@ Database::ShapeRow shape_row(const Database& db, int index) {
     throw HttpError(404, "no shape " + std::to_string(index) + " (the collection has " +
                              std::to_string(rows.size()) + ")");
   return rows[static_cast<size_t>(index)];
-}
-
-/// Part per face of `shape` from the analysis, when `ctx` analyzed this very shape; else empty.
-Eigen::VectorXi analyzed_parts(const CollectionContext* ctx, const Shape& shape) {
-  if (!ctx) return {};
-  for (size_t i = 0; i < ctx->shapes.size(); ++i)
-    if (ctx->shapes[i].name == shape.name &&
-        ctx->part_of_face[i].size() == shape.num_faces() &&
-        ctx->shapes[i].mesh.V.rows() == shape.mesh.V.rows())
-      return ctx->part_of_face[i];
-  return {};
 }
 
 /// Shape writes wait for the running job (it reads the shapes).
@@ -73,7 +62,17 @@ void upload_shape(ServerState& state, const httplib::Request& req, httplib::Resp
     out.write(req.body.data(), static_cast<std::streamsize>(req.body.size()));
     if (!out) throw HttpError(500, "cannot write a temporary file");
   }
-  MeshFile mesh = read_mesh_file(file);
+  MeshFile mesh;
+  try {
+    mesh = read_mesh_file(file);
+  } catch (const InputError& e) {
+    // The reader names the private copy: name the upload instead.
+    std::string msg = e.what();
+    const std::string copy = file.string();
+    for (size_t at; (at = msg.find(copy)) != std::string::npos;)
+      msg.replace(at, copy.size(), name + "." + format);
+    throw HttpError(400, msg);
+  }
   mesh.shape.name = name;
   mesh.shape.source_path.clear();
   Collection c;
@@ -146,10 +145,6 @@ void add_label(ServerState& state, const httplib::Request& req, httplib::Respons
             201);
 }
 
-void not_yet(const httplib::Request& req, httplib::Response& res) {
-  send_error(res, 501, req.path + ": not implemented yet (comes with the co-analysis stage)");
-}
-
 }  // namespace
 
 void add_collection_routes(Router& router, ServerState& state) {
@@ -158,13 +153,10 @@ void add_collection_routes(Router& router, ServerState& state) {
   });
   router.add("GET", R"(/api/shapes/(\d+)/mesh)",
              [&state](const httplib::Request& req, httplib::Response& res) {
-               const Database db = state.collection.open();
-               const Shape shape = db.load_shape(shape_row(db, index_in_path(req)).name);
-               const auto ctx = state.collection.context();
-               res.set_header("X-Shape-Name", shape.name);
-               res.set_content(
-                   encode_psm1(shape.mesh, shape.labels, analyzed_parts(ctx.get(), shape)),
-                   "application/octet-stream");
+               std::string name;
+               std::string bytes = collection_shape_psm1(state, index_in_path(req), &name);
+               res.set_header("X-Shape-Name", name);
+               res.set_content(std::move(bytes), "application/octet-stream");
              });
   router.add(
       "POST", "/api/shapes",
@@ -188,8 +180,6 @@ void add_collection_routes(Router& router, ServerState& state) {
   router.add("POST", "/api/labels", [&state](const httplib::Request& req, httplib::Response& res) {
     add_label(state, req, res);
   });
-  router.add("GET", R"(/api/shapes/(\d+)/features)", not_yet);
-  router.add("GET", "/api/coanalysis/options", not_yet);
 }
 
 }  // namespace partsynth::server

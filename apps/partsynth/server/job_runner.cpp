@@ -10,7 +10,11 @@ namespace partsynth::server {
 
 nlohmann::json JobStatus::to_json() const {
   return {{"job", id},           {"kind", kind},   {"state", state}, {"progress", progress},
-          {"message", message}, {"error", error}};
+          {"message", message}, {"error", error}, {"cancel_requested", cancel_requested}};
+}
+
+void JobProgress::check_cancelled() const {
+  if (cancel_requested()) throw JobCancelled();
 }
 
 /// Forwards a job's reports into its status.
@@ -22,6 +26,10 @@ class JobRunner::Reporter : public JobProgress {
     JobStatus& s = runner_.jobs_[id_];
     s.progress = std::clamp(fraction, 0.0, 1.0);
     s.message = message;
+  }
+  bool cancel_requested() const override {
+    std::lock_guard<std::mutex> lock(runner_.mutex_);
+    return runner_.jobs_[id_].cancel_requested;
   }
 
  private:
@@ -47,27 +55,32 @@ std::string JobRunner::start(const std::string& kind, Work work) {
   thread_ = std::thread([this, id, work = std::move(work)] {
     Reporter reporter(*this, id);
     std::string error;
+    bool cancelled = false;
     try {
       work(reporter);
+    } catch (const JobCancelled&) {
+      cancelled = true;
+      error = "cancelled before anything was written";
     } catch (const std::exception& e) {
       error = e.what();
       if (error.empty()) error = "the job failed";
     } catch (...) {
       error = "the job failed";
     }
-    finish(id, error);
+    finish(id, error, cancelled);
   });
   return id;
 }
 
-void JobRunner::finish(const std::string& id, const std::string& error) {
+void JobRunner::finish(const std::string& id, const std::string& error, bool cancelled) {
   std::lock_guard<std::mutex> lock(mutex_);
   JobStatus& s = jobs_[id];
-  s.state = error.empty() ? "done" : "failed";
+  s.state = cancelled ? "cancelled" : error.empty() ? "done" : "failed";
   s.error = error;
   if (error.empty()) {
+    // A job whose last report was its own summary at 1.0 keeps it; else "done".
+    if (s.progress < 1.0) s.message = "done";
     s.progress = 1.0;
-    s.message = "done";
   }
   running_.clear();
 }
@@ -76,6 +89,14 @@ std::optional<JobStatus> JobRunner::status(const std::string& id) const {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto it = jobs_.find(id);
   if (it == jobs_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<JobStatus> JobRunner::cancel(const std::string& id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = jobs_.find(id);
+  if (it == jobs_.end()) return std::nullopt;
+  if (it->second.state == "running") it->second.cancel_requested = true;
   return it->second;
 }
 

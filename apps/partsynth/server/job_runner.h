@@ -6,6 +6,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -17,16 +18,28 @@ class JobProgress {
   virtual ~JobProgress() = default;
   /// Progress in [0, 1] and a readable message ("analyzing 400 shapes").
   virtual void report(double fraction, const std::string& message) = 0;
+  /// True once the job was asked to stop (DELETE /api/jobs/{id}); a job checks it between its
+  /// steps and throws JobCancelled before it writes anything.
+  virtual bool cancel_requested() const = 0;
+  /// Throw JobCancelled when cancel_requested().
+  void check_cancelled() const;
+};
+
+/// Thrown by a job that stops because it was cancelled: its state becomes "cancelled".
+class JobCancelled : public std::runtime_error {
+ public:
+  JobCancelled() : std::runtime_error("cancelled") {}
 };
 
 /// A job's status as GET /api/jobs/{id} answers it.
 struct JobStatus {
   std::string id;
   std::string kind;
-  std::string state = "running";  ///< "running", "done" or "failed"
+  std::string state = "running";  ///< "running", "done", "failed" or "cancelled"
   double progress = 0.0;
   std::string message;
   std::string error;
+  bool cancel_requested = false;  ///< a cancel was asked for (the job stops at its next check)
 
   nlohmann::json to_json() const;
 };
@@ -42,16 +55,21 @@ class JobRunner {
   JobRunner& operator=(const JobRunner&) = delete;
 
   /// Start `work` as a job of `kind` on its own thread; returns the job id. An exception thrown
-  /// by `work` fails the job with its message. @throws HttpError 409 while another job runs.
+  /// by `work` fails the job with its message (JobCancelled: state "cancelled"). A job that
+  /// ends normally is "done" at progress 1 with message "done", or with its last message when
+  /// it reported progress 1 itself (a summary). @throws HttpError 409 while another job runs.
   std::string start(const std::string& kind, Work work);
   /// The status of job `id`, or nullopt.
   std::optional<JobStatus> status(const std::string& id) const;
   /// True while a job runs.
   bool running() const;
+  /// Ask running job `id` to stop at its next check; returns its status (nullopt for no such
+  /// job). A finished job is left as it is.
+  std::optional<JobStatus> cancel(const std::string& id);
 
  private:
   class Reporter;
-  void finish(const std::string& id, const std::string& error);
+  void finish(const std::string& id, const std::string& error, bool cancelled);
 
   mutable std::mutex mutex_;
   std::map<std::string, JobStatus> jobs_;  ///< every job of this server (a few per session)

@@ -56,6 +56,7 @@ ViewerServer::ViewerServer(ServerOptions options)
   add_collection_routes(router, *state_);
   add_session_routes(router, *state_);
   add_job_routes(router, *state_);
+  add_coanalysis_routes(router, *state_);
   router.finish([this](const httplib::Request& req, httplib::Response& res) {
     return serve_static(state_->files, req, res);
   });

@@ -1,7 +1,9 @@
 // The exploration side of docs/API.md: sessions, their meshes, steps and exports. A viewer session
 // is a synthesis script replayed one step at a time (docs/SCRIPT.md, thesis §4.4–4.5): the steps
 // are parsed by parse_step and run by the same ScriptRunner as `partsynth synth --script`.
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <mutex>
 #include <set>
 
@@ -9,8 +11,10 @@
 #include "partsynth/io/file_bytes.h"
 #include "partsynth/synth/export_session_shape.h"
 #include "partsynth/synth/synth_script.h"
+#include "server/base64.h"
 #include "server/mesh_binary.h"
 #include "server/routes.h"
+#include "server/shape_mesh.h"
 #include "server/temp_folder.h"
 
 namespace partsynth::server {
@@ -50,10 +54,59 @@ const SessionGeometry* geometry_of(Session& s) {
   return s.has_shape() ? s.shape().geometry.get() : nullptr;
 }
 
+/// The shape indices of header `X-Preview-Mesh` (comma-separated; empty entries are skipped;
+/// "none" = the page has no mesh). @throws HttpError 400 for anything else.
+std::set<int> preview_have(const std::string& have) {
+  std::set<int> known;
+  if (have == "none") return known;
+  size_t start = 0;
+  while (start <= have.size()) {
+    size_t end = have.find(',', start);
+    if (end == std::string::npos) end = have.size();
+    const std::string item = have.substr(start, end - start);
+    if (!item.empty()) {
+      if (item.size() > 9 || item.find_first_not_of("0123456789") != std::string::npos)
+        throw HttpError(400, "X-Preview-Mesh must list shape indices (\"3,17,42\" or \"none\"), not '" +
+                                 item.substr(0, 20) + "'");
+      known.insert(std::stoi(item));
+    }
+    start = end + 1;
+  }
+  return known;
+}
+
+/// With header `X-Preview-Mesh` (the collection shape indices the page has): the mesh of the last
+/// best_fit's first shape, when the page lacks it, as `"preview_mesh": {"shape" (its collection
+/// index), "name", "psm1": base64}` — the preview is drawn without a second request.
+void add_preview_mesh(const ServerState& state, const std::set<int>& known, const json& results,
+                      json& out) {
+  const json* fits = nullptr;
+  for (const json& r : results)
+    if (r.value("op", "") == "best_fit" && r.contains("result") && r["result"].is_array())
+      fits = &r["result"];
+  if (!fits || fits->empty() || !(*fits)[0].contains("name")) return;
+  // By name: the session's analysis may predate a removal that shifted the database's indices,
+  // and the page keys its meshes by the collection's (database) index.
+  const std::string fit = (*fits)[0]["name"].get<std::string>();
+  const auto rows = state.collection.open().list_shapes();
+  const auto it = std::find_if(rows.begin(), rows.end(),
+                               [&](const Database::ShapeRow& r) { return r.name == fit; });
+  if (it == rows.end()) return;  // removed from the collection meanwhile
+  const int shape = static_cast<int>(it - rows.begin());
+  if (known.count(shape)) return;
+  std::string name;
+  const std::string bytes = collection_shape_psm1(state, shape, &name);
+  out["preview_mesh"] = {{"shape", shape}, {"name", name}, {"psm1", base64_encode(bytes)}};
+}
+
 /// POST /api/sessions/{id}/steps: run the steps in order; the first failing one answers 422
 /// and the session keeps the states of the steps before it.
 void run_steps(ServerState& state, const httplib::Request& req, httplib::Response& res) {
+  const auto t_start = std::chrono::steady_clock::now();
   const std::vector<ScriptStep> steps = request_steps(req);
+  const bool want_mesh = req.has_header("X-Preview-Mesh");
+  const std::set<int> have = want_mesh ? preview_have(req.get_header_value("X-Preview-Mesh"))
+                                       : std::set<int>{};
   const auto vs = find_session(state, req);
   std::lock_guard<std::mutex> lock(vs->mutex());
   const auto current = state.collection.context();
@@ -74,6 +127,7 @@ void run_steps(ServerState& state, const httplib::Request& req, httplib::Respons
                      .count();
     if (failed >= 0) break;
   }
+  const auto t_state = std::chrono::steady_clock::now();
   json out = {{"results", results},
               {"state", vs->state_json()},
               {"mesh_changed", geometry_of(vs->session()) != before},
@@ -82,8 +136,17 @@ void run_steps(ServerState& state, const httplib::Request& req, httplib::Respons
     out["error"] = failure;
     out["status"] = 422;
     out["failed_step"] = failed;
+  } else if (want_mesh) {
+    add_preview_mesh(state, have, results, out);
   }
   send_json(res, out, failed >= 0 ? 422 : 200);
+  // Server time of the request, for the viewer's timing figures (docs/BENCHMARKS.md).
+  const auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  const auto t_end = std::chrono::steady_clock::now();
+  char timing[160];
+  std::snprintf(timing, sizeof timing, "engine;dur=%.3f, state;dur=%.3f, total;dur=%.3f", engine_ms,
+                ms(t_state, t_end), ms(t_start, t_end));
+  res.set_header("Server-Timing", timing);
 }
 
 /// GET /api/sessions/{id}/export?format=: the bytes export_session_shape writes, as a download.

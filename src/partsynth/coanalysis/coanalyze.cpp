@@ -6,7 +6,6 @@
 #include <exception>
 #include <memory>
 #include <mutex>
-#include <optional>
 
 #include "partsynth/coanalysis/clustering/collection_segments.h"
 #include "partsynth/coanalysis/clustering/make_clustering_algorithm.h"
@@ -140,7 +139,7 @@ CoanalysisResult coanalyze_shapes(const std::vector<Shape>& shapes,
 }
 
 CoanalyzeReport coanalyze_database(Database& db, const CoanalysisOptions& options,
-                                   bool show_progress) {
+                                   bool show_progress, const CoanalysisSteps& steps) {
   const Collection c = db.load_collection();
   if (c.shapes.empty()) throw UsageError(db.path().string() + ": the collection has no shapes");
   const auto clustering = make_clustering_algorithm(options.clustering);
@@ -148,50 +147,53 @@ CoanalyzeReport coanalyze_database(Database& db, const CoanalysisOptions& option
   CoanalyzeReport report;
   report.shapes = static_cast<int>(c.shapes.size());
   const long n = static_cast<long>(c.shapes.size());
-  auto t0 = std::chrono::steady_clock::now();
+  // One step: a counter (drawn as a bar when show_progress), the observer around the work.
+  const auto step = [&](const std::string& name, long total, const auto& work) {
+    Progress counter(name, total, show_progress && total > 0);
+    if (steps.begin) steps.begin(name, counter);
+    const auto t0 = std::chrono::steady_clock::now();
+    work(counter);
+    counter.done();
+    if (steps.end) steps.end(name);
+    return seconds_since(t0);
+  };
   std::vector<FaceFeatures> features;
-  if (clustering->requires_features() || options.refine) {
-    std::optional<Progress> p;
-    if (show_progress) p.emplace("features", n);
-    features = load_or_compute_features(db, options.features, p ? &*p : nullptr, &report.features);
-  }
-  report.seconds_features = seconds_since(t0);
-  t0 = std::chrono::steady_clock::now();
+  if (clustering->requires_features() || options.refine)
+    report.seconds_features = step("features", n, [&](Progress& p) {
+      features = load_or_compute_features(db, options.features, &p, &report.features);
+    });
   std::vector<std::vector<int>> segments;
-  {
-    std::optional<Progress> p;
-    if (show_progress) p.emplace("segment", n);
+  report.seconds_segmentation = step("segment", n, [&](Progress& p) {
     // Stored per shape (segmentation_store.h), reused when still valid.
     const SegmentationKey key{options.segmentation, options.segments};
-    segment_database(db, key, p ? &*p : nullptr);
+    segment_database(db, key, &p);
     segments = load_segmentations(db, key);
-  }
-  report.seconds_segmentation = seconds_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  CoanalysisOptions cluster_only = options;
-  cluster_only.refine = false;
-  CoanalysisResult r = cluster_and_refine(c.shapes, std::move(features), std::move(segments), cluster_only);
-  report.seconds_clustering = seconds_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  if (options.refine) {
-    std::optional<Progress> p;
-    if (show_progress) p.emplace("refine", n * options.refinement.iterations);
-    r.labels = refine_labels(c.shapes, r.features, r.clusters, r.num_labels,
-                             refinement_options(r.features.front(), options), p ? &*p : nullptr);
-    r.num_labels = densify(r.labels);
-  }
-  report.seconds_refinement = seconds_since(t0);
+  });
+  CoanalysisResult r;
+  report.seconds_clustering = step("cluster", 0, [&](Progress&) {
+    CoanalysisOptions cluster_only = options;
+    cluster_only.refine = false;
+    r = cluster_and_refine(c.shapes, std::move(features), std::move(segments), cluster_only);
+  });
+  if (options.refine)
+    report.seconds_refinement = step("refine", n * options.refinement.iterations, [&](Progress& p) {
+      r.labels = refine_labels(c.shapes, r.features, r.clusters, r.num_labels,
+                               refinement_options(r.features.front(), options), &p);
+      r.num_labels = densify(r.labels);
+    });
   report.num_labels = r.num_labels;
   report.label_names = label_names(c, r.labels, r.num_labels, options.keep_names);
-  LabelSet labels;
-  for (const auto& name : report.label_names) labels.add(name);
-  db.transaction([&] {
-    db.put_labels(labels);
-    for (size_t s = 0; s < c.shapes.size(); ++s) {
-      Shape shape = c.shapes[s];
-      shape.labels = Eigen::Map<const Eigen::VectorXi>(r.labels[s].data(), shape.num_faces());
-      db.put_shape(shape);
-    }
+  step("write", 0, [&](Progress&) {
+    LabelSet labels;
+    for (const auto& name : report.label_names) labels.add(name);
+    db.transaction([&] {
+      db.put_labels(labels);
+      for (size_t s = 0; s < c.shapes.size(); ++s) {
+        Shape shape = c.shapes[s];
+        shape.labels = Eigen::Map<const Eigen::VectorXi>(r.labels[s].data(), shape.num_faces());
+        db.put_shape(shape);
+      }
+    });
   });
   return report;
 }

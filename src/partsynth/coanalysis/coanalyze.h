@@ -3,6 +3,7 @@
 /// segmentation per shape (§4.2.2) → segment clustering (§4.2.3) → optional refinement (after
 /// Sidi et al. 2011 / Meng et al. 2013) → per-face labels consistent across the collection,
 /// which the parameterization stage (`analyze`, §4.3) then reads from the database.
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -16,10 +17,26 @@ namespace partsynth {
 
 class Database;
 
+/// The co-analysis's default feature weights: all 1 except "gc" and "cf" at 0. On the COSEG
+/// chairs Gaussian curvature and the conformal factor separate parts by mesh detail rather than
+/// function: with them at 1 accuracy with refinement drops 0.96 → 0.64 (at 0.25: 0.958).
+inline const std::map<std::string, double>& coanalysis_feature_weights() {
+  static const std::map<std::string, double> w{{"gc", 0}, {"cf", 0}};
+  return w;
+}
+
+/// FeatureOptions with coanalysis_feature_weights().
+inline FeatureOptions coanalysis_feature_options() {
+  FeatureOptions o;
+  o.weights = coanalysis_feature_weights();
+  return o;
+}
+
 struct CoanalysisOptions {
   /// Feature computation; `features.weights` (per feature name, missing = 1, 0 = off) are also
-  /// the clustering weights of eq. 4.2.
-  FeatureOptions features;
+  /// the clustering weights of eq. 4.2. Default: every feature at 1 except Gaussian curvature
+  /// and conformal factor at 0 (coanalysis_feature_weights()).
+  FeatureOptions features = coanalysis_feature_options();
   std::string segmentation = "ncuts";  ///< make_segmentation_algorithm name
   int segments = 8;                    ///< segments per shape (ignored by data-driven methods)
   std::string clustering = "histogram";  ///< make_clustering_algorithm name
@@ -28,14 +45,15 @@ struct CoanalysisOptions {
   bool refine = false;                 ///< run the label refinement after clustering
   RefinementOptions refinement;
   /// Per feature name the exponent of the refinement's label model (missing = 1), used when
-  /// refinement.model.feature_weights is empty. Default: uniform weight 1 on the features that
-  /// describe a part's local shape and placement — SDF, normal orientation, distance from the
-  /// base (Sidi et al. 2011's statistical model) and the quantized Shape Context — and 0 on
-  /// the intrinsic AGD / curvature / conformal factor (Meng et al. 2013 likewise weight them
-  /// lower in refinement). Tuned on the COSEG chairs (BENCHMARKS.md): with the local-scaling
-  /// clustering, adding the Shape Context lifts accuracy with refinement 0.886 → 0.890 (its
-  /// weight 0.5 or 1 alike); AGD at 0.5 lowers it to 0.865.
-  std::map<std::string, double> refinement_weights{{"agd", 0}, {"gc", 0}, {"cf", 0}};
+  /// refinement.model.feature_weights is empty. Default: Sidi et al. 2011's statistical model —
+  /// SDF 1, normal orientation 1.5, distance from the base 1 — and 0 on the intrinsic AGD /
+  /// curvature / conformal factor (Meng et al. 2013 likewise weight them lower in refinement)
+  /// and on the quantized Shape Context (it already drove the clustering). Tuned on the COSEG
+  /// chairs (docs/BENCHMARKS.md "Co-analysis"): normal 1.5 instead of 1 is what lets a stool's
+  /// seat (horizontal, but at the top like a back) be labeled seat: accuracy with refinement
+  /// 0.88 → 0.96; normal 1.25 falls back to 0.88, 1.75 gives 0.95; Shape Context at 0.5 0.88.
+  std::map<std::string, double> refinement_weights{
+      {"agd", 0}, {"gc", 0}, {"cf", 0}, {"sc", 0}, {"normal", 1.5}};
   /// Name each new label after the stored label it overlaps most (by area, one-to-one), when the
   /// database's shapes are labeled; otherwise (default) "label0".."label{k-1}". Naming only:
   /// the stored labels never influence the co-analysis itself.
@@ -89,14 +107,27 @@ struct CoanalyzeReport {
          seconds_refinement = 0;
 };
 
+/// Watches coanalyze_database's steps — "features", "segment", "refine" (each with a counter
+/// ticked once per shape, or per shape and round for "refine"), "cluster" and "write" (counters
+/// with total 0) — e.g. to forward progress to a job status and to cancel. `begin` runs before a
+/// step and may throw to stop the stage (nothing is written then; "write" is the last chance);
+/// `end` runs after the step's work (not when it threw). Either may be empty.
+struct CoanalysisSteps {
+  std::function<void(const std::string& step, const Progress& counter)> begin;
+  std::function<void(const std::string& step)> end;
+};
+
 /// The whole stage over a collection database: features from the result cache or computed
 /// (load_or_compute_features), segmentations from the result cache or computed and stored
 /// (segment_database / load_segmentations, segmentation_store.h), clustering, refinement, then the label set and every
 /// shape's per-face labels written in ONE transaction (a failure leaves the database as it was).
 /// Writing the labels changes the shapes' content hashes, so a stored parameterization becomes
-/// stale and `analyze` must run again. A progress bar per step is drawn when `show_progress`.
-/// @throws UsageError / InputError as the steps, StoreError for database failures.
+/// stale and `analyze` must run again. A progress bar per step is drawn when `show_progress`;
+/// `steps` (optional) is told about each step.
+/// @throws UsageError / InputError as the steps, StoreError for database failures, and
+///         whatever `steps` throws.
 CoanalyzeReport coanalyze_database(Database& db, const CoanalysisOptions& options,
-                                   bool show_progress = true);
+                                   bool show_progress = true,
+                                   const CoanalysisSteps& steps = {});
 
 }  // namespace partsynth

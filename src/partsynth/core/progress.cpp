@@ -13,10 +13,10 @@ std::mutex g_draw_mutex;
 
 void set_progress_enabled(bool enabled) { g_enabled = enabled; }
 
-Progress::Progress(std::string label, long total)
+Progress::Progress(std::string label, long total, bool visible)
     : label_(std::move(label)),
       total_(total),
-      active_(g_enabled && total > 0 && isatty(STDERR_FILENO)),
+      active_(visible && g_enabled && total > 0 && isatty(STDERR_FILENO)),
       last_draw_(std::chrono::steady_clock::now()),
       start_(last_draw_) {
   if (active_) draw(true);
@@ -27,6 +27,12 @@ Progress::~Progress() { done(); }
 void Progress::tick(long n) {
   count_ += n;
   if (active_) draw(false);
+}
+
+double Progress::fraction() const {
+  if (total_ <= 0) return 0.0;
+  const double f = static_cast<double>(count()) / static_cast<double>(total_);
+  return f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
 }
 
 void Progress::done() {

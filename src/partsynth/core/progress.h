@@ -1,5 +1,6 @@
 #pragma once
-/// A progress bar on stderr for loops over shapes: drawn only when stderr is a TTY and not quiet.
+/// A progress counter for loops over shapes, drawn as a bar on stderr only when stderr is a TTY
+/// and not quiet. Its count is readable from any thread (the server's job status polls it).
 #include <atomic>
 #include <chrono>
 #include <string>
@@ -11,8 +12,9 @@ void set_progress_enabled(bool enabled);
 
 class Progress {
  public:
-  /// @param label  what is being done ("import"); @param total  number of steps.
-  Progress(std::string label, long total);
+  /// @param label  what is being done ("import"); @param total  number of steps;
+  /// @param visible  false: count only, never draw (a counter read through count()).
+  Progress(std::string label, long total, bool visible = true);
   ~Progress();
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
@@ -20,6 +22,12 @@ class Progress {
   void tick(long n = 1);
   /// Finish the bar (also done by the destructor).
   void done();
+  /// Steps counted so far (thread-safe; may exceed total() when a caller over-ticks).
+  long count() const { return count_.load(std::memory_order_relaxed); }
+  /// The number of steps given at construction.
+  long total() const { return total_; }
+  /// count() / total() clamped to [0, 1] (0 when total() <= 0).
+  double fraction() const;
 
  private:
   void draw(bool force);

@@ -433,6 +433,20 @@ Shape Database::load_shape(const std::string& name) const {
   return impl_->read_shape(q);
 }
 
+std::string Database::geometry_hash(const std::string& name) const {
+  Statement& q = impl_->stmt(
+      "SELECT num_vertices, num_faces, vertices, faces FROM shapes WHERE name = ?1");
+  ResetGuard g(q);
+  q.bind_text(1, name);
+  if (!q.step()) throw UsageError("no shape named " + name + " in " + impl_->file());
+  const std::string_view vb = q.column_blob(2), fb = q.column_blob(3);
+  Hasher h;
+  h.str("geometry").i64(q.column_int64(0)).i64(q.column_int64(1));
+  h.i64(static_cast<int64_t>(vb.size())).bytes(vb.data(), vb.size());
+  h.i64(static_cast<int64_t>(fb.size())).bytes(fb.data(), fb.size());
+  return h.hex();
+}
+
 Collection Database::load_collection() const {
   static const std::string sql =
       std::string("SELECT ") + k_shape_columns + " FROM shapes ORDER BY id";

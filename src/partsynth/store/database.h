@@ -97,6 +97,11 @@ class Database {
   bool put_shape(const Shape& shape);
   /// Remove the shape called `name` and all its stage results. Throws UsageError when missing.
   void remove_shape(const std::string& name);
+  /// Hash (16 hex digits) of the shape's stored geometry only — vertex and face counts and
+  /// blobs, not its labels or components: the cache key of results that depend on the mesh
+  /// alone (co-analysis features, geometric segmentations), so relabeling keeps them valid.
+  /// Throws UsageError when no shape is called `name`.
+  std::string geometry_hash(const std::string& name) const;
 
   // --- stage results ----------------------------------------------------------------------
 

@@ -15,16 +15,11 @@
 namespace partsynth {
 namespace {
 
-/// The pipeline's defaults (ncuts, 8 segments, histogram with local-scaling affinity k = 7,
-/// 3 clusters, refinement λ = 20 on SDF, normal, base and Shape Context) with curvature and conformal factor left out of the clustering (tuned on
-/// these chairs, docs/BENCHMARKS.md "Co-analysis"; up is +Y, the default).
-CoanalysisOptions chair_options() {
-  CoanalysisOptions o;
-  o.features.weights = {{"gc", 0}, {"cf", 0}};
-  return o;
-}
-
-TEST(CosegChairs, CoSegmentationAccuracyWithRefinementRegressionGuard) {
+// The pipeline's defaults throughout (CoanalysisOptions{}: ncuts, 8 segments, histogram with
+// local-scaling affinity, 3 clusters, gc/cf off; refinement λ = 10, 2 rounds, pseudo-count
+// 0.05, SDF 1 / normal 1.5 / base 1 — tuned on these chairs, docs/BENCHMARKS.md "Co-analysis";
+// up is +Y, the default).
+TEST(CosegChairs, CoSegmentationAccuracyWithRefinement) {
   const auto dir = testing::datasets_dir() / "coseg-chairs";
   PARTSYNTH_REQUIRE_DATASET(dir);
   ImportOptions io;
@@ -38,7 +33,7 @@ TEST(CosegChairs, CoSegmentationAccuracyWithRefinementRegressionGuard) {
   const auto areas = collection_face_areas(raw);
 
   const auto t0 = std::chrono::steady_clock::now();
-  CoanalysisOptions o = chair_options();
+  CoanalysisOptions o;
   std::vector<FaceFeatures> features = compute_collection_features(raw, o.features);
   const auto t1 = std::chrono::steady_clock::now();
   o.refine = false;
@@ -57,12 +52,9 @@ TEST(CosegChairs, CoSegmentationAccuracyWithRefinementRegressionGuard) {
               sec(t0, t1), sec(t1, t2), sec(t2, t3));
   for (size_t i = 0; i < raw.size(); ++i)
     std::printf("  %-4s %.3f -> %.3f\n", raw[i].name.c_str(), a0.per_shape[i], a1.per_shape[i]);
-  // Issue 6's goal is 0.90 with refinement. It is NOT reached yet (0.890 measured; issue 6 stays
-  // open, docs/BENCHMARKS.md "Co-analysis"). Until it is, this guards the level reached against
-  // regressions; raise it to the goal when the pipeline gets there, never lower it.
-  if (a1.overall < 0.90)
-    std::printf("below issue 6's goal of 0.90 with refinement: %.4f\n", a1.overall);
-  EXPECT_GE(a1.overall, 0.885);
+  // Issue 6's goal: >= 0.90 with refinement (0.961 measured). The bar sits at the goal; a
+  // regression below it fails.
+  EXPECT_GE(a1.overall, 0.90);
   EXPECT_GE(a1.overall, a0.overall);  // refinement must not lose accuracy overall
 }
 

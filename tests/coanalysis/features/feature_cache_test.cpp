@@ -87,5 +87,24 @@ TEST(FeatureCache, ChangedShapeOrSettingsAreRecomputed) {
   EXPECT_EQ(r.computed, 0);
 }
 
+TEST(FeatureCache, RelabelingKeepsTheFeatures) {
+  Database db = sample_db(3);
+  FeatureOptions o;
+  const auto before = load_or_compute_features(db, o);
+  // What coanalyze / label painting do: new labels on the same mesh.
+  Shape s = db.load_shape(db.list_shapes()[2].name);
+  s.labels.setConstant(-1);
+  ASSERT_TRUE(db.put_shape(s));
+  FeatureCacheReport r;
+  const auto after = load_or_compute_features(db, o, nullptr, &r);
+  EXPECT_EQ(r.computed, 0);
+  EXPECT_EQ(r.cached, 3);
+  EXPECT_FALSE(r.quantization_computed);
+  ASSERT_EQ(after.size(), before.size());
+  for (size_t i = 0; i < after.size(); ++i) {
+    EXPECT_EQ(after[i].values, before[i].values);
+  }
+}
+
 }  // namespace
 }  // namespace partsynth

@@ -59,6 +59,36 @@ TEST(SegmentationStore, SegmentsOnceReusesAndDetectsChanges) {
   EXPECT_THROW(segment_database(db, SegmentationKey{"nope", 2}), UsageError);
 }
 
+TEST(SegmentationStore, RelabelingKeepsGeometricSegmentationsOnly) {
+  const auto dir = testing::scratch_dir();
+  Database db = Database::create_or_open(dir / "r.psdb");
+  db.put_labels([] { LabelSet l; l.add("a"); l.add("b"); return l; }());
+  Shape a = folded_sheet(8, 6);
+  a.labels.setZero();
+  db.put_shape(a);
+  const SegmentationKey ncuts{"ncuts", 2}, labels{"labels", 0};
+  segment_database(db, ncuts);
+  const std::string geometry = db.geometry_hash(a.name);
+  // Relabel (what coanalyze and label painting do): the mesh is unchanged.
+  a.labels.tail(a.num_faces() / 2).setOnes();
+  db.put_shape(a);
+  EXPECT_EQ(db.geometry_hash(a.name), geometry);
+  EXPECT_EQ(segment_database(db, ncuts).reused, 1);  // ncuts reads only the mesh
+  // (The store keeps one segmentation per shape: the last one computed.)
+  segment_database(db, labels);
+  a.labels.head(2).setOnes();
+  db.put_shape(a);
+  EXPECT_THROW(load_segmentations(db, labels), UsageError);  // "labels" read the labels
+  EXPECT_EQ(segment_database(db, labels).computed, 1);
+  segment_database(db, ncuts);
+  // Moving a vertex changes the geometry hash.
+  a.mesh.V(0, 0) += 0.5;
+  db.put_shape(a);
+  EXPECT_NE(db.geometry_hash(a.name), geometry);
+  EXPECT_EQ(segment_database(db, ncuts).computed, 1);
+  EXPECT_THROW(db.geometry_hash("missing"), UsageError);
+}
+
 TEST(SegmentationStore, KeyTextRoundTrips) {
   EXPECT_EQ(SegmentationKey::parse("ncuts:8").n_segments, 8);
   EXPECT_EQ(SegmentationKey::parse("ncuts-recursive:auto").n_segments, 0);

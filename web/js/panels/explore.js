@@ -64,6 +64,10 @@ export class ExplorePanel {
   setParts(shape, p, q) {
     const parts = shape?.parts || [];
     const name = (x) => `${x.index}: ${x.label_name || 'label ' + x.label}${x.origin?.copy ? ' (copy)' : ''}${x.origin?.exchanged ? ' *' : ''}`;
+    // Rebuilt only when something shown changed (every slider answer carries the state).
+    const key = JSON.stringify([parts.map(name), p, q, p == null ? [] : adjacentParts(shape, p)]);
+    if (key === this.partsKey) return;
+    this.partsKey = key;
     const optsP = [new Option('—', ''), ...parts.map((x) => new Option(name(x), String(x.index)))];
     this.partP.replaceChildren(...optsP);
     this.partP.value = p == null ? '' : String(p);
@@ -150,6 +154,19 @@ export class ExplorePanel {
 
   /** The k best fits as clickable previews (thumbnails drawn later by drawThumb). */
   setFits(fits, chosen) {
+    // The same shapes as shown (a slider move within one neighbourhood): update in place, keep
+    // the drawn thumbnails.
+    const names = (fits || []).map((f) => `${f.shape}:${f.rank}`).join(' ');
+    if (names && names === this.fitsShown && this.fits.children.length === fits.length) {
+      fits.forEach((f, i) => {
+        const d = this.fits.children[i];
+        d.classList.toggle('chosen', i === chosen);
+        d.title = `${f.rank ?? i + 1}. ${f.name} (distance ${Number(f.distance).toPrecision(3)})`;
+        d.querySelector('.dist').textContent = Number(f.distance).toPrecision(3);
+      });
+      return;
+    }
+    this.fitsShown = names;
     this.fits.replaceChildren();
     (fits || []).forEach((f, i) => {
       const d = document.createElement('div');
@@ -197,17 +214,25 @@ export class ExplorePanel {
     for (const r of document.querySelectorAll('input[name=gizmo-mode]')) r.checked = r.value === mode;
   }
 
+  /** The history list; a new state appends its action instead of rebuilding the list. */
   setHistory(state) {
     const ol = $('history');
     const actions = state?.actions || [];
     const cur = state ? (state.cursor ?? (state.can_redo ? null : actions.length - 1)) : -1;
-    ol.replaceChildren(...actions.map((a, i) => {
+    const shown = this.historyShown || [];
+    let same = 0;
+    while (same < shown.length && same < actions.length && shown[same] === actions[same]) ++same;
+    while (ol.children.length > same) ol.lastElementChild.remove();
+    for (let i = same; i < actions.length; ++i) {
       const li = document.createElement('li');
-      li.textContent = a;
-      if (i === cur) li.className = 'current';
-      return li;
-    }));
-    ol.scrollTop = ol.scrollHeight;
+      li.textContent = actions[i];
+      ol.appendChild(li);
+    }
+    this.historyShown = actions.slice();
+    ol.querySelector('li.current')?.classList.remove('current');
+    ol.children[cur]?.classList.add('current');
+    if (same < actions.length) // scrolled in the next frame, when the layout is done anyway
+      requestAnimationFrame(() => { ol.scrollTop = ol.scrollHeight; });
   }
 }
 

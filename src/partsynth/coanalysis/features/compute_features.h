@@ -104,9 +104,10 @@ struct FeatureCacheReport {
 };
 
 /// compute_collection_features over the database's shapes (id order), read from / written to
-/// its result cache: stage "features", per shape keyed by the shape's content hash and
+/// its result cache: stage "features", per shape keyed by the shape's geometry hash
+/// (Database::geometry_hash: labels do not matter, so relabeling keeps the cache) and
 /// settings_key() (raw features incl. SC histograms), plus one collection-wide result (shape "")
-/// holding the SC cluster centers, keyed by the hash of all shapes' hashes. Only missing
+/// holding the SC cluster centers, keyed by the hash of all shapes' names and geometry hashes. Only missing
 /// shapes are computed. `report` (optional) tells how many were computed vs cached.
 std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOptions& options,
                                                    Progress* progress = nullptr,

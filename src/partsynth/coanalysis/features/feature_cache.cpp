@@ -113,10 +113,14 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
   const std::string settings = to_hex(Hasher().str(options.settings_key()).value());
   const std::vector<Database::ShapeRow> rows = db.list_shapes();
   const std::vector<std::string> names = options.enabled_names();
+  // Keyed by the geometry alone: relabeling a shape (coanalyze, label painting) keeps its
+  // features valid.
+  std::vector<std::string> geometry(rows.size());
+  for (size_t i = 0; i < rows.size(); ++i) geometry[i] = db.geometry_hash(rows[i].name);
   std::vector<FaceFeatures> out(rows.size());
   std::vector<size_t> missing;
   for (size_t i = 0; i < rows.size(); ++i) {
-    const auto blob = db.get_result("features", rows[i].name, settings, rows[i].content_hash);
+    const auto blob = db.get_result("features", rows[i].name, settings, geometry[i]);
     std::optional<FaceFeatures> f;
     if (blob) f = decode_face_features(*blob);
     if (f && f->names == names && f->num_faces() == rows[i].num_faces)
@@ -141,13 +145,13 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
     });
     db.transaction([&] {
       for (size_t j = 0; j < missing.size(); ++j)
-        db.put_result("features", rows[missing[j]].name, settings, rows[missing[j]].content_hash,
+        db.put_result("features", rows[missing[j]].name, settings, geometry[missing[j]],
                       encode_face_features(out[missing[j]]));
     });
   }
   if (options.enabled("sc")) {
     Hasher h;
-    for (const auto& r : rows) h.str(r.name).str(r.content_hash);
+    for (size_t i = 0; i < rows.size(); ++i) h.str(rows[i].name).str(geometry[i]);
     const std::string collection_hash = h.hex();
     std::optional<Eigen::MatrixXd> centers;
     if (const auto blob = db.get_result("features", "", settings, collection_hash))

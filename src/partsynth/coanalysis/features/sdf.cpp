@@ -8,6 +8,10 @@
 
 #include <embree3/rtcore.h>
 #include <tbb/enumerable_thread_specific.h>
+#if defined(__SSE__) || defined(__x86_64__)
+#include <xmmintrin.h>
+#define PARTSYNTH_SDF_HAS_MXCSR 1
+#endif
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Geometry>
@@ -60,19 +64,52 @@ double robust_mean(std::vector<std::pair<double, double>>& rays) {
   return sw > 0 ? sd_w / sw : median;
 }
 
+/// The process's one Embree device, created on first use (thread-safe static initialization)
+/// and kept until exit: creating a device per call costs ~1 ms and spins up Embree's state
+/// again. Scenes of the same device may be built and traced from several threads at once.
+/// Deliberately never released (releasing at static destruction could race TBB's shutdown).
+RTCDevice embree_device() {
+  static const RTCDevice device = rtcNewDevice(nullptr);
+  if (!device) throw Error("Embree: cannot create a device");
+  return device;
+}
+
+/// Owns one scene of embree_device().
 struct EmbreeScene {
-  RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   ~EmbreeScene() {
     if (scene) rtcReleaseScene(scene);
-    if (device) rtcReleaseDevice(device);
   }
+};
+
+/// Sets flush-to-zero and denormals-are-zero for the current thread while alive (Embree's
+/// advice for its traversal kernels) and restores the previous MXCSR afterwards, so TBB worker
+/// threads running other tasks later are unaffected.
+/// No-op where there is no MXCSR.
+class FlushDenormals {
+ public:
+#ifdef PARTSYNTH_SDF_HAS_MXCSR
+  FlushDenormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | 0x8040u); }
+  ~FlushDenormals() { _mm_setcsr(saved_); }
+#else
+  FlushDenormals() = default;
+#endif
+  FlushDenormals(const FlushDenormals&) = delete;
+  FlushDenormals& operator=(const FlushDenormals&) = delete;
+
+#ifdef PARTSYNTH_SDF_HAS_MXCSR
+ private:
+  unsigned saved_;
+#endif
 };
 
 /// Bilateral filter over edge-neighbour rings (SSCO08's smoothing; parameters as CGAL's
 /// postprocess): window w = ⌊√(#F/2000)⌋ + 1 rings, spatial weight Gaussian in the ring index
 /// (σ = w/2), range weight Gaussian in the value difference (σ = 1.5 × the RMS difference to
-/// the window's values).
+/// the window's values). The rings are gathered breadth-first over a row-major copy of the
+/// adjacency (a face's 3 neighbours in one cache line), with the window's values and ring
+/// levels in flat per-thread buffers; sums run in the same order as before, so the result is
+/// unchanged to the last bit.
 Eigen::VectorXd bilateral_smooth(const Eigen::VectorXd& s, const Eigen::MatrixXi& adj) {
   const int nf = static_cast<int>(s.size());
   const int window = static_cast<int>(std::sqrt(nf / 2000.0)) + 1;
@@ -80,39 +117,56 @@ Eigen::VectorXd bilateral_smooth(const Eigen::VectorXd& s, const Eigen::MatrixXi
   Eigen::VectorXd out(nf);
   std::vector<double> spatial(static_cast<size_t>(window) + 1);
   for (int l = 0; l <= window; ++l) spatial[l] = std::exp(-0.5 * (l / sigma_s) * (l / sigma_s));
-  // Per-thread "last visited by face" stamps: a window's faces are gathered without a set.
-  tbb::enumerable_thread_specific<std::vector<int>> stamps(
-      [nf] { return std::vector<int>(static_cast<size_t>(nf), -1); });
+  std::vector<int> nbr(3 * static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) nbr[3 * static_cast<size_t>(f) + k] = adj(f, k);
+  struct Scratch {
+    std::vector<int> seen, face, level;  // "last visited by face" stamps; the ring, breadth-first
+    std::vector<double> diff;            // s[g] − s[f] over the ring
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch(
+      [nf] { return Scratch{std::vector<int>(static_cast<size_t>(nf), -1), {}, {}, {}}; });
   tbb::parallel_for(tbb::blocked_range<int>(0, nf, 256), [&](const tbb::blocked_range<int>& r) {
-    std::vector<int>& seen = stamps.local();
-    std::vector<std::pair<int, int>> ring;  // (face, level)
+    Scratch& sc = scratch.local();
+    std::vector<int>& seen = sc.seen;
     for (int f = r.begin(); f < r.end(); ++f) {
-      ring.assign(1, {f, 0});
+      sc.face.assign(1, f);
+      sc.level.assign(1, 0);
       seen[f] = f;
-      for (size_t i = 0; i < ring.size(); ++i) {
-        const auto [g, level] = ring[i];
+      for (size_t i = 0; i < sc.face.size(); ++i) {
+        const int level = sc.level[i];
         if (level >= window) continue;
+        const int* nb = &nbr[3 * static_cast<size_t>(sc.face[i])];
         for (int k = 0; k < 3; ++k) {
-          const int h = adj(g, k);
+          const int h = nb[k];
           if (h < 0 || seen[h] == f) continue;
           seen[h] = f;
-          ring.emplace_back(h, level + 1);
+          sc.face.push_back(h);
+          sc.level.push_back(level + 1);
         }
       }
+      const size_t n = sc.face.size();
+      const double sf = s[f];
+      sc.diff.resize(n);
       double dev = 0;
-      for (const auto& [g, level] : ring) dev += (s[g] - s[f]) * (s[g] - s[f]);
-      dev = std::sqrt(dev / double(ring.size()));
+      for (size_t i = 0; i < n; ++i) {
+        const double d = s[sc.face[i]] - sf;
+        sc.diff[i] = d;
+        dev += d * d;
+      }
+      dev = std::sqrt(dev / double(n));
       if (dev == 0) {
-        out[f] = s[f];
+        out[f] = sf;
         continue;
       }
       const double sigma_r = 1.5 * dev;
       double sum = 0, wsum = 0;
-      for (const auto& [g, level] : ring) {
-        const double w = spatial[level] * std::exp(-0.5 * ((s[g] - s[f]) / sigma_r) * ((s[g] - s[f]) / sigma_r));
-        sum += w * s[g], wsum += w;
+      for (size_t i = 0; i < n; ++i) {
+        const double x = sc.diff[i] / sigma_r;
+        const double w = spatial[static_cast<size_t>(sc.level[i])] * std::exp(-0.5 * x * x);
+        sum += w * s[sc.face[i]], wsum += w;
       }
-      out[f] = wsum > 0 ? sum / wsum : s[f];
+      out[f] = wsum > 0 ? sum / wsum : sf;
     }
   });
   return out;
@@ -138,12 +192,11 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
     return sdf;
   }
 
+  const RTCDevice device = embree_device();
   EmbreeScene es;
-  es.device = rtcNewDevice(nullptr);
-  if (!es.device) throw Error("Embree: cannot create a device");
-  es.scene = rtcNewScene(es.device);
+  es.scene = rtcNewScene(device);
   rtcSetSceneBuildQuality(es.scene, RTC_BUILD_QUALITY_MEDIUM);
-  RTCGeometry geom = rtcNewGeometry(es.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
                                                          RTC_FORMAT_FLOAT3, 3 * sizeof(float),
                                                          static_cast<size_t>(nv)));
@@ -159,15 +212,25 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
   rtcReleaseGeometry(geom);
   rtcCommitScene(es.scene);
 
+  // Normals row by row (the hit test reads the hit face's normal: one cache line, not three).
+  std::vector<double> normal(3 * static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) normal[3 * static_cast<size_t>(f) + k] = N(f, k);
+
   const std::vector<ConeSample> cone = cone_samples(options);
   const float tnear = static_cast<float>(1e-7 * diag);
+  // One ray at a time (rtcIntersect1): packets of a face's 16 rays (rtcIntersect16), and packets
+  // or streams (rtcIntersect1M) of rays of nearby faces sorted by direction, were all measured
+  // slower here — a cone of 120° is not coherent enough for packet traversal to pay.
   tbb::parallel_for(tbb::blocked_range<int>(0, nf, 64), [&](const tbb::blocked_range<int>& range) {
+    const FlushDenormals ftz;
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     std::vector<std::pair<double, double>> rays;
     rays.reserve(cone.size());
     for (int f = range.begin(); f < range.end(); ++f) {
-      const Eigen::Vector3d n = N.row(f);
+      const double* nf_ = &normal[3 * static_cast<size_t>(f)];
+      const Eigen::Vector3d n(nf_[0], nf_[1], nf_[2]);
       if (n.squaredNorm() < 0.5) continue;  // zero-area face: no normal
       const Eigen::Vector3d axis = -n;
       // Cone frame from the face's first edge: rotating the mesh rotates the rays with it.
@@ -175,14 +238,14 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
       u -= u.dot(axis) * axis;
       u = u.squaredNorm() > 0 ? u.normalized() : axis.unitOrthogonal();
       const Eigen::Vector3d w = axis.cross(u);
-      const Eigen::Vector3d o = C.row(f) - center;
+      const float ox = static_cast<float>(C(f, 0) - center[0]);
+      const float oy = static_cast<float>(C(f, 1) - center[1]);
+      const float oz = static_cast<float>(C(f, 2) - center[2]);
       rays.clear();
       for (const ConeSample& s : cone) {
         const Eigen::Vector3d d = s.x * u + s.y * w + s.z * axis;
         RTCRayHit rh;
-        rh.ray.org_x = static_cast<float>(o.x());
-        rh.ray.org_y = static_cast<float>(o.y());
-        rh.ray.org_z = static_cast<float>(o.z());
+        rh.ray.org_x = ox, rh.ray.org_y = oy, rh.ray.org_z = oz;
         rh.ray.dir_x = static_cast<float>(d.x());
         rh.ray.dir_y = static_cast<float>(d.y());
         rh.ray.dir_z = static_cast<float>(d.z());
@@ -197,7 +260,9 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
         rtcIntersect1(es.scene, &ctx, &rh);
         if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
         const int g = static_cast<int>(rh.hit.primID);
-        if (g == f || N.row(g).dot(d) <= 0) continue;  // self or "outside" hit
+        const double* ng = &normal[3 * static_cast<size_t>(g)];
+        // Self or "outside" hit (the hit face's normal against the ray): dropped.
+        if (g == f || ng[0] * d.x() + ng[1] * d.y() + ng[2] * d.z() <= 0) continue;
         rays.emplace_back(static_cast<double>(rh.ray.tfar), s.weight);
       }
       if (rays.empty()) continue;

@@ -5,7 +5,8 @@
 /// Per face: rays from the centroid inside a cone around the inward normal (default 25 rays in
 /// a 120° cone, CGAL's defaults; directions on a Vogel/golden-angle spiral over the cone's
 /// disk, as CGAL samples them, the spiral's frame fixed by the face's first edge so the rays turn
-/// with the mesh), cast with Embree 3 (rtcIntersect1, faces in parallel with TBB;
+/// with the mesh), cast with Embree 3 (rtcIntersect1, faces in parallel with TBB, one Embree
+/// device per process, one scene per call;
 /// tnear = 1e-7 of the bounding-box diagonal, so the face itself is not hit). Only the first hit
 /// of a ray counts, and the ray is dropped when that hit is "outside": the hit face's normal
 /// points against the ray (n_hit · d <= 0), as §3.1.1 describes. Each ray is weighted by the

@@ -12,8 +12,13 @@ namespace partsynth {
 
 struct LabelModelOptions {
   FeatureBinningOptions binning{24, 0.01};
-  /// Pseudo-count added to every normalized bin before renormalizing (no zero probability).
-  double pseudo_count = 1e-3;
+  /// Pseudo-count c added to every normalized bin before renormalizing: P(bin | label) lies in
+  /// [c, 1 + c] / (1 + bins·c), so one feature's evidence for a label over another is capped at
+  /// a likelihood ratio of (1 + c)/c (21 : 1 at 0.05). The cap keeps a single feature from
+  /// vetoing the others: with c = 0.001 the distance from the base alone labels the seat of a
+  /// stool (the shape's top) as "back" whatever its normals say. 0.05 is tuned on the COSEG
+  /// chairs (0.04–0.06 give 0.95–0.96 with refinement; 0.001 gives 0.88; docs/BENCHMARKS.md).
+  double pseudo_count = 0.05;
   /// Exponent per feature column (empty = all 1; 0 ignores the feature). Meng et al. weight
   /// extrinsic features higher in refinement than in clustering.
   std::vector<double> feature_weights;

@@ -17,7 +17,10 @@
 namespace partsynth {
 
 struct RefinementOptions {
-  int iterations = 3;  ///< model fit + graph cut rounds; stops early when no label changes
+  /// Model fit + graph cut rounds; stops early when no label changes. 2 on the COSEG chairs:
+  /// later rounds can let one label drift into another (the model is refitted on its own
+  /// output), e.g. 0.96 → 0.86 at 5 rounds with pseudo-count 0.06 (docs/BENCHMARKS.md).
+  int iterations = 2;
   LabelModelOptions model;
   SmoothnessOptions smoothness;
   AlphaExpansionOptions expansion;

@@ -12,6 +12,7 @@ class NCutsRecursiveSegmentation : public SegmentationAlgorithm {
  public:
   explicit NCutsRecursiveSegmentation(const NCutsOptions& o) : options_(o) {}
   std::string name() const override { return "ncuts-recursive"; }
+  bool reads_geometry_only() const override { return true; }
 
   std::vector<int> segment(const Shape& shape, int n_segments) const override {
     check_segment_request(name(), shape, n_segments);

@@ -13,6 +13,7 @@ class NCutsSegmentation : public SegmentationAlgorithm {
  public:
   explicit NCutsSegmentation(const NCutsOptions& o) : options_(o) {}
   std::string name() const override { return "ncuts"; }
+  bool reads_geometry_only() const override { return true; }
 
   std::vector<int> segment(const Shape& shape, int n_segments) const override {
     check_segment_request(name(), shape, n_segments);

@@ -17,6 +17,10 @@ class SegmentationAlgorithm {
   /// Segment ids 0..n-1 for every face of `shape` (#F entries, every id used at least once).
   /// `n_segments` is the requested count; algorithms that derive segments from data ignore it.
   virtual std::vector<int> segment(const Shape& shape, int n_segments) const = 0;
+  /// True when segment() reads only the mesh (V, F) — not labels or components — so a stored
+  /// result stays valid when the shape is relabeled (segmentation_store.h keys it by the
+  /// geometry hash then). Default false: keyed by the whole shape.
+  virtual bool reads_geometry_only() const { return false; }
 };
 
 }  // namespace partsynth

@@ -24,6 +24,15 @@ std::string encode(const std::vector<int>& seg) {
   return encode_int32(v);
 }
 
+/// The input hash a stored segmentation of `row` is keyed by: the geometry hash when the method
+/// reads only the mesh and the count is fixed (so relabeling keeps it), else the content hash
+/// (labels-based methods, and `auto`, whose count comes from the labels).
+std::string input_hash(const Database& db, const Database::ShapeRow& row,
+                       const SegmentationKey& key, const SegmentationAlgorithm& algorithm) {
+  if (algorithm.reads_geometry_only() && key.n_segments > 0) return db.geometry_hash(row.name);
+  return row.content_hash;
+}
+
 }  // namespace
 
 std::string SegmentationKey::text() const {
@@ -69,8 +78,10 @@ SegmentDatabaseReport segment_database(Database& db, const SegmentationKey& key,
     const int end = std::min(n, start + k_batch);
     std::vector<int> todo;
     std::vector<Shape> shapes(end - start);
+    std::vector<std::string> inputs(end - start);
     for (int i = start; i < end; ++i) {
-      if (db.get_result(k_segmentation_stage, rows[i].name, shash, rows[i].content_hash)) {
+      inputs[i - start] = input_hash(db, rows[i], key, *algorithm);
+      if (db.get_result(k_segmentation_stage, rows[i].name, shash, inputs[i - start])) {
         ++report.reused;
         if (progress) progress->tick();
         continue;
@@ -98,7 +109,7 @@ SegmentDatabaseReport segment_database(Database& db, const SegmentationKey& key,
       db.transaction([&] {
         for (size_t t = 0; t < todo.size(); ++t)
           db.put_result(k_segmentation_stage, rows[todo[t]].name, shash,
-                        rows[todo[t]].content_hash, encode(result[t]));
+                        inputs[todo[t] - start], encode(result[t]));
       });
       report.computed += static_cast<int>(todo.size());
     }
@@ -110,8 +121,9 @@ SegmentDatabaseReport segment_database(Database& db, const SegmentationKey& key,
 std::optional<std::vector<int>> load_segmentation(const Database& db,
                                                   const Database::ShapeRow& row,
                                                   const SegmentationKey& key) {
-  const auto blob =
-      db.get_result(k_segmentation_stage, row.name, settings_hash(key), row.content_hash);
+  const auto algorithm = make_segmentation_algorithm(key.method);
+  const auto blob = db.get_result(k_segmentation_stage, row.name, settings_hash(key),
+                                  input_hash(db, row, key, *algorithm));
   if (!blob) return std::nullopt;
   if (blob->size() != static_cast<size_t>(row.num_faces) * 4)
     throw StoreError(db.path().string() + ": shape " + row.name + ": stored segmentation has " +

@@ -2,8 +2,10 @@
 /// Stored individual segmentations (thesis §4.2.2): the segment id of every face of every shape
 /// of a collection database, so that segment clustering and evaluation read them instead of
 /// segmenting again. Stage "segmentation" of the result table; each result is keyed by the
-/// shape's content hash and by the settings (method and requested count), so a changed shape
-/// or other settings make it stale.
+/// settings (method and requested count) and by the shape: its geometry hash for methods that
+/// read only the mesh with a fixed count (ncuts, ncuts-recursive: relabeling keeps them),
+/// else its content hash (labels, labels-split, components, `auto`). A changed input or other
+/// settings make it stale.
 #include <optional>
 #include <string>
 #include <vector>

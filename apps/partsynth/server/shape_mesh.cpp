@@ -1,0 +1,34 @@
+#include "server/shape_mesh.h"
+
+#include "server/http_json.h"
+#include "server/mesh_binary.h"
+
+namespace partsynth::server {
+namespace {
+
+/// Part per face of `shape` from the analysis, when `ctx` analyzed this very shape; else empty.
+Eigen::VectorXi analyzed_parts(const CollectionContext* ctx, const Shape& shape) {
+  if (!ctx) return {};
+  for (size_t i = 0; i < ctx->shapes.size(); ++i)
+    if (ctx->shapes[i].name == shape.name &&
+        ctx->part_of_face[i].size() == shape.num_faces() &&
+        ctx->shapes[i].mesh.V.rows() == shape.mesh.V.rows())
+      return ctx->part_of_face[i];
+  return {};
+}
+
+}  // namespace
+
+std::string collection_shape_psm1(const ServerState& state, int index, std::string* name) {
+  const Database db = state.collection.open();
+  const auto rows = db.list_shapes();
+  if (index < 0 || index >= static_cast<int>(rows.size()))
+    throw HttpError(404, "no shape " + std::to_string(index) + " (the collection has " +
+                             std::to_string(rows.size()) + ")");
+  const Shape shape = db.load_shape(rows[static_cast<size_t>(index)].name);
+  const auto ctx = state.collection.context();
+  if (name) *name = shape.name;
+  return encode_psm1(shape.mesh, shape.labels, analyzed_parts(ctx.get(), shape));
+}
+
+}  // namespace partsynth::server

@@ -1,0 +1,43 @@
+#include "partsynth/weights_option.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "partsynth/coanalysis/features/compute_features.h"
+#include "partsynth/core/error.h"
+
+namespace partsynth::cli {
+
+std::map<std::string, double> parse_weights_option(const std::string& text,
+                                                   std::map<std::string, double> defaults) {
+  std::map<std::string, double> w = std::move(defaults);
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (item.empty()) continue;
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw UsageError("--weights: expected NAME=VALUE, got '" + item + "'");
+    const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
+    const auto& known = feature_names();
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      std::string list;
+      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw UsageError("--weights: unknown feature '" + name + "' (known: " + list + ")");
+    }
+    double v = 0;
+    try {
+      size_t used = 0;
+      v = std::stod(value, &used);
+      if (used != value.size()) throw std::invalid_argument(value);
+    } catch (const std::exception&) {
+      throw UsageError("--weights: '" + value + "' is not a number (feature " + name + ")");
+    }
+    if (!(v >= 0) || !std::isfinite(v)) throw UsageError("--weights: " + name + " must be >= 0");
+    w[name] = v;
+  }
+  return w;
+}
+
+}  // namespace partsynth::cli
