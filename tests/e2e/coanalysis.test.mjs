@@ -10,59 +10,10 @@
 //
 // Usage: node tests/e2e/coanalysis.test.mjs PARTSYNTH_BINARY [ARTIFACT_DIR]
 //   (or PARTSYNTH_BIN / PARTSYNTH_E2E_ARTIFACTS in the environment)
-import fs from 'node:fs';
-import path from 'node:path';
-import { ROOT, Failure, loadPlaywright, makeCollection, startServer, launchBrowser, poll } from './lib.mjs';
+import { browserTest, poll } from './lib.mjs';
 
-const bin = path.resolve(process.argv[2] || process.env.PARTSYNTH_BIN || path.join(ROOT, 'build/apps/partsynth/partsynth'));
-const artifacts = path.resolve(process.argv[3] || process.env.PARTSYNTH_E2E_ARTIFACTS || path.join(ROOT, 'build/e2e-coanalysis-artifacts'));
-
-let step = 0;
-const results = [];
-function ok(what) { results.push(`ok   ${what}`); console.log(`ok   ${what}`); }
-function check(cond, what) {
-  if (!cond) throw new Failure(`check failed: ${what}`);
-  ok(what);
-}
-
-async function main() {
-  const playwright = loadPlaywright();
-  if (!fs.existsSync(bin)) throw new Failure(`partsynth binary not found: ${bin}`);
-  fs.rmSync(artifacts, { recursive: true, force: true });
-  fs.mkdirSync(artifacts, { recursive: true });
-
-  const coll = makeCollection(bin, { count: 12 });
-  console.log(`collection: ${coll.db} (sample + import + analyze ${coll.seconds.toFixed(1)} s)`);
-  const server = await startServer(bin, coll.db);
-  console.log(`server: ${server.url}`);
-  const { context, profile } = await launchBrowser(playwright);
-  const cleanup = async () => {
-    await context.close().catch(() => {});
-    server.proc.kill('SIGTERM');
-    fs.rmSync(profile, { recursive: true, force: true });
-    fs.rmSync(coll.dir, { recursive: true, force: true });
-  };
-  try {
-    await scenario(context, server.url);
-  } catch (e) {
-    const page = context.pages()[0];
-    if (page) await page.screenshot({ path: path.join(artifacts, 'failure.png') }).catch(() => {});
-    console.error('--- server log ---\n' + server.log.join('').slice(-4000));
-    throw e;
-  } finally {
-    await cleanup();
-  }
-}
-
-async function shot(page, name) {
-  const file = path.join(artifacts, `${String(++step).padStart(2, '0')}-${name}.png`);
-  await page.screenshot({ path: file });
-  return file;
-}
-
-const H = (page, expr, arg) => page.evaluate(expr, arg);
-const idle = (page, what = 'the viewer to be idle') =>
-  poll(() => H(page, () => window.partsynth.ready && !window.partsynth.busy), { what, timeoutMs: 30000 });
+const { bin, artifacts, ok, check, shot, H, idle, start } =
+  browserTest({ name: 'e2e_coanalysis', artifacts: 'build/e2e-coanalysis-artifacts', count: 12 });
 const snap = (page) => H(page, () => window.partsynth.coanalysis.snapshot());
 /** The stored labels of collection shape `index` (GET /api/shapes/{index}/mesh, PSM1). */
 const dbLabels = (page, index) => H(page, async (i) => {
@@ -356,10 +307,4 @@ async function scenario(context, url) {
   check(consoleErrors.length === 0, `no console errors${consoleErrors.length ? ': ' + consoleErrors.join(' | ') : ''}`);
 }
 
-main().then(() => {
-  console.log(`e2e_coanalysis: all ${results.length} checks passed; screenshots in ${artifacts}`);
-  process.exit(0);
-}, (e) => {
-  console.error(`e2e_coanalysis FAILED: ${e instanceof Failure ? e.message : e.stack || e}`);
-  process.exit(1);
-});
+start(scenario);

@@ -112,3 +112,66 @@ export async function poll(fn, { timeoutMs = 20000, intervalMs = 50, what = 'con
     await new Promise((r) => setTimeout(r, intervalMs));
   }
 }
+
+/**
+ * The frame every browser test shares. `browserTest({ name, artifacts, count })` reads the
+ * arguments (PARTSYNTH_BINARY [ARTIFACT_DIR], or PARTSYNTH_BIN / PARTSYNTH_E2E_ARTIFACTS) and
+ * returns the helpers: ok / check (counted; check throws a Failure), shot (numbered screenshot in
+ * the artifact folder), H (page.evaluate), idle (waits for window.partsynth ready and not busy),
+ * and start(scenario): a `count`-chair sample imported and analyzed, `partsynth serve` on a free
+ * port, headless Chromium, then `scenario(context, url, collection)`; on failure a screenshot and
+ * the server log's tail; everything removed afterwards; exit code 0 / 1 with a summary line.
+ */
+export function browserTest({ name, artifacts: defaultArtifacts, count = 400 }) {
+  const bin = path.resolve(process.argv[2] || process.env.PARTSYNTH_BIN || path.join(ROOT, 'build/apps/partsynth/partsynth'));
+  const artifacts = path.resolve(process.argv[3] || process.env.PARTSYNTH_E2E_ARTIFACTS || path.join(ROOT, defaultArtifacts));
+  let step = 0;
+  const results = [];
+  const ok = (what) => { results.push(`ok   ${what}`); console.log(`ok   ${what}`); };
+  const check = (cond, what) => {
+    if (!cond) throw new Failure(`check failed: ${what}`);
+    ok(what);
+  };
+  const shot = async (page, label) => {
+    const file = path.join(artifacts, `${String(++step).padStart(2, '0')}-${label}.png`);
+    await page.screenshot({ path: file });
+    return file;
+  };
+  const H = (page, expr, arg) => page.evaluate(expr, arg);
+  const idle = (page, what = 'the viewer to be idle') =>
+    poll(() => H(page, () => window.partsynth.ready && !window.partsynth.busy), { what, timeoutMs: 30000 });
+
+  async function main(scenario) {
+    const playwright = loadPlaywright();
+    if (!fs.existsSync(bin)) throw new Failure(`partsynth binary not found: ${bin}`);
+    fs.rmSync(artifacts, { recursive: true, force: true });
+    fs.mkdirSync(artifacts, { recursive: true });
+    const coll = makeCollection(bin, { count });
+    console.log(`collection: ${coll.db} (sample + import + analyze ${coll.seconds.toFixed(1)} s)`);
+    const server = await startServer(bin, coll.db);
+    console.log(`server: ${server.url}`);
+    const { context, profile } = await launchBrowser(playwright);
+    try {
+      await scenario(context, server.url, coll);
+    } catch (e) {
+      const page = context.pages()[0];
+      if (page) await page.screenshot({ path: path.join(artifacts, 'failure.png') }).catch(() => {});
+      console.error('--- server log ---\n' + server.log.join('').slice(-4000));
+      throw e;
+    } finally {
+      await context.close().catch(() => {});
+      server.proc.kill('SIGTERM');
+      fs.rmSync(profile, { recursive: true, force: true });
+      fs.rmSync(coll.dir, { recursive: true, force: true });
+    }
+  }
+
+  const start = (scenario) => main(scenario).then(() => {
+    console.log(`${name}: all ${results.length} checks passed; screenshots in ${artifacts}`);
+    process.exit(0);
+  }, (e) => {
+    console.error(`${name} FAILED: ${e instanceof Failure ? e.message : e.stack || e}`);
+    process.exit(1);
+  });
+  return { bin, artifacts, ok, check, shot, H, idle, start };
+}

@@ -11,59 +11,13 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { spawnSync } from 'node:child_process';
-import { ROOT, Failure, loadPlaywright, run, makeCollection, startServer, launchBrowser, median, poll } from './lib.mjs';
+import { browserTest, ROOT, run, median, poll } from './lib.mjs';
 
-const bin = path.resolve(process.argv[2] || process.env.PARTSYNTH_BIN || path.join(ROOT, 'build/apps/partsynth/partsynth'));
-const artifacts = path.resolve(process.argv[3] || process.env.PARTSYNTH_E2E_ARTIFACTS || path.join(ROOT, 'build/e2e-artifacts'));
+const { bin, artifacts, ok, check, shot, H, idle, start } =
+  browserTest({ name: 'e2e_viewer', artifacts: 'build/e2e-artifacts', count: 400 });
 
-let step = 0;
-const results = [];
-function ok(what) { results.push(`ok   ${what}`); console.log(`ok   ${what}`); }
-function check(cond, what) {
-  if (!cond) throw new Failure(`check failed: ${what}`);
-  ok(what);
-}
-
-async function main() {
-  const playwright = loadPlaywright();
-  if (!fs.existsSync(bin)) throw new Failure(`partsynth binary not found: ${bin}`);
-  fs.rmSync(artifacts, { recursive: true, force: true });
-  fs.mkdirSync(artifacts, { recursive: true });
-
-  const coll = makeCollection(bin);
-  console.log(`collection: ${coll.db} (sample + import + analyze ${coll.seconds.toFixed(1)} s)`);
-  const server = await startServer(bin, coll.db);
-  console.log(`server: ${server.url}`);
-  const { context, profile } = await launchBrowser(playwright);
-  const cleanup = async () => {
-    await context.close().catch(() => {});
-    server.proc.kill('SIGTERM');
-    fs.rmSync(profile, { recursive: true, force: true });
-    fs.rmSync(coll.dir, { recursive: true, force: true });
-  };
-  try {
-    await scenario(context, server.url, coll.db);
-  } catch (e) {
-    const page = context.pages()[0];
-    if (page) await page.screenshot({ path: path.join(artifacts, 'failure.png') }).catch(() => {});
-    console.error('--- server log ---\n' + server.log.join('').slice(-4000));
-    throw e;
-  } finally {
-    await cleanup();
-  }
-}
-
-async function shot(page, name) {
-  const file = path.join(artifacts, `${String(++step).padStart(2, '0')}-${name}.png`);
-  await page.screenshot({ path: file });
-  return file;
-}
-
-const H = (page, expr, arg) => page.evaluate(expr, arg);
-const idle = (page, what = 'the viewer to be idle') =>
-  poll(() => H(page, () => window.partsynth.ready && !window.partsynth.busy), { what, timeoutMs: 30000 });
-
-async function scenario(context, url, db) {
+async function scenario(context, url, sample) {
+  const db = sample.db;
   const page = context.pages()[0] || await context.newPage();
   const consoleErrors = [];
   page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
@@ -150,8 +104,7 @@ async function scenario(context, url, db) {
   const sliderVal = Number(await slider.inputValue());
   check(timing && Math.abs(sliderVal - val) > (max - min) * 0.2, `slider dragged from ${val.toFixed(3)} to ${sliderVal.toFixed(3)} (range ${min.toFixed(3)}..${max.toFixed(3)})`);
   await checkPreviewMatchesCli(page, db, target.name, leg, seat.index, preview0);
-  await shot(page, 'slider-dragged');
-  fs.copyFileSync(path.join(artifacts, `${String(step).padStart(2, '0')}-slider-dragged.png`), path.join(artifacts, 'viewer.png'));
+  fs.copyFileSync(await shot(page, 'slider-dragged'), path.join(artifacts, 'viewer.png'));
 
   // Keyboard moves on the range input: several samples for the timing figures.
   await slider.focus();
@@ -290,10 +243,4 @@ async function checkPreviewMatchesCli(page, db, shapeName, p, q, previous) {
   if (previous != null) check(preview.name !== previous, `the preview changed (${previous} → ${preview.name})`);
 }
 
-main().then(() => {
-  console.log(`e2e_viewer: all ${results.length} checks passed; screenshots in ${artifacts}`);
-  process.exit(0);
-}, (e) => {
-  console.error(`e2e_viewer FAILED: ${e instanceof Failure ? e.message : e.stack || e}`);
-  process.exit(1);
-});
+start(scenario);

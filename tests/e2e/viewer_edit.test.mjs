@@ -11,51 +11,10 @@
 //   (or PARTSYNTH_BIN / PARTSYNTH_E2E_ARTIFACTS in the environment)
 import fs from 'node:fs';
 import path from 'node:path';
-import { ROOT, Failure, loadPlaywright, makeCollection, startServer, launchBrowser, poll } from './lib.mjs';
+import { browserTest, poll } from './lib.mjs';
 
-const bin = path.resolve(process.argv[2] || process.env.PARTSYNTH_BIN || path.join(ROOT, 'build/apps/partsynth/partsynth'));
-const artifacts = path.resolve(process.argv[3] || process.env.PARTSYNTH_E2E_ARTIFACTS || path.join(ROOT, 'build/e2e-edit-artifacts'));
-
-let step = 0;
-const results = [];
-function check(cond, what) {
-  if (!cond) throw new Failure(`check failed: ${what}`);
-  results.push(what);
-  console.log(`ok   ${what}`);
-}
-
-async function main() {
-  const playwright = loadPlaywright();
-  if (!fs.existsSync(bin)) throw new Failure(`partsynth binary not found: ${bin}`);
-  fs.rmSync(artifacts, { recursive: true, force: true });
-  fs.mkdirSync(artifacts, { recursive: true });
-  const coll = makeCollection(bin, { count: 40 });
-  console.log(`collection: ${coll.db} (sample + import + analyze ${coll.seconds.toFixed(1)} s)`);
-  const server = await startServer(bin, coll.db);
-  console.log(`server: ${server.url}`);
-  const { context, profile } = await launchBrowser(playwright);
-  try {
-    await scenario(context, server.url, coll);
-  } catch (e) {
-    const page = context.pages()[0];
-    if (page) await page.screenshot({ path: path.join(artifacts, 'failure.png') }).catch(() => {});
-    console.error('--- server log ---\n' + server.log.join('').slice(-4000));
-    throw e;
-  } finally {
-    await context.close().catch(() => {});
-    server.proc.kill('SIGTERM');
-    fs.rmSync(profile, { recursive: true, force: true });
-    fs.rmSync(coll.dir, { recursive: true, force: true });
-  }
-}
-
-async function shot(page, name) {
-  await page.screenshot({ path: path.join(artifacts, `${String(++step).padStart(2, '0')}-${name}.png`) });
-}
-
-const H = (page, expr, arg) => page.evaluate(expr, arg);
-const idle = (page, what = 'the viewer to be idle') =>
-  poll(() => H(page, () => window.partsynth.ready && !window.partsynth.busy), { what, timeoutMs: 30000 });
+const { bin, artifacts, ok, check, shot, H, idle, start } =
+  browserTest({ name: 'e2e_viewer_edit', artifacts: 'build/e2e-edit-artifacts', count: 40 });
 /** JSON of an API call made from the page (same origin). */
 const apiGet = (page, url) => H(page, (u) => fetch(u).then((r) => r.json()), url);
 const apiSteps = (page, steps) => H(page, ([sid, st]) => fetch(`/api/sessions/${sid}/steps`, {
@@ -402,10 +361,4 @@ async function scenario(context, url, coll) {
   await shot(page, 'reanalyzed');
 }
 
-main().then(() => {
-  console.log(`e2e_viewer_edit: all ${results.length} checks passed; screenshots in ${artifacts}`);
-  process.exit(0);
-}, (e) => {
-  console.error(`e2e_viewer_edit FAILED: ${e instanceof Failure ? e.message : e.stack || e}`);
-  process.exit(1);
-});
+start(scenario);
