@@ -152,7 +152,12 @@ CoanalyzeReport coanalyze_database(Database& db, const CoanalysisOptions& option
     Progress counter(name, total, show_progress && total > 0);
     if (steps.begin) steps.begin(name, counter);
     const auto t0 = std::chrono::steady_clock::now();
-    work(counter);
+    try {
+      work(counter);
+    } catch (...) {
+      if (steps.end) steps.end(name);  // while the counter still exists
+      throw;
+    }
     counter.done();
     if (steps.end) steps.end(name);
     return seconds_since(t0);

@@ -111,7 +111,8 @@ struct CoanalyzeReport {
 /// ticked once per shape, or per shape and round for "refine"), "cluster" and "write" (counters
 /// with total 0) — e.g. to forward progress to a job status and to cancel. `begin` runs before a
 /// step and may throw to stop the stage (nothing is written then; "write" is the last chance);
-/// `end` runs after the step's work (not when it threw). Either may be empty.
+/// `end` runs after the step's work, also when the work threw — always while the step's counter
+/// still exists, so a watcher of the counter can stop there. Either may be empty.
 struct CoanalysisSteps {
   std::function<void(const std::string& step, const Progress& counter)> begin;
   std::function<void(const std::string& step)> end;
