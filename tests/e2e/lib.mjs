@@ -78,6 +78,15 @@ export function startServer(bin, db, { timeoutMs = 60000 } = {}) {
   });
 }
 
+/**
+ * Whether the browser tests composite the page on the GPU: no by default, as Chromium does on a
+ * machine without a usable GPU (software compositing, WebGL on SwiftShader). Headless Chromium
+ * otherwise composites through SwiftShader too and reads every frame back, 30–100 ms a frame on
+ * this 2-core machine — a cost no user without a GPU pays (docs/BENCHMARKS.md "Browser viewer").
+ * PARTSYNTH_E2E_GPU_COMPOSITING=1 measures that configuration instead.
+ */
+export const GPU_COMPOSITING = process.env.PARTSYNTH_E2E_GPU_COMPOSITING === '1';
+
 /** Debian's chromium, headless, software WebGL (SwiftShader), a fresh profile. */
 export async function launchBrowser(playwright) {
   const profile = fs.mkdtempSync('/tmp/udd-');
@@ -88,7 +97,7 @@ export async function launchBrowser(playwright) {
     viewport: { width: 1280, height: 860 },
     args: ['--no-sandbox', '--no-first-run', '--disable-background-networking',
       '--disable-component-update', '--disable-sync', '--disable-quic', '--use-angle=swiftshader',
-      '--enable-unsafe-swiftshader'],
+      '--enable-unsafe-swiftshader', ...(GPU_COMPOSITING ? [] : ['--disable-gpu-compositing'])],
   });
   return { context, profile };
 }

@@ -197,6 +197,10 @@ TEST(CollectionApi, UploadAndDeleteShapes) {
   EXPECT_EQ(body_json(del)["deleted"], "uploaded");
   EXPECT_FALSE(Database::open(file).find_shape("uploaded"));
   EXPECT_EQ(body_json(c.Get("/api/collection"))["shapes"].size(), 30u);
+  // The encoded meshes the server keeps are of the collection before the removal: dropped.
+  const auto after = c.Get("/api/shapes/30/mesh");
+  ASSERT_TRUE(after);
+  EXPECT_EQ(after->status, 404);
   const auto gone = c.Delete("/api/shapes/30");
   ASSERT_TRUE(gone);
   EXPECT_EQ(gone->status, 404);
@@ -211,6 +215,9 @@ TEST(CollectionApi, PaintedLabelsAreValidatedAndSaved) {
   const Shape before = db.load_shape(name);
   const int nf = before.num_faces();
   const int num_labels = db.labels().size();
+  // Read once before the painting (the server keeps the encoded mesh).
+  EXPECT_EQ(testing::decode_psm1(c.Get("/api/shapes/2/mesh")->body).labels,
+            std::vector<int32_t>(before.labels.data(), before.labels.data() + nf));
 
   // Wrong count, out-of-range label, wrong type: 400 and the database is unchanged.
   std::vector<int> labels(static_cast<size_t>(nf), 0);
@@ -236,7 +243,8 @@ TEST(CollectionApi, PaintedLabelsAreValidatedAndSaved) {
   const Shape after = Database::open(file).load_shape(name);
   EXPECT_EQ(std::vector<int>(after.labels.data(), after.labels.data() + nf), labels);
   const auto mesh = testing::decode_psm1(c.Get("/api/shapes/2/mesh")->body);
-  EXPECT_EQ(mesh.labels, std::vector<int32_t>(labels.begin(), labels.end()));
+  EXPECT_EQ(mesh.labels, std::vector<int32_t>(labels.begin(), labels.end()))
+      << "the mesh kept from before the painting was served";
   EXPECT_EQ(body_json(c.Get("/api/collection"))["analysis_stale"], true);
 
   // New labels.

@@ -1,15 +1,49 @@
 // Start-up work that does not need the modules: a classic script in <head> that runs while the
 // browser still fetches and compiles three.js (~2 MB of modules). It starts the first API requests
-// (the collection; a stored session's state and mesh), so their answers are waiting when main.js
-// asks (api.js takes them). (Creating the WebGL context here as well was measured: no gain, the
-// GPU process start-up only moved from main.js to here.)
+// so their answers are waiting when main.js asks (api.js takes them): the collection, and a
+// stored session's state and mesh — or, on a first visit, it creates the session and selects the
+// collection's first shape (what main.js would do next, three round trips later; SessionClient
+// awaits `session`). (Creating the WebGL context here as well was measured: no gain, the GPU
+// process start-up only moved from main.js to here.)
 (() => {
+  const KEY = 'partsynth.session';
   const fetches = new Map(); // "GET /path" -> Promise<Response>
   const prefetch = (path) => {
     const p = fetch(path);
     p.catch(() => {}); // a failed prefetch is retried by the page's own request
     fetches.set(`GET ${path}`, p);
+    return p;
   };
+  const collection = prefetch('/api/collection');
+  // A copy for the first visit below, cloned before main.js can read the body.
+  const collectionCopy = collection.then((r) => r.clone());
+  collectionCopy.catch(() => {});
+  let stored = null;
+  try { stored = localStorage.getItem(KEY); } catch { /* storage disabled */ }
+  let session = null;
+  if (stored && /^[0-9a-f]{1,64}$/.test(stored)) {
+    prefetch(`/api/sessions/${stored}`);
+    prefetch(`/api/sessions/${stored}/mesh`);
+  } else {
+    // Resolves with the id of the session it created, or null (e.g. 409 before the collection is
+    // analyzed: main.js then asks itself and shows the server's message).
+    session = (async () => {
+      const r = await fetch('/api/sessions', { method: 'POST' });
+      if (!r.ok) return null;
+      const id = (await r.json()).session;
+      if (!/^[0-9a-f]{1,64}$/.test(id || '')) return null;
+      localStorage.setItem(KEY, id);
+      const c = await (await collectionCopy).json();
+      const first = c.analyzed && c.shapes?.length ? c.shapes[0].name : null;
+      if (first) {
+        await fetch(`/api/sessions/${id}/steps`, { method: 'POST', headers: { 'Content-Type': 'application/json' },
+          body: JSON.stringify({ steps: [{ op: 'select_shape', shape: first }] }) });
+        prefetch(`/api/sessions/${id}/mesh`);
+      }
+      prefetch(`/api/sessions/${id}`);
+      return id;
+    })().catch(() => null);
+  }
   window.partsynthBoot = {
     /** The prefetched response of `GET path` (once), or null. */
     take(key) {
@@ -17,13 +51,8 @@
       fetches.delete(key);
       return p || null;
     },
+    /** Promise of the session id boot.js created (first visit), or null when it created none. */
+    session,
   };
-  prefetch('/api/collection');
-  let stored = null;
-  try { stored = localStorage.getItem('partsynth.session'); } catch { /* storage disabled */ }
-  if (stored && /^[0-9a-f]{1,64}$/.test(stored)) {
-    prefetch(`/api/sessions/${stored}`);
-    prefetch(`/api/sessions/${stored}/mesh`);
-  }
   performance.mark('partsynth:boot');
 })();

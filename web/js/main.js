@@ -6,7 +6,7 @@ import { api, ApiError } from './api.js';
 import { decodeMesh, base64ToBuffer } from './mesh.js';
 import { MeshCache } from './meshcache.js';
 import { SessionClient } from './session.js';
-import { setStatus, showError, setTiming } from './status.js';
+import { setStatus, showError, setTiming, setText } from './status.js';
 import { Thumbnails, thumbnailKey } from './thumbnails.js';
 import { Viewer, drawnObb } from './viewer.js';
 import { setupRenderingPanel } from './panels/rendering.js';
@@ -190,10 +190,10 @@ function selectedEdge() {
 function renderState() {
   const state = session.state;
   const shape = currentShape();
-  document.getElementById('shape-name').textContent = shape ? shape.name : '(no shape)';
-  document.getElementById('caption-current').textContent = shape ? `current: ${shape.name}` : '';
-  document.getElementById('history-info').textContent = state
-    ? `history ${state.history ?? 0}${state.cursor != null && state.cursor >= 0 ? ` · at ${state.cursor + 1}` : ''}` : '';
+  setText(document.getElementById('shape-name'), shape ? shape.name : '(no shape)');
+  setText(document.getElementById('caption-current'), shape ? `current: ${shape.name}` : '');
+  setText(document.getElementById('history-info'), state
+    ? `history ${state.history ?? 0}${state.cursor != null && state.cursor >= 0 ? ` · at ${state.cursor + 1}` : ''}` : '');
   collectionPanel.setCurrent(shape?.origin_shape || null);
   coanalysis.setShapeByName(shape?.origin_shape || null);
   explore.setParts(shape, ui.p, ui.q);
@@ -356,6 +356,7 @@ function bestFitStep() {
 /** A slider move: coalesced, at most one request in flight, the latest values win. */
 async function slide() {
   const tInput = performance.now();
+  lastSlide = tInput;
   thumbs.noteActivity();
   let sent = null;
   try {
@@ -453,14 +454,39 @@ async function showFits(fits, chosen) {
   explore.setFits(fits, ui.chosenFit);
   updateButtons();
   await showPreview(ui.chosenFit);
-  // Prefetch the other fits and build their preview objects: choosing one, or a slider move that
-  // makes it the best fit, only swaps which kept object is visible.
-  const gen = meshes.generation;
-  for (const f of fits) {
-    const i = fitIndex(f);
-    meshes.get(i).then((m) => gen === meshes.generation && viewer.preparePreview(i, m), () => {});
-  }
+  schedulePrefetch(fits);
   scheduleThumbnails();
+}
+
+const PREFETCH_QUIET_MS = 150;
+let prefetchTimer = null;
+let lastSlide = -Infinity; // performance.now() of the last slider move
+
+/**
+ * Fetch the k fits' meshes and build their preview objects one at a time once the slider has
+ * been quiet for PREFETCH_QUIET_MS: choosing a fit, or a later move that makes it the best fit,
+ * then only swaps which kept object is visible. Not during a drag: every slider answer ships the
+ * new best fit's mesh itself, and building the other fits then (their answers and geometry on the
+ * main thread) delayed the next answer by 20–40 ms (docs/BENCHMARKS.md "Browser viewer").
+ */
+function schedulePrefetch(fits) {
+  clearTimeout(prefetchTimer);
+  const gen = meshes.generation;
+  const step = async () => {
+    prefetchTimer = null;
+    if (ui.fits !== fits || gen !== meshes.generation) return; // replaced meanwhile
+    const wait = PREFETCH_QUIET_MS - (performance.now() - lastSlide);
+    if (hook.busy || wait > 0) { prefetchTimer = setTimeout(step, Math.max(wait, 30)); return; }
+    const f = fits.find((x) => !viewer.previewView.has(fitIndex(x)));
+    if (!f) return;
+    const i = fitIndex(f);
+    try {
+      const m = await meshes.get(i);
+      if (gen === meshes.generation) viewer.preparePreview(i, m);
+    } catch { return; } // a prefetch is optional: the fit is fetched when chosen
+    prefetchTimer = setTimeout(step, 0);
+  };
+  prefetchTimer = setTimeout(step, PREFETCH_QUIET_MS);
 }
 
 async function showPreview(i) {
@@ -471,7 +497,7 @@ async function showPreview(i) {
   if (ui.fits[i] !== f) return; // replaced meanwhile
   viewer.setPreview(index, mesh);
   hook.preview = { shape: f.shape, name: f.name, rank: f.rank ?? i + 1 };
-  document.getElementById('caption-preview').textContent = `best fit ${f.rank ?? i + 1}: ${f.name}`;
+  setText(document.getElementById('caption-preview'), `best fit ${f.rank ?? i + 1}: ${f.name}`);
 }
 
 async function chooseFit(i) {

@@ -17,6 +17,9 @@ export class PreviewView {
     this.canvas = document.createElement('canvas');
     this.canvas.className = 'viewer-preview';
     this.canvas.dataset.testid = 'preview-canvas';
+    // Hidden while it draws nothing (before the first fit, with the preview and OBBs off): an
+    // empty full-size transparent layer still costs a composite every frame.
+    this.canvas.style.visibility = 'hidden';
     container.appendChild(this.canvas);
     this.material = material;
     this.wireMaterial = wireMaterial;
@@ -143,7 +146,9 @@ export class PreviewView {
   /** Render now with the pose and projection of `camera` (the main camera). */
   render(camera) {
     const item = this.current();
-    if (!this.renderer && !(item && this.visible) && (!this.overlay || this.overlay.empty)) return; // nothing to draw yet
+    const empty = !(item && this.visible) && (!this.overlay || this.overlay.empty);
+    this.canvas.style.visibility = empty ? 'hidden' : '';
+    if (empty) return;
     const r = this._ensureRenderer();
     this.camera.position.copy(camera.position);
     this.camera.quaternion.copy(camera.quaternion);

@@ -17,12 +17,15 @@ export class SessionClient extends EventTarget {
 
   /** Resume the stored session, or create one (when none is stored or the server forgot it). */
   async open() {
+    // On a first visit boot.js creates the session (and selects the first shape) while the
+    // modules load: wait for it, then open it as a stored one.
+    const created = window.partsynthBoot?.session ? await window.partsynthBoot.session : null;
     const stored = localStorage.getItem(KEY);
     if (stored) {
       try {
         this.state = await api.session(stored);
         this.id = stored;
-        return { resumed: true, state: this.state };
+        return { resumed: stored !== created, state: this.state };
       } catch (e) {
         if (!(e instanceof ApiError) || e.status !== 404) throw e;
       }

@@ -1,13 +1,21 @@
 // The status bar: readable messages, server errors, busy state and timing figures.
 const el = () => document.getElementById('status');
 
+/**
+ * Set an element's text only when it differs: writing the same text still replaces the text node
+ * and makes the next frame recompute style and layout (every slider answer updates these).
+ */
+export function setText(e, text) {
+  if (e && e.textContent !== text) e.textContent = text;
+}
+
 export function setStatus(text, { error = false, busy = false } = {}) {
   const s = el();
   if (!s) return;
-  s.textContent = text;
+  setText(s, text);
   s.classList.toggle('error', error);
   s.classList.toggle('busy', busy);
-  s.title = text;
+  if (s.title !== text) s.title = text;
 }
 
 export function showError(err, context = '') {
@@ -19,5 +27,5 @@ export function showError(err, context = '') {
 
 export function setTiming(text) {
   const t = document.getElementById('timing');
-  if (t) t.textContent = text;
+  setText(t, text);
 }

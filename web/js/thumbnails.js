@@ -1,9 +1,11 @@
 // Small thumbnails of collection shapes (the collection list, the k best fits), rendered lazily
 // with the viewer's renderer into a tiny render target (no extra WebGL context) and cached on the
 // client: in memory, and as PNG data URLs in localStorage so a reload shows them at once.
-// Rendering one reads pixels back (a GPU sync), so the queue only works when the page has been
-// quiet for a while (no slider move, no request in flight): thumbnails never delay a preview or
-// the first paint.
+// The queue only works when the page has been quiet for a while (no slider move, no request in
+// flight), and a thumbnail's pixels are read back asynchronously (a pixel-pack buffer and a
+// fence, readRenderTargetPixelsAsync) into CPU-backed 2D canvases: a synchronous readback
+// blocked the page for up to 50 ms while software WebGL finished the frame, and a slider move
+// arriving then waited for it.
 import * as THREE from 'three';
 import { buildGeometry, colorGeometry } from './mesh.js';
 
@@ -91,7 +93,7 @@ export class Thumbnails {
       if (gen !== this.generation) { /* the collection changed meanwhile */ } else if (this.isBusy() || performance.now() - this.lastActivity < this.quietMs) {
         this.queue.set(key, job); // not now: back in the queue
       } else {
-        const img = this._render(mesh, job.palette);
+        const img = await this._render(mesh, job.palette);
         this.images.set(key, img);
         try { localStorage.setItem(STORE + key, img.url); } catch { /* quota: memory only */ }
         for (const d of job.done) d(img.url, img.data);
@@ -104,10 +106,7 @@ export class Thumbnails {
   _decode(key, url, done) {
     const im = new Image();
     im.onload = () => {
-      const c = document.createElement('canvas');
-      c.width = SIZE;
-      c.height = SIZE;
-      const ctx = c.getContext('2d');
+      const ctx = canvas2d().getContext('2d', { willReadFrequently: true });
       ctx.drawImage(im, 0, 0);
       const img = { data: ctx.getImageData(0, 0, SIZE, SIZE), url };
       this.images.set(key, img);
@@ -116,7 +115,8 @@ export class Thumbnails {
     im.src = url;
   }
 
-  _render(mesh, palette) {
+  /** Render `mesh` into the thumbnail target and read it back without blocking the page. */
+  async _render(mesh, palette) {
     if (!this.target) this.target = new THREE.WebGLRenderTarget(SIZE, SIZE);
     const g = buildGeometry(mesh);
     colorGeometry(g, mesh, palette);
@@ -132,23 +132,32 @@ export class Thumbnails {
     const prev = this.renderer.getRenderTarget();
     this.renderer.setRenderTarget(this.target);
     this.renderer.render(this.scene, this.camera);
-    this.renderer.readRenderTargetPixels(this.target, 0, 0, SIZE, SIZE, this.pixels);
     this.renderer.setRenderTarget(prev);
     this.scene.remove(obj);
-    g.dispose();
+    try {
+      await this.renderer.readRenderTargetPixelsAsync(this.target, 0, 0, SIZE, SIZE, this.pixels);
+    } finally {
+      g.dispose();
+    }
     const data = new ImageData(SIZE, SIZE);
     for (let y = 0; y < SIZE; ++y) // flip: GL rows start at the bottom
       data.data.set(this.pixels.subarray((SIZE - 1 - y) * SIZE * 4, (SIZE - y) * SIZE * 4), y * SIZE * 4);
-    const c = document.createElement('canvas');
-    c.width = SIZE;
-    c.height = SIZE;
-    c.getContext('2d').putImageData(data, 0, 0);
+    const c = canvas2d();
+    c.getContext('2d', { willReadFrequently: true }).putImageData(data, 0, 0);
     this.rendered++;
     return { data, url: c.toDataURL('image/png') };
   }
 
   /** Forget the in-memory images and the queue (the collection changed; keys carry the content). */
   clear() { this.images.clear(); this.queue.clear(); this.generation++; }
+}
+
+/** A SIZE×SIZE canvas for one thumbnail's encoding (use it with willReadFrequently: CPU-backed). */
+function canvas2d() {
+  const c = document.createElement('canvas');
+  c.width = SIZE;
+  c.height = SIZE;
+  return c;
 }
 
 /** The cache key of a collection shape's thumbnail: its name and what its picture depends on. */

@@ -77,4 +77,26 @@ nlohmann::json CollectionState::collection_json() const {
   return j;
 }
 
+std::shared_ptr<const std::vector<std::string>> CollectionState::shape_names() const {
+  long generation;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (names_ && names_generation_ == generation_) return names_;
+    generation = generation_;
+  }
+  auto names = std::make_shared<std::vector<std::string>>();
+  for (const Database::ShapeRow& row : open().list_shapes()) names->push_back(row.name);
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (generation == generation_) {
+    names_ = names;
+    names_generation_ = generation;
+  }
+  return names;
+}
+
+long CollectionState::generation() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return generation_;
+}
+
 }  // namespace partsynth::server

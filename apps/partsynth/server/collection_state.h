@@ -8,6 +8,8 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "partsynth/explore/collection_context.h"
 #include "partsynth/graph/spatial_features.h"
@@ -45,6 +47,14 @@ class CollectionState {
   /// The /api/collection answer (docs/API.md), cached until something changes.
   nlohmann::json collection_json() const;
 
+  /// The shapes' names in database order (the API's shape indices), cached until the shapes
+  /// change (a slider answer maps its best fit to an index without opening the database).
+  std::shared_ptr<const std::vector<std::string>> shape_names() const;
+
+  /// Bumped by every change of the shapes, labels or analysis: what is cached for one
+  /// generation (the answers above, EncodedMeshCache) is stale in the next.
+  long generation() const;
+
  private:
   std::filesystem::path db_file_;
   SpatialFeatureOptions features_;
@@ -54,6 +64,8 @@ class CollectionState {
   long generation_ = 0;  ///< bumped by every change; a cached answer of an older one is dropped
   mutable std::optional<nlohmann::json> cached_;
   mutable long cached_generation_ = -1;
+  mutable std::shared_ptr<const std::vector<std::string>> names_;
+  mutable long names_generation_ = -1;
 };
 
 }  // namespace partsynth::server

@@ -10,6 +10,7 @@
 
 #include "partsynth/graph/spatial_features.h"
 #include "server/collection_state.h"
+#include "server/encoded_mesh_cache.h"
 #include "server/job_runner.h"
 #include "server/session_store.h"
 #include "server/static_files.h"
@@ -33,6 +34,7 @@ std::filesystem::path default_node_modules_dir();
 struct ServerState {
   explicit ServerState(const ServerOptions& options);
   CollectionState collection;
+  mutable EncodedMeshCache meshes;  ///< of `collection`'s shapes (thread-safe)
   SessionStore sessions;
   StaticFiles files;
   JobRunner jobs;  ///< last: its destructor waits for a job that still uses the others

@@ -88,11 +88,10 @@ void add_preview_mesh(const ServerState& state, const std::set<int>& known, cons
   // By name: the session's analysis may predate a removal that shifted the database's indices,
   // and the page keys its meshes by the collection's (database) index.
   const std::string fit = (*fits)[0]["name"].get<std::string>();
-  const auto rows = state.collection.open().list_shapes();
-  const auto it = std::find_if(rows.begin(), rows.end(),
-                               [&](const Database::ShapeRow& r) { return r.name == fit; });
-  if (it == rows.end()) return;  // removed from the collection meanwhile
-  const int shape = static_cast<int>(it - rows.begin());
+  const auto names = state.collection.shape_names();
+  const auto it = std::find(names->begin(), names->end(), fit);
+  if (it == names->end()) return;  // removed from the collection meanwhile
+  const int shape = static_cast<int>(it - names->begin());
   if (known.count(shape)) return;
   std::string name;
   const std::string bytes = collection_shape_psm1(state, shape, &name);

@@ -20,15 +20,20 @@ Eigen::VectorXi analyzed_parts(const CollectionContext* ctx, const Shape& shape)
 }  // namespace
 
 std::string collection_shape_psm1(const ServerState& state, int index, std::string* name) {
-  const Database db = state.collection.open();
-  const auto rows = db.list_shapes();
-  if (index < 0 || index >= static_cast<int>(rows.size()))
+  const long generation = state.collection.generation();
+  const auto names = state.collection.shape_names();
+  if (index < 0 || index >= static_cast<int>(names->size()))
     throw HttpError(404, "no shape " + std::to_string(index) + " (the collection has " +
-                             std::to_string(rows.size()) + ")");
-  const Shape shape = db.load_shape(rows[static_cast<size_t>(index)].name);
-  const auto ctx = state.collection.context();
-  if (name) *name = shape.name;
-  return encode_psm1(shape.mesh, shape.labels, analyzed_parts(ctx.get(), shape));
+                             std::to_string(names->size()) + ")");
+  const EncodedMeshCache::Entry e = state.meshes.get(generation, index, [&] {
+    const Shape shape = state.collection.open().load_shape((*names)[static_cast<size_t>(index)]);
+    const auto ctx = state.collection.context();
+    return EncodedMeshCache::Entry{
+        shape.name, std::make_shared<const std::string>(
+                        encode_psm1(shape.mesh, shape.labels, analyzed_parts(ctx.get(), shape)))};
+  });
+  if (name) *name = e.name;
+  return *e.psm1;
 }
 
 }  // namespace partsynth::server

@@ -3,6 +3,7 @@
 // with sliders drawn over the relation's density, choose among the k best fits, edit the OBB with
 // a gizmo, copy / delete / proxy parts, Select (exchange), undo / redo, export.
 import { drawDensity } from '../density.js';
+import { setText } from '../status.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -84,9 +85,9 @@ export class ExplorePanel {
    */
   setEdge(edge, relation) {
     const key = edge ? `${edge.index}:${edge.p}:${edge.q}:${edge.relation}:${(edge.parameters || []).length}` : '';
-    $('relation-info').textContent = edge
+    setText($('relation-info'), edge
       ? (edge.relation ? `relation ${edge.relation}${edge.mode ? ' · ' + edge.mode : ''}` : 'this label pair does not occur in the collection')
-      : '';
+      : '');
     if (key !== this.sliderKey) {
       this.sliderKey = key;
       this.sliderEls = [];
@@ -121,7 +122,7 @@ export class ExplorePanel {
         const el = { input, value, canvas, min, max, density: relation?.density?.[i], range: relation?.score_range?.[i] };
         this.sliderEls.push(el);
         input.addEventListener('input', () => {
-          el.value.textContent = Number(input.value).toFixed(3);
+          setText(el.value, Number(input.value).toFixed(3));
           this.h.onSlide(this.sliderEls.map((s) => Number(s.input.value)));
         });
         input.addEventListener('pointerdown', () => { this.dragging = true; });
@@ -139,7 +140,7 @@ export class ExplorePanel {
       const s = this.sliderEls[i];
       if (!s) return;
       s.input.value = String(v);
-      s.value.textContent = Number(v).toFixed(3);
+      setText(s.value, Number(v).toFixed(3));
     });
   }
 
@@ -162,7 +163,7 @@ export class ExplorePanel {
         const d = this.fits.children[i];
         d.classList.toggle('chosen', i === chosen);
         d.title = `${f.rank ?? i + 1}. ${f.name} (distance ${Number(f.distance).toPrecision(3)})`;
-        d.querySelector('.dist').textContent = Number(f.distance).toPrecision(3);
+        setText(d.querySelector('.dist'), Number(f.distance).toPrecision(3));
       });
       return;
     }
