@@ -28,8 +28,11 @@ struct SdfOptions {
   /// CGAL's sdf_values postprocess), done by sdf_feature after the fallback.
   bool smooth = true;
   /// Ray weights: false = the inverse of the ray's angle to the cone axis (thesis §3.1.1,
-  /// SSCO08); true = CGAL's Gaussian exp(−½(3R)²) of the ray's disk radius R ∈ [0, 1] (closer
-  /// to CGAL::sdf_values: Pearson r 0.91 instead of 0.885 on COSEG chair 13).
+  /// SSCO08); true = a Gaussian exp(−½(3R)²) of the ray's disk radius R ∈ [0, 1] (σ = a third
+  /// of the radius, as CGAL documents its weighting), closer to CGAL::sdf_values: Pearson r 0.91
+  /// instead of 0.885 on COSEG chair 13. (CGAL's code computes exp(−½(R/3)²) over a spiral
+  /// biased to the centre, R = i/n; sampling exactly so was measured: r 0.911 too — the rest of
+  /// the difference is the pattern's rotation per face and the intersection arithmetic.)
   bool gaussian_weights = false;
 };
 
