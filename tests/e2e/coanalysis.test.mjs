@@ -193,7 +193,7 @@ async function scenario(context, url) {
   await idle(page);
   const req = jobRequests.at(-1);
   check(req && req.kind === 'coanalyze' && req.segment === 'ncuts' && req.segments === 5 && req.cluster === 'histogram' &&
-    req.clusters === 3 && req.refine === true && req.weights.gc === 0 && req.weights.cf === 0 && req.weights.sdf === 1,
+    req.clusters === 3 && req.refine === true && req.keep_names === false && req.weights.gc === 0 && req.weights.cf === 0 && req.weights.sdf === 1,
   `the job request carries the panel's settings: ${JSON.stringify(req)}`);
   const log = await H(page, () => window.partsynth.coanalysis.jobLog);
   const progress = await page.locator('#coanalysis-progress').evaluate((e) => ({ value: e.value, hidden: e.hidden }));

@@ -299,6 +299,46 @@ TEST(CoanalysisApi, CoanalyzeJobWritesTheLabelsTheCliWrites) {
   EXPECT_EQ(std::vector<int>(m.labels.begin(), m.labels.end()), after.at(now["shapes"][0]["name"]));
 }
 
+TEST(CoanalysisApi, KeepNamesNamesTheNewLabelsAfterTheStoredOnes) {
+  EXPECT_TRUE(server::parse_coanalysis_request({{"keep_names", true}}, Eigen::Vector3d::UnitZ())
+                  .keep_names);
+  EXPECT_FALSE(server::parse_coanalysis_request(json::object(), Eigen::Vector3d::UnitZ()).keep_names);
+  const auto file = testing::db_copy(true);  // labeled: back, seat, legs, arm
+  const auto cli_file = file.parent_path() / "cli.psdb";
+  std::filesystem::copy_file(file, cli_file);
+  const std::vector<std::string> stored = Database::open(file).labels().names;
+  ASSERT_EQ(stored.size(), 4u);
+  TestServer srv(file);
+  auto& c = srv.client();
+  const auto bad = post_json(c, "/api/jobs", {{"kind", "coanalyze"}, {"keep_names", "yes"}});
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->status, 400);
+  EXPECT_NE(body_json(bad)["error"].get<std::string>().find("keep_names"), std::string::npos);
+  const auto start = post_json(c, "/api/jobs", {{"kind", "coanalyze"}, {"segments", 6}, {"clusters", 4},
+                                                {"keep_names", true}});
+  ASSERT_TRUE(start);
+  ASSERT_EQ(start->status, 202) << start->body;
+  const json status = wait_for_job(c, body_json(start)["job"]);
+  ASSERT_EQ(status["state"], "done") << status;
+  // Four new labels, each named after the stored label it overlaps most (one-to-one; a label
+  // whose match it does not overlap keeps its "labelN"): the chairs' back, seat and legs return.
+  const std::vector<std::string> names = Database::open(file).labels().names;
+  ASSERT_EQ(names.size(), 4u);
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), 4u) << "unique names";
+  for (size_t i = 0; i < names.size(); ++i)
+    EXPECT_TRUE(std::count(stored.begin(), stored.end(), names[i]) ||
+                names[i] == "label" + std::to_string(i))
+        << names[i];
+  for (const char* part : {"back", "seat", "legs"})
+    EXPECT_TRUE(std::count(names.begin(), names.end(), std::string(part))) << part;
+  // `coanalyze --keep-names` writes the same labels under the same names.
+  ASSERT_EQ(cli::run({"--quiet", "coanalyze", cli_file.string(), "--segments", "6", "--clusters",
+                      "4", "--keep-names"}),
+            0);
+  EXPECT_EQ(Database::open(cli_file).labels().names, names);
+  EXPECT_EQ(stored_labels(file), stored_labels(cli_file));
+}
+
 TEST(CoanalysisApi, AFailedJobLeavesTheLabelsAsTheyWere) {
   const auto file = testing::db_copy(true);
   const auto before = stored_labels(file);

@@ -67,6 +67,7 @@ json options_json() {
             {"clusters", defaults.clusters},
             {"auto_clusters", defaults.auto_clusters},
             {"refine", defaults.refine},
+            {"keep_names", defaults.keep_names},
             {"weights", weights}}},
           {"limits", {{"segments", {1, 1000}}, {"clusters", {1, 1000}}}}};
 }

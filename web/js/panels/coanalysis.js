@@ -103,7 +103,7 @@ export class CoanalysisPanel {
       legend: $('feature-legend'), legendMin: $('feature-min'), legendMax: $('feature-max'),
       ramp: $('feature-ramp'), seg: $('seg-method'), segCount: $('seg-count'),
       cluster: $('cluster-method'), clusterCount: $('cluster-count'), refine: $('coanalysis-refine'),
-      run: $('run-coanalysis'), cancel: $('cancel-coanalysis'), state: $('coanalysis-state'),
+      keepNames: $('coanalysis-keep-names'), run: $('run-coanalysis'), cancel: $('cancel-coanalysis'), state: $('coanalysis-state'),
       progress: $('coanalysis-progress'), paint: $('paint-mode'), paintLabel: $('paint-label'),
       swatch: $('paint-swatch'), newLabel: $('new-label-name'), addLabel: $('add-label'),
       save: $('save-labels'), revert: $('revert-labels'), paintState: $('paint-state'),
@@ -172,6 +172,7 @@ export class CoanalysisPanel {
     this.el.clusterCount.value = d.clusters;
     this.el.segCount.max = this.el.clusterCount.max = String(o.limits?.segments?.[1] ?? 1000);
     this.el.refine.checked = !!d.refine;
+    this.el.keepNames.checked = !!d.keep_names;
     this._renderCounts();
   }
 
@@ -327,7 +328,7 @@ export class CoanalysisPanel {
     return {
       segment: this.el.seg.value, segments: int(this.el.segCount, 'segments'),
       cluster: this.el.cluster.value, clusters: int(this.el.clusterCount, 'clusters'),
-      refine: this.el.refine.checked, weights,
+      refine: this.el.refine.checked, keep_names: this.el.keepNames.checked, weights,
     };
   }
 
