@@ -22,6 +22,11 @@ function(partsynth_test_suite name)
   add_executable(test_${name} ${sources})
   target_link_libraries(test_${name} PRIVATE ${ARG_DEPS} partsynth_testing partsynth_warnings
                         GTest::gtest_main GTest::gmock)
+  # The test programs' own code at -O1 (the libraries they test keep -O3): their compile time
+  # is 43 % of a clean build and -O1 cuts it by a quarter, while a test's time is spent in the
+  # libraries (docs/BENCHMARKS.md "Build and test time"). GCC 12 at -O1 reports false
+  # maybe-uninitialized warnings inside Eigen's storage copies; the libraries keep the warning.
+  target_compile_options(test_${name} PRIVATE $<$<CONFIG:Release>:-O1 -Wno-maybe-uninitialized>)
   gtest_discover_tests(test_${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
                        DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
