@@ -77,14 +77,51 @@ TEST(FeatureCache, ChangedShapeOrSettingsAreRecomputed) {
   EXPECT_EQ(r.cached, 2);
   EXPECT_TRUE(r.quantization_computed);  // the collection changed
   FeatureOptions p = o;
-  p.weights["cf"] = 0;
-  const auto f = load_or_compute_features(db, p, nullptr, &r);
+  p.sdf_rays = 9;  // a setting that changes the values
+  load_or_compute_features(db, p, nullptr, &r);
   EXPECT_EQ(r.computed, 3);
+  EXPECT_EQ(r.cached, 0);
+  p.weights["cf"] = 0;  // a subset of what was computed with every feature on: read
+  const auto f = load_or_compute_features(db, p, nullptr, &r);
+  EXPECT_EQ(r.computed, 0);
   EXPECT_EQ(f[0].column("cf"), -1);
   // Non-zero weight changes do not invalidate.
   p.weights["agd"] = 3;
   load_or_compute_features(db, p, nullptr, &r);
   EXPECT_EQ(r.computed, 0);
+}
+
+TEST(FeatureCache, SubsetsAreReadFromAFullEntry) {
+  Database db = sample_db(3);
+  FeatureOptions sub;  // the co-analysis default: gc and cf off
+  sub.weights = {{"gc", 0}, {"cf", 0}};
+  FeatureCacheReport r;
+  // Without a full entry the subset is computed (and stored under its own settings) ...
+  load_or_compute_features(db, sub, nullptr, &r);
+  EXPECT_EQ(r.computed, 3);
+  // ... a full computation then does not read the subset (it lacks columns) ...
+  load_or_compute_features(db, FeatureOptions{}, nullptr, &r);
+  EXPECT_EQ(r.computed, 3);
+  // ... and another subset is read from the full entry, equal to computing it directly.
+  FeatureOptions other;
+  other.weights = {{"agd", 0}, {"sc", 0}, {"base", 0}};
+  const auto read = load_or_compute_features(db, other, nullptr, &r);
+  EXPECT_EQ(r.computed, 0);
+  EXPECT_EQ(r.cached, 3);
+  const Collection c = db.load_collection();
+  const auto direct = compute_collection_features(c.shapes, other);
+  for (size_t i = 0; i < read.size(); ++i) {
+    EXPECT_EQ(read[i].names, (std::vector<std::string>{"gc", "cf", "sdf", "normal"}));
+    EXPECT_EQ(read[i].values, direct[i].values) << i;
+  }
+  // With the Shape Context among the columns: its quantization over the read histograms equals
+  // the direct computation too.
+  FeatureOptions with_sc;
+  with_sc.weights = {{"gc", 0}};
+  const auto read_sc = load_or_compute_features(db, with_sc, nullptr, &r);
+  EXPECT_EQ(r.computed, 0);
+  const auto direct_sc = compute_collection_features(c.shapes, with_sc);
+  for (size_t i = 0; i < read_sc.size(); ++i) EXPECT_EQ(read_sc[i].values, direct_sc[i].values) << i;
 }
 
 TEST(FeatureCache, RelabelingKeepsTheFeatures) {

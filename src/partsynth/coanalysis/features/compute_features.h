@@ -108,7 +108,9 @@ struct FeatureCacheReport {
 /// (Database::geometry_hash: labels do not matter, so relabeling keeps the cache) and
 /// settings_key() (raw features incl. SC histograms), plus one collection-wide result (shape "")
 /// holding the SC cluster centers, keyed by the hash of all shapes' names and geometry hashes. Only missing
-/// shapes are computed. `report` (optional) tells how many were computed vs cached.
+/// shapes are computed; a shape stored with every feature on serves any subset of the columns
+/// (the viewer's color map computes all seven, a default coanalyze five). `report` (optional)
+/// tells how many were computed vs cached (read).
 std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOptions& options,
                                                    Progress* progress = nullptr,
                                                    FeatureCacheReport* report = nullptr);

@@ -107,10 +107,36 @@ std::optional<Eigen::MatrixXd> decode_matrix(std::string_view bytes) {
   return Eigen::MatrixXd(R);
 }
 
+namespace {
+
+/// The columns `names` (a subset of f's, in f's order) of `f`, with the SC histograms when "sc"
+/// is among them.
+FaceFeatures select_columns(const FaceFeatures& f, const std::vector<std::string>& names) {
+  FaceFeatures out;
+  out.names = names;
+  out.values.resize(f.values.rows(), static_cast<Eigen::Index>(names.size()));
+  for (size_t j = 0; j < names.size(); ++j) {
+    const int c = f.column(names[j]);
+    out.values.col(static_cast<Eigen::Index>(j)) = f.values.col(c);
+    out.categories.push_back(f.categories[static_cast<size_t>(c)]);
+  }
+  if (out.column("sc") >= 0) out.sc_histograms = f.sc_histograms;
+  return out;
+}
+
+}  // namespace
+
 std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOptions& options,
                                                    Progress* progress, FeatureCacheReport* report) {
   options.validate();
   const std::string settings = to_hex(Hasher().str(options.settings_key()).value());
+  // The same options with every feature on: a shape computed so (the viewer's color map, a
+  // coanalyze with all weights) serves any subset of its columns — each column's values do not
+  // depend on which others are computed (FeatureCache.SubsetsAreReadFromAFullEntry).
+  FeatureOptions every = options;
+  every.weights.clear();
+  const std::vector<std::string> every_names = every.enabled_names();
+  const std::string every_settings = to_hex(Hasher().str(every.settings_key()).value());
   const std::vector<Database::ShapeRow> rows = db.list_shapes();
   const std::vector<std::string> names = options.enabled_names();
   // Keyed by the geometry alone: relabeling a shape (coanalyze, label painting) keeps its
@@ -123,10 +149,18 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
     const auto blob = db.get_result("features", rows[i].name, settings, geometry[i]);
     std::optional<FaceFeatures> f;
     if (blob) f = decode_face_features(*blob);
-    if (f && f->names == names && f->num_faces() == rows[i].num_faces)
+    if (f && f->names == names && f->num_faces() == rows[i].num_faces) {
       out[i] = std::move(*f);
-    else
-      missing.push_back(i);
+      continue;
+    }
+    if (every_settings != settings)
+      if (const auto full = db.get_result("features", rows[i].name, every_settings, geometry[i]))
+        if (const auto g = decode_face_features(*full);
+            g && g->names == every_names && g->num_faces() == rows[i].num_faces) {
+          out[i] = select_columns(*g, names);
+          continue;
+        }
+    missing.push_back(i);
   }
   FeatureCacheReport rep;
   rep.cached = static_cast<int>(rows.size() - missing.size());
