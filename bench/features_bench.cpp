@@ -2,7 +2,11 @@
 // rays, 120° cone) on a ~10k- and a ~50k-face chair, speed ratio and Pearson correlation; and
 // all seven features of a 10k-face chair. Results: docs/BENCHMARKS.md "Co-analysis features".
 //
-//   build-features/bench/features_bench [--benchmark_repetitions=5]
+//   build/bench/features_bench [--benchmark_repetitions=5] [--sdf_correlation_all]
+//
+// --sdf_correlation_all: before the rest, our SDF against CGAL's on every COSEG chair (Pearson r
+// of the postprocessed and of the raw fields, per chair, then the minimum, median and count
+// >= 0.9) — CGAL takes ~25 s for the 23 chairs.
 //
 // Before the Google Benchmark table, a summary (medians of repeated runs) is printed:
 // CGAL (single-threaded, as CGAL is) vs ours on 1 and on 2 threads, wall clock, and the CPU-time
@@ -15,7 +19,9 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -121,6 +127,18 @@ double median_seconds(int runs, const std::function<void()>& f, double* cpu = nu
   return t[t.size() / 2];
 }
 
+/// Pearson r of our SDF with CGAL's (25 rays, 120°): both postprocessed (our sdf_feature,
+/// CGAL's sdf_values default) and both raw (no smoothing; faces without a CGAL value left out).
+std::pair<double, double> correlations(const Mesh& mesh, peer::CgalMesh& sm,
+                                       const std::vector<int>& face_of,
+                                       const std::vector<double>& cgal_raw) {
+  const std::vector<double> cgal_post = peer::cgal_sdf(sm, 25, 120, true);
+  SdfOptions raw;
+  raw.smooth = false;
+  return {peer::sdf_correlation(sdf_feature(mesh, SdfOptions{}), cgal_post, face_of),
+          peer::sdf_correlation(sdf_feature(mesh, raw), cgal_raw, face_of)};
+}
+
 void summary(const Mesh& mesh, const std::string& name, int cgal_runs) {
   std::vector<int> face_of;
   peer::CgalMesh sm = peer::to_cgal(mesh, face_of);
@@ -135,14 +153,43 @@ void summary(const Mesh& mesh, const std::string& name, int cgal_runs) {
     t1 = median_seconds(5, [&] { ours = sdf_feature(mesh, {25, 120}); }, &c1);
   }
   t2 = median_seconds(5, [&] { ours = sdf_feature(mesh, {25, 120}); });
-  std::vector<double> smoothed = peer::cgal_sdf(sm, 25, 120, true);
+  const auto [r_post, r_raw] = correlations(mesh, sm, face_of, theirs);
   std::printf("SDF %-26s %6d faces: CGAL %.3f s | ours 1 thread %.4f s (%.1fx) | 2 threads %.4f s "
-              "(%.1fx) | CPU time CGAL %.3f s, ours 1 thread %.4f s (%.1fx) | Pearson r vs CGAL raw "
-              "%.3f, vs CGAL postprocessed %.3f\n",
+              "(%.1fx) | CPU time CGAL %.3f s, ours 1 thread %.4f s (%.1fx) | Pearson r vs CGAL: "
+              "postprocessed %.3f, raw %.3f\n",
               name.c_str(), mesh.num_faces(), t_cgal, t1, t_cgal / t1, t2, t_cgal / t2, c_cgal, c1,
-              c_cgal / c1,
-              peer::sdf_correlation(ours, theirs, face_of),
-              peer::sdf_correlation(ours, smoothed, face_of));
+              c_cgal / c1, r_post, r_raw);
+}
+
+/// Our SDF against CGAL's on every COSEG chair (see the file comment).
+void correlation_all_chairs() {
+  const auto dir = coseg_chairs_dir() / "shapes";
+  if (!std::filesystem::exists(dir)) {
+    std::printf("SDF correlation over the COSEG chairs: skipped (%s absent)\n", dir.c_str());
+    return;
+  }
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".off") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::vector<double> post, raw;
+  for (const auto& f : files) {
+    const Mesh mesh = read_mesh_file(f).shape.mesh;
+    std::vector<int> face_of;
+    peer::CgalMesh sm = peer::to_cgal(mesh, face_of);
+    const auto [p, r] = correlations(mesh, sm, face_of, peer::cgal_sdf(sm, 25, 120));
+    post.push_back(p), raw.push_back(r);
+    std::printf("SDF correlation %-8s %6d faces: postprocessed %.3f, raw %.3f\n",
+                f.filename().c_str(), mesh.num_faces(), p, r);
+  }
+  if (files.empty()) return;
+  for (std::vector<double>* v : {&post, &raw}) {
+    std::sort(v->begin(), v->end());
+    const auto at_least = std::count_if(v->begin(), v->end(), [](double x) { return x >= 0.9; });
+    std::printf("SDF correlation over %zu COSEG chairs, %s: min %.3f, median %.3f, %ld >= 0.9\n",
+                v->size(), v == &post ? "postprocessed" : "raw", v->front(), (*v)[v->size() / 2],
+                static_cast<long>(at_least));
+  }
 }
 
 void BM_SdfOurs(benchmark::State& state) {
@@ -194,7 +241,16 @@ BENCHMARK(BM_OneFeature)->DenseRange(0, 6)->Unit(benchmark::kMillisecond)->UseRe
 
 int main(int argc, char** argv) {
   using namespace partsynth::bench;
+  bool all_chairs = false;
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--sdf_correlation_all") {
+      all_chairs = true;
+      for (int j = i; j + 1 < argc; ++j) argv[j] = argv[j + 1];
+      --argc;
+      break;
+    }
   benchmark::Initialize(&argc, argv);
+  if (all_chairs) correlation_all_chairs();
   std::printf("features_bench: %u hardware threads\n", std::thread::hardware_concurrency());
   summary(meshes().m10k, meshes().name10k, 3);
   summary(meshes().m50k, meshes().name50k, 1);

@@ -51,7 +51,8 @@ struct CoanalysisOptions {
   /// and on the quantized Shape Context (it already drove the clustering). Tuned on the COSEG
   /// chairs (docs/BENCHMARKS.md "Co-analysis"): normal 1.5 instead of 1 is what lets a stool's
   /// seat (horizontal, but at the top like a back) be labeled seat: accuracy with refinement
-  /// 0.88 → 0.96; normal 1.25 falls back to 0.88, 1.75 gives 0.95; Shape Context at 0.5 0.88.
+  /// 0.88 → 0.96 (0.946 since the SDF's session-5 weighting); normal 1.25 falls back to 0.88,
+  /// 1.75 gives 0.93–0.95; Shape Context at 0.5 0.88.
   std::map<std::string, double> refinement_weights{
       {"agd", 0}, {"gc", 0}, {"cf", 0}, {"sc", 0}, {"normal", 1.5}};
   /// Name each new label after the stored label it overlaps most (by area, one-to-one), when the

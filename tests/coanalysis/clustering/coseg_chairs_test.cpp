@@ -52,8 +52,8 @@ TEST(CosegChairs, CoSegmentationAccuracyWithRefinement) {
               sec(t0, t1), sec(t1, t2), sec(t2, t3));
   for (size_t i = 0; i < raw.size(); ++i)
     std::printf("  %-4s %.3f -> %.3f\n", raw[i].name.c_str(), a0.per_shape[i], a1.per_shape[i]);
-  // Issue 6's goal: >= 0.90 with refinement (0.961 measured). The bar sits at the goal; a
-  // regression below it fails.
+  // Issue 6's goal: >= 0.90 with refinement (0.946 measured; 0.961 with the SDF before
+  // session 5). The bar sits at the goal; a regression below it fails.
   EXPECT_GE(a1.overall, 0.90);
   EXPECT_GE(a1.overall, a0.overall);  // refinement must not lose accuracy overall
 }

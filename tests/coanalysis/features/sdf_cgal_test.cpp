@@ -17,24 +17,23 @@ TEST(SdfVsCgal, CorrelatesOnARealChair) {
   std::vector<int> face_of;
   peer::CgalMesh sm = peer::to_cgal(mesh, face_of);
   const std::vector<double> theirs = peer::cgal_sdf(sm, 25, 120);
-  SdfOptions o;  // 25 rays, 120°
-  const Eigen::VectorXd thesis = sdf_feature(mesh, o);  // inverse-angle ray weights
-  o.gaussian_weights = true;
-  const Eigen::VectorXd ours = sdf_feature(mesh, o);  // CGAL's ray weights
   const std::vector<double> post = peer::cgal_sdf(sm, 25, 120, true);
-  const double r_thesis = peer::sdf_correlation(thesis, post, face_of);
-  EXPECT_GE(r_thesis, 0.85);
+  // The feature as co-analysis uses it (25 rays, 120°, inverse-angle weighting, smoothed)
+  // against CGAL's default output (postprocessed: smoothed and normalized).
+  const Eigen::VectorXd ours = sdf_feature(mesh, SdfOptions{});
   const double r = peer::sdf_correlation(ours, post, face_of);
+  // Both unsmoothed: a stricter comparison of the rays themselves.
+  SdfOptions raw;
+  raw.smooth = false;
   int missing = 0;
   for (double x : theirs) missing += x < 0;
-  const double r_all = peer::sdf_correlation(ours, theirs, face_of, false);
-  RecordProperty("pearson_inverse_angle", std::to_string(r_thesis));
-  const double r_raw = peer::sdf_correlation(ours, theirs, face_of);
-  std::printf("Pearson r vs CGAL sdf_values (postprocessed, its default): %.3f (Gaussian ray "
-              "weights), %.3f (inverse angle); vs CGAL raw: %.3f (%d faces without value left "
-              "out), %.3f (all)\n", r, r_thesis, r_raw, missing, r_all);
+  const double r_raw = peer::sdf_correlation(sdf_feature(mesh, raw), theirs, face_of);
+  std::printf("Pearson r vs CGAL sdf_values: %.3f (both postprocessed), %.3f (both raw, %d faces "
+              "without a CGAL value left out)\n", r, r_raw, missing);
   RecordProperty("pearson", std::to_string(r));
-  EXPECT_GE(r, 0.9);
+  RecordProperty("pearson_raw", std::to_string(r_raw));
+  EXPECT_GE(r, 0.93);
+  EXPECT_GE(r_raw, 0.85);
 }
 
 }  // namespace

@@ -80,7 +80,7 @@ std::string FeatureOptions::settings_key() const {
   if (enabled("normal") || enabled("base")) s << ";up=" << num(u.x()) << "," << num(u.y()) << "," << num(u.z());
   if (enabled("agd") || enabled("sc")) s << ";geodesic_samples=" << geodesic_samples;
   if (enabled("sdf")) s << ";sdf_rays=" << sdf_rays << ";sdf_cone=" << num(sdf_cone_degrees)
-                              << ";sdf_weights=" << (sdf_gaussian_weights ? "gaussian" : "inverse_angle");
+                              << ";sdf_weights=inverse_angle_sampled;sdf_outliers=mad1.5";
   if (enabled("sc"))
     s << ";sc_bins=" << sc_distance_bins << "x" << sc_angle_bins << ";sc_clusters=" << sc_clusters
       << ";sc_sample_rows=" << sc_sample_rows << ";seed=" << seed;
@@ -122,7 +122,6 @@ FaceFeatures compute_shape_features(const Mesh& mesh, const FeatureOptions& opti
           SdfOptions so;
           so.rays = options.sdf_rays;
           so.cone_degrees = options.sdf_cone_degrees;
-          so.gaussian_weights = options.sdf_gaussian_weights;
           sdf = sdf_feature(mesh, so);
         }
       },

@@ -38,9 +38,6 @@ struct FeatureOptions {
   /// SDF: rays per face and full cone opening angle (CGAL's defaults: 25 rays, 120°).
   int sdf_rays = 25;
   double sdf_cone_degrees = 120;
-  /// SDF ray weights: false = inverse angle to the cone axis (thesis), true = CGAL's Gaussian
-  /// (SdfOptions::gaussian_weights).
-  bool sdf_gaussian_weights = false;
   /// Shape Context histogram: geodesic-distance bins × angle-to-normal bins.
   int sc_distance_bins = 5;
   int sc_angle_bins = 6;

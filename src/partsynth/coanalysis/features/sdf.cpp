@@ -22,46 +22,12 @@
 namespace partsynth {
 namespace {
 
-/// The cone's ray directions in a local frame (axis = +z) with their weights 1/angle.
-struct ConeSample {
-  double x, y, z, weight;
-};
-
-std::vector<ConeSample> cone_samples(const SdfOptions& o) {
-  const int n = std::max(1, o.rays);
-  const double half = std::clamp(o.cone_degrees, 1e-3, 179.0) * std::numbers::pi / 360.0;
-  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
-  std::vector<ConeSample> s;
-  for (int i = 0; i < n; ++i) {
-    const double R = std::sqrt((i + 0.5) / n), Q = i * golden;
-    Eigen::Vector3d d(std::sin(half) * R * std::cos(Q), std::sin(half) * R * std::sin(Q),
-                      std::cos(half));
-    d.normalize();
-    const double angle = std::acos(std::clamp(d.z(), -1.0, 1.0));
-    // Inverse angle (thesis §3.1.1), or CGAL's Gaussian in the disk radius (σ = 1/3).
-    s.push_back({d.x(), d.y(), d.z(),
-                 o.gaussian_weights ? std::exp(-0.5 * 9 * R * R) : 1.0 / std::max(angle, 1e-3)});
-  }
-  return s;
-}
-
-/// Weighted mean of the ray lengths within one standard deviation of their median (SSCO08).
-double robust_mean(std::vector<std::pair<double, double>>& rays) {
-  const size_t n = rays.size();
-  if (n == 1) return rays[0].first;
-  std::sort(rays.begin(), rays.end());
-  const double median =
-      n % 2 ? rays[n / 2].first : 0.5 * (rays[n / 2 - 1].first + rays[n / 2].first);
-  double mean = 0;
-  for (const auto& r : rays) mean += r.first;
-  mean /= double(n);
-  double var = 0;
-  for (const auto& r : rays) var += (r.first - mean) * (r.first - mean);
-  const double sd = std::sqrt(var / double(n));
-  double sw = 0, sd_w = 0;
-  for (const auto& r : rays)
-    if (std::abs(r.first - median) <= sd + 1e-12 * std::abs(median)) sw += r.second, sd_w += r.first * r.second;
-  return sw > 0 ? sd_w / sw : median;
+/// Median of v (reordered); the mean of the middle two for an even count.
+double median_of(std::vector<double>& v) {
+  const size_t n = v.size(), h = n / 2;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(h), v.end());
+  if (n % 2) return v[h];
+  return 0.5 * (v[h] + *std::max_element(v.begin(), v.begin() + static_cast<long>(h)));
 }
 
 /// The process's one Embree device, created on first use (thread-safe static initialization)
@@ -174,6 +140,45 @@ Eigen::VectorXd bilateral_smooth(const Eigen::VectorXd& s, const Eigen::MatrixXi
 
 }  // namespace
 
+std::vector<Eigen::Vector3d> sdf_ray_directions(const SdfOptions& o) {
+  const int n = std::max(1, o.rays);
+  const double half = std::clamp(o.cone_degrees, 1e-3, 179.0) * std::numbers::pi / 360.0;
+  const double tan_half = std::tan(half);
+  // P(R) ∝ ∫₀^R r / θ(r) dr by the midpoint rule on a fine grid (the integrand is smooth and
+  // bounded: r/θ(r) → 1/tan_half as r → 0), inverted by linear interpolation.
+  constexpr int kGrid = 4096;
+  std::vector<double> cdf(kGrid + 1, 0.0);
+  for (int k = 1; k <= kGrid; ++k) {
+    const double r = (k - 0.5) / kGrid;
+    cdf[k] = cdf[k - 1] + r / std::atan(tan_half * r);
+  }
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  std::vector<Eigen::Vector3d> dirs;
+  dirs.reserve(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const double u = (i + 0.5) / n * cdf[kGrid];
+    const auto k = std::max<long>(1, std::lower_bound(cdf.begin(), cdf.end(), u) - cdf.begin());
+    const double R = (static_cast<double>(k - 1) + (u - cdf[k - 1]) / (cdf[k] - cdf[k - 1])) / kGrid;
+    const double Q = i * golden;
+    dirs.push_back(Eigen::Vector3d(tan_half * R * std::cos(Q), tan_half * R * std::sin(Q), 1.0).normalized());
+  }
+  return dirs;
+}
+
+double sdf_ray_mean(std::vector<double>& lengths) {
+  const size_t n = lengths.size();
+  if (n == 1) return lengths[0];
+  std::vector<double> sorted = lengths;
+  const double median = median_of(sorted);
+  for (size_t i = 0; i < n; ++i) sorted[i] = std::abs(lengths[i] - median);
+  const double limit = 1.5 * median_of(sorted);
+  double sum = 0;
+  int count = 0;
+  for (const double l : lengths)
+    if (std::abs(l - median) <= limit) sum += l, ++count;
+  return count ? sum / count : median;
+}
+
 Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
                                    Eigen::VectorXi* hit) {
   const int nf = mesh.num_faces(), nv = mesh.num_vertices();
@@ -217,7 +222,7 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) normal[3 * static_cast<size_t>(f) + k] = N(f, k);
 
-  const std::vector<ConeSample> cone = cone_samples(options);
+  const std::vector<Eigen::Vector3d> cone = sdf_ray_directions(options);
   const float tnear = static_cast<float>(1e-7 * diag);
   // One ray at a time (rtcIntersect1): packets of a face's 16 rays (rtcIntersect16), and packets
   // or streams (rtcIntersect1M) of rays of nearby faces sorted by direction, were all measured
@@ -226,7 +231,7 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
     const FlushDenormals ftz;
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
-    std::vector<std::pair<double, double>> rays;
+    std::vector<double> rays;
     rays.reserve(cone.size());
     for (int f = range.begin(); f < range.end(); ++f) {
       const double* nf_ = &normal[3 * static_cast<size_t>(f)];
@@ -242,8 +247,8 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
       const float oy = static_cast<float>(C(f, 1) - center[1]);
       const float oz = static_cast<float>(C(f, 2) - center[2]);
       rays.clear();
-      for (const ConeSample& s : cone) {
-        const Eigen::Vector3d d = s.x * u + s.y * w + s.z * axis;
+      for (const Eigen::Vector3d& c : cone) {
+        const Eigen::Vector3d d = c.x() * u + c.y() * w + c.z() * axis;
         RTCRayHit rh;
         rh.ray.org_x = ox, rh.ray.org_y = oy, rh.ray.org_z = oz;
         rh.ray.dir_x = static_cast<float>(d.x());
@@ -263,10 +268,10 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
         const double* ng = &normal[3 * static_cast<size_t>(g)];
         // Self or "outside" hit (the hit face's normal against the ray): dropped.
         if (g == f || ng[0] * d.x() + ng[1] * d.y() + ng[2] * d.z() <= 0) continue;
-        rays.emplace_back(static_cast<double>(rh.ray.tfar), s.weight);
+        rays.push_back(static_cast<double>(rh.ray.tfar));
       }
       if (rays.empty()) continue;
-      const double value = robust_mean(rays);
+      const double value = sdf_ray_mean(rays);
       if (std::isfinite(value)) sdf[f] = value, ok[f] = 1;
     }
   });
