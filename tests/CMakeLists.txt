@@ -27,6 +27,13 @@ function(partsynth_test_suite name)
   # libraries (docs/BENCHMARKS.md "Build and test time"). GCC 12 at -O1 reports false
   # maybe-uninitialized warnings inside Eigen's storage copies; the libraries keep the warning.
   target_compile_options(test_${name} PRIVATE $<$<CONFIG:Release>:-O1 -Wno-maybe-uninitialized>)
+  # Unity build, 8 test files per translation unit: gtest, Eigen and the headers under test are
+  # parsed once per batch instead of once per file — the tests' compile time on 2 cores 4 min
+  # 46 s → 3 min 5 s wall, 7.3 → 3.4 min CPU. Test files therefore keep their helpers' names
+  # distinct across a folder (anonymous namespaces share a batch). GCC's subobject-linkage
+  # warning fires on any anonymous-namespace fixture of an included .cpp: off for tests.
+  target_compile_options(test_${name} PRIVATE -Wno-subobject-linkage)
+  set_target_properties(test_${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   gtest_discover_tests(test_${name} WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
                        DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()

@@ -14,7 +14,7 @@
 namespace partsynth {
 namespace {
 
-Obb box(const Eigen::Vector3d& c, const Eigen::Vector3d& h) {
+Obb edit_box(const Eigen::Vector3d& c, const Eigen::Vector3d& h) {
   Obb b;
   b.center = c;
   b.half_extents = h;
@@ -23,8 +23,8 @@ Obb box(const Eigen::Vector3d& c, const Eigen::Vector3d& h) {
 }
 
 TEST(ContactFromObbs, LegThroughTheBottomOfASeat) {
-  const Obb seat = box({0, 1, 0}, {1, 0.1, 0.8});
-  const Obb leg = box({0.5, 0.5, 0.3}, {0.05, 0.45, 0.05});  // top at 0.95: 0.05 into the seat
+  const Obb seat = edit_box({0, 1, 0}, {1, 0.1, 0.8});
+  const Obb leg = edit_box({0.5, 0.5, 0.3}, {0.05, 0.45, 0.05});  // top at 0.95: 0.05 into the seat
   const auto pts = obb_edge_face_crossings(leg, seat);
   ASSERT_EQ(pts.size(), 4u);  // the leg's 4 vertical edges cross the seat's bottom face
   for (const auto& p : pts) EXPECT_NEAR(p.y(), 0.9, 1e-12);
@@ -38,7 +38,7 @@ TEST(ContactFromObbs, LegThroughTheBottomOfASeat) {
 }
 
 TEST(ContactFromObbs, SeparatedBoxesHaveNoContact) {
-  const Obb a = box({0, 0, 0}, {1, 1, 1}), b = box({3, 0, 0}, {1, 1, 1});
+  const Obb a = edit_box({0, 0, 0}, {1, 1, 1}), b = edit_box({3, 0, 0}, {1, 1, 1});
   Contact c;
   int n = -1;
   EXPECT_FALSE(contact_from_obbs(a, b, c, &n));
