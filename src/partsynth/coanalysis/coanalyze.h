@@ -46,15 +46,15 @@ struct CoanalysisOptions {
   RefinementOptions refinement;
   /// Per feature name the exponent of the refinement's label model (missing = 1), used when
   /// refinement.model.feature_weights is empty. Default: Sidi et al. 2011's statistical model —
-  /// SDF 1, normal orientation 1.5, distance from the base 1 — and 0 on the intrinsic AGD /
+  /// SDF 1, normal orientation 2, distance from the base 1 — and 0 on the intrinsic AGD /
   /// curvature / conformal factor (Meng et al. 2013 likewise weight them lower in refinement)
   /// and on the quantized Shape Context (it already drove the clustering). Tuned on the COSEG
-  /// chairs (docs/BENCHMARKS.md "Co-analysis"): normal 1.5 instead of 1 is what lets a stool's
-  /// seat (horizontal, but at the top like a back) be labeled seat: accuracy with refinement
-  /// 0.88 → 0.96 (0.946 since the SDF's session-5 weighting); normal 1.25 falls back to 0.88,
-  /// 1.75 gives 0.93–0.95; Shape Context at 0.5 0.88.
+  /// chairs (docs/BENCHMARKS.md "Co-analysis"): a normal weight above 1 is what lets a stool's
+  /// seat (horizontal, but at the top like a back) be labeled seat; with the smoothed label
+  /// model (LabelModelOptions::kernel_bins) accuracy with refinement is 0.959 at 2, 0.94–0.966
+  /// over 1.75–2.5; 1.25 falls back to 0.88; Shape Context at 0.5 0.88 (session 3).
   std::map<std::string, double> refinement_weights{
-      {"agd", 0}, {"gc", 0}, {"cf", 0}, {"sc", 0}, {"normal", 1.5}};
+      {"agd", 0}, {"gc", 0}, {"cf", 0}, {"sc", 0}, {"normal", 2.0}};
   /// Name each new label after the stored label it overlaps most (by area, one-to-one), when the
   /// database's shapes are labeled; otherwise (default) "label0".."label{k-1}". Naming only:
   /// the stored labels never influence the co-analysis itself.

@@ -17,8 +17,8 @@ namespace {
 
 // The pipeline's defaults throughout (CoanalysisOptions{}: ncuts, 8 segments, histogram with
 // local-scaling affinity, 3 clusters, gc/cf off; refinement λ = 10, 2 rounds, pseudo-count
-// 0.05, SDF 1 / normal 1.5 / base 1 — tuned on these chairs, docs/BENCHMARKS.md "Co-analysis";
-// up is +Y, the default).
+// 0.05, label histograms smoothed over 2 bins, SDF 1 / normal 2 / base 1 — tuned on these
+// chairs, docs/BENCHMARKS.md "Co-analysis"; up is +Y, the default).
 TEST(CosegChairs, CoSegmentationAccuracyWithRefinement) {
   const auto dir = testing::datasets_dir() / "coseg-chairs";
   PARTSYNTH_REQUIRE_DATASET(dir);

@@ -6,6 +6,25 @@
 #include "partsynth/core/error.h"
 
 namespace partsynth {
+namespace {
+
+/// B × B matrix whose column i holds the Gaussian weights (σ = sigma bins) of every bin j
+/// around bin i, divided by their sum: (h · K)_i = the kernel-weighted mean of h around i.
+/// Empty when sigma is 0.
+Eigen::MatrixXd smoothing_kernel(int bins, double sigma) {
+  if (!(sigma > 0)) return {};
+  Eigen::MatrixXd K(bins, bins);
+  for (int i = 0; i < bins; ++i) {
+    for (int j = 0; j < bins; ++j) {
+      const double d = (i - j) / sigma;
+      K(j, i) = std::exp(-0.5 * d * d);
+    }
+    K.col(i) /= K.col(i).sum();
+  }
+  return K;
+}
+
+}  // namespace
 
 LabelFeatureModel fit_label_model(const std::vector<FaceFeatures>& features,
                                   const std::vector<Eigen::VectorXd>& areas,
@@ -13,6 +32,8 @@ LabelFeatureModel fit_label_model(const std::vector<FaceFeatures>& features,
                                   const LabelModelOptions& options) {
   if (num_labels < 1) throw UsageError("refinement: at least one label is required");
   if (!(options.pseudo_count > 0)) throw UsageError("refinement: pseudo count must be > 0");
+  if (!(options.kernel_bins >= 0) || !std::isfinite(options.kernel_bins))
+    throw UsageError("refinement: kernel width must be finite and >= 0 bins");
   if (features.size() != labels.size() || areas.size() != labels.size())
     throw UsageError("refinement: features, areas and labels must cover the same shapes");
   LabelFeatureModel m;
@@ -55,11 +76,16 @@ LabelFeatureModel fit_label_model(const std::vector<FaceFeatures>& features,
   m.log_p.resize(static_cast<size_t>(nc));
   for (int c = 0; c < nc; ++c) {
     Eigen::MatrixXd& H = hist[static_cast<size_t>(c)];
+    const Eigen::MatrixXd K = smoothing_kernel(static_cast<int>(H.cols()), options.kernel_bins);
     const double nb = static_cast<double>(H.cols());
     for (int l = 0; l < num_labels; ++l) {
       const double sum = H.row(l).sum();
       if (sum > 0) H.row(l) /= sum;
       else H.row(l).setConstant(1.0 / nb);
+      if (K.size() > 0 && m.binning.categories[static_cast<size_t>(c)] == 0) {
+        const Eigen::RowVectorXd smoothed = H.row(l) * K;
+        H.row(l) = smoothed / smoothed.sum();
+      }
       H.row(l) = (H.row(l).array() + options.pseudo_count) / (1.0 + options.pseudo_count * nb);
     }
     m.log_p[static_cast<size_t>(c)] = H.array().log().matrix();

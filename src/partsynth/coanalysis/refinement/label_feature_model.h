@@ -1,6 +1,7 @@
 #pragma once
 /// The statistical model of the label refinement (after Sidi et al. 2011 / Meng et al. 2013):
-/// per label, per feature an area-weighted histogram of the face feature values, combined as a
+/// per label, per feature an area-weighted histogram of the face feature values, smoothed by a
+/// Gaussian kernel over the bins (a kernel density estimate on the bin grid), combined as a
 /// weighted naive-Bayes likelihood with the labels' area fractions as prior.
 #include <vector>
 
@@ -20,6 +21,19 @@ struct LabelModelOptions {
   /// chairs (0.04–0.06 gave 0.95–0.96 with refinement with the session-3 SDF, 0.91–0.95 with the
   /// current one; 0.001 gives 0.88; docs/BENCHMARKS.md).
   double pseudo_count = 0.05;
+  /// Standard deviation, in bins, of the Gaussian kernel that smooths each label's normalized
+  /// histogram of a continuous column (categorical columns stay raw; 0 = no smoothing): bin i
+  /// becomes the kernel-weighted mean of the bins around it (kernel cut at the range ends), the
+  /// row is renormalized, then the pseudo-count applies. The raw histogram of a label is mostly
+  /// its ~23 shapes' few parts, so a face whose value falls between them gets the floor for
+  /// every label, and the refinement swung with each parameter (0.80–0.95 over neighbouring
+  /// settings on the COSEG chairs). σ = 2 of 24 bins (1/12 of the clipped range) gives a
+  /// plateau there: 0.94–0.966 over normal weight 1.75–2.5 × pseudo-count 0.02–0.08 at λ = 10
+  /// (docs/BENCHMARKS.md "Co-analysis"). σ = 3 is as flat on the chairs but blurs the built-in
+  /// sample chairs' few distinct values: their refinement then relabels 56 % of the faces for
+  /// the worse. The same σ for every label keeps their likelihoods comparable (per-label
+  /// Silverman bandwidths: 0.63–0.81 on the chairs).
+  double kernel_bins = 2.0;
   /// Exponent per feature column (empty = all 1; 0 ignores the feature). Meng et al. weight
   /// extrinsic features higher in refinement than in clustering.
   std::vector<double> feature_weights;

@@ -9,6 +9,17 @@
 #include "partsynth/geometry/dual_graph.h"
 
 namespace partsynth {
+namespace {
+
+/// Per label, whether any face of the collection carries it.
+std::vector<char> labels_present(const std::vector<std::vector<int>>& labels, int num_labels) {
+  std::vector<char> present(static_cast<size_t>(num_labels), 0);
+  for (const auto& shape : labels)
+    for (int l : shape) present[static_cast<size_t>(l)] = 1;
+  return present;
+}
+
+}  // namespace
 
 std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
                                             const std::vector<FaceFeatures>& features,
@@ -35,6 +46,7 @@ std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
   std::vector<std::vector<int>> labels = initial;
   for (int it = 0; it < options.iterations; ++it) {
     const LabelFeatureModel model = fit_label_model(features, areas, labels, num_labels, options.model);
+    const std::vector<std::vector<int>> before = labels;
     std::vector<char> changed(shapes.size(), 0);
     tbb::parallel_for(size_t(0), shapes.size(), [&](size_t s) {
       const int nf = shapes[s].num_faces();
@@ -58,6 +70,14 @@ std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
     bool any = false;
     for (char c : changed) any = any || c;
     if (!any) break;
+    // A round that takes a label off the whole collection is undone, and the refinement ends.
+    const std::vector<char> had = labels_present(before, num_labels), has = labels_present(labels, num_labels);
+    bool lost = false;
+    for (int l = 0; l < num_labels; ++l) lost = lost || (had[static_cast<size_t>(l)] && !has[static_cast<size_t>(l)]);
+    if (lost) {
+      labels = before;
+      break;
+    }
   }
   return labels;
 }
