@@ -165,13 +165,13 @@ std::vector<Eigen::Vector3d> sdf_ray_directions(const SdfOptions& o) {
   return dirs;
 }
 
-double sdf_ray_mean(std::vector<double>& lengths) {
+double sdf_ray_mean(const std::vector<double>& lengths) {
   const size_t n = lengths.size();
   if (n == 1) return lengths[0];
-  std::vector<double> sorted = lengths;
-  const double median = median_of(sorted);
-  for (size_t i = 0; i < n; ++i) sorted[i] = std::abs(lengths[i] - median);
-  const double limit = 1.5 * median_of(sorted);
+  std::vector<double> scratch = lengths;
+  const double median = median_of(scratch);
+  for (size_t i = 0; i < n; ++i) scratch[i] = std::abs(lengths[i] - median);
+  const double limit = 1.5 * median_of(scratch);
   double sum = 0;
   int count = 0;
   for (const double l : lengths)

@@ -46,10 +46,10 @@ struct SdfOptions {
 /// inverse-angle importance sampling above.
 std::vector<Eigen::Vector3d> sdf_ray_directions(const SdfOptions& options);
 
-/// One face's SDF from its accepted ray lengths (non-empty; reordered): the mean of the lengths
-/// within 1.5 median absolute deviations of the median (the median of an even count is the
-/// mean of the middle two).
-double sdf_ray_mean(std::vector<double>& lengths);
+/// One face's SDF from its accepted ray lengths (non-empty): the mean of the lengths within 1.5
+/// median absolute deviations of the median (the median of an even count is the mean of the
+/// middle two).
+double sdf_ray_mean(const std::vector<double>& lengths);
 
 /// Raw SDF in mesh units per face, before fallback and normalization; `hit` (optional) gets 1
 /// for faces with at least one accepted ray, 0 otherwise (their value is 0).

@@ -13,7 +13,8 @@ namespace partsynth {
 struct SmoothnessOptions {
   /// λ, the overall weight against the data term. 10 is tuned on the COSEG chairs together
   /// with the label model's pseudo-count 0.05 (accuracy with refinement with the session-3 SDF:
-  /// 0.95–0.96 for λ = 7–10, 0.94–0.95 at 14; λ = 80 over-smooths whole parts away; docs/BENCHMARKS.md "Co-analysis").
+  /// 0.95–0.96 for λ = 7–10, 0.94–0.95 at 14; λ = 80 over-smooths whole parts away;
+  /// docs/BENCHMARKS.md "Co-analysis").
   double smoothness = 10.0;
   double convex_factor = 0.2;  ///< convex creases count as this fraction of their angle (η)
   double min_angle_fraction = 0.005;  ///< θ/π is clamped below at this (flat edges stay finite)

@@ -71,9 +71,10 @@ std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
     for (char c : changed) any = any || c;
     if (!any) break;
     // A round that takes a label off the whole collection is undone, and the refinement ends.
-    const std::vector<char> had = labels_present(before, num_labels), has = labels_present(labels, num_labels);
+    const std::vector<char> had = labels_present(before, num_labels);
+    const std::vector<char> has = labels_present(labels, num_labels);
     bool lost = false;
-    for (int l = 0; l < num_labels; ++l) lost = lost || (had[static_cast<size_t>(l)] && !has[static_cast<size_t>(l)]);
+    for (size_t l = 0; l < had.size(); ++l) lost = lost || (had[l] && !has[l]);
     if (lost) {
       labels = before;
       break;
