@@ -96,19 +96,25 @@ TEST(FeatureCache, SubsetsAreReadFromAFullEntry) {
   FeatureOptions sub;  // the co-analysis default: gc and cf off
   sub.weights = {{"gc", 0}, {"cf", 0}};
   FeatureCacheReport r;
-  // Without a full entry the subset is computed (and stored under its own settings) ...
-  load_or_compute_features(db, sub, nullptr, &r);
+  // A subset without an expensive feature off is computed with every feature and stored so ...
+  const auto first = load_or_compute_features(db, sub, nullptr, &r);
   EXPECT_EQ(r.computed, 3);
-  // ... a full computation then does not read the subset (it lacks columns) ...
+  const Collection c = db.load_collection();
+  const auto direct_sub = compute_collection_features(c.shapes, sub);
+  for (size_t i = 0; i < first.size(); ++i) {
+    EXPECT_EQ(first[i].names, (std::vector<std::string>{"agd", "sdf", "sc", "normal", "base"}));
+    EXPECT_EQ(first[i].values, direct_sub[i].values) << i;
+  }
+  // ... that a full computation then reads it ...
   load_or_compute_features(db, FeatureOptions{}, nullptr, &r);
-  EXPECT_EQ(r.computed, 3);
-  // ... and another subset is read from the full entry, equal to computing it directly.
+  EXPECT_EQ(r.computed, 0);
+  EXPECT_EQ(r.cached, 3);
+  // Another subset is read from the full entry, equal to computing it directly.
   FeatureOptions other;
   other.weights = {{"agd", 0}, {"sc", 0}, {"base", 0}};
   const auto read = load_or_compute_features(db, other, nullptr, &r);
   EXPECT_EQ(r.computed, 0);
   EXPECT_EQ(r.cached, 3);
-  const Collection c = db.load_collection();
   const auto direct = compute_collection_features(c.shapes, other);
   for (size_t i = 0; i < read.size(); ++i) {
     EXPECT_EQ(read[i].names, (std::vector<std::string>{"gc", "cf", "sdf", "normal"}));
@@ -122,6 +128,22 @@ TEST(FeatureCache, SubsetsAreReadFromAFullEntry) {
   EXPECT_EQ(r.computed, 0);
   const auto direct_sc = compute_collection_features(c.shapes, with_sc);
   for (size_t i = 0; i < read_sc.size(); ++i) EXPECT_EQ(read_sc[i].values, direct_sc[i].values) << i;
+}
+
+TEST(FeatureCache, ASubsetWithoutAnExpensiveFeatureIsComputedAlone) {
+  // The AGD off (64 Dijkstras a shape): only the asked columns are computed, under their own
+  // settings, so a full computation afterwards finds nothing to read.
+  Database db = sample_db(3);
+  FeatureOptions no_agd;
+  no_agd.weights = {{"agd", 0}};
+  FeatureCacheReport r;
+  const auto read = load_or_compute_features(db, no_agd, nullptr, &r);
+  EXPECT_EQ(r.computed, 3);
+  EXPECT_EQ(read[0].names, (std::vector<std::string>{"gc", "cf", "sdf", "sc", "normal", "base"}));
+  load_or_compute_features(db, FeatureOptions{}, nullptr, &r);
+  EXPECT_EQ(r.computed, 3);
+  load_or_compute_features(db, no_agd, nullptr, &r);
+  EXPECT_EQ(r.computed, 0);
 }
 
 TEST(FeatureCache, RelabelingKeepsTheFeatures) {

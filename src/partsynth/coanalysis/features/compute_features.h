@@ -106,8 +106,9 @@ struct FeatureCacheReport {
 /// settings_key() (raw features incl. SC histograms), plus one collection-wide result (shape "")
 /// holding the SC cluster centers, keyed by the hash of all shapes' names and geometry hashes. Only missing
 /// shapes are computed; a shape stored with every feature on serves any subset of the columns
-/// (the viewer's color map computes all seven, a default coanalyze five). `report` (optional)
-/// tells how many were computed vs cached (read).
+/// (the viewer's color map asks for all seven, a default coanalyze five), and a subset leaving
+/// out only inexpensive features (gc, cf, normal, base) is computed and stored with every
+/// feature on. `report` (optional) tells how many were computed vs cached (read).
 std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOptions& options,
                                                    Progress* progress = nullptr,
                                                    FeatureCacheReport* report = nullptr);

@@ -165,13 +165,22 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
   FeatureCacheReport rep;
   rep.cached = static_cast<int>(rows.size() - missing.size());
   rep.computed = static_cast<int>(missing.size());
+  // A subset that leaves out only inexpensive features (the co-analysis default drops Gaussian
+  // curvature and conformal factor: ~15 of ~160 ms on a 10k-face shape) is computed with every
+  // feature on and stored as the full entry, so a later color map or other weights read it.
+  bool compute_every = every_settings != settings;
+  for (const std::string& n : every_names)
+    if (!options.enabled(n) && n != "gc" && n != "cf" && n != "normal" && n != "base")
+      compute_every = false;
+  const FeatureOptions& computed_options = compute_every ? every : options;
+  const std::string& computed_settings = compute_every ? every_settings : settings;
   if (!missing.empty()) {
     std::vector<Shape> shapes;
     shapes.reserve(missing.size());
     for (size_t i : missing) shapes.push_back(db.load_shape(rows[i].name));
     tbb::parallel_for(size_t(0), missing.size(), [&](size_t j) {
       try {
-        out[missing[j]] = compute_shape_features(shapes[j].mesh, options);
+        out[missing[j]] = compute_shape_features(shapes[j].mesh, computed_options);
       } catch (const UsageError& e) {
         throw InputError(shapes[j].name, "mesh", e.what());
       }
@@ -179,9 +188,11 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
     });
     db.transaction([&] {
       for (size_t j = 0; j < missing.size(); ++j)
-        db.put_result("features", rows[missing[j]].name, settings, geometry[missing[j]],
+        db.put_result("features", rows[missing[j]].name, computed_settings, geometry[missing[j]],
                       encode_face_features(out[missing[j]]));
     });
+    if (compute_every)
+      for (size_t i : missing) out[i] = select_columns(out[i], names);
   }
   if (options.enabled("sc")) {
     Hasher h;
