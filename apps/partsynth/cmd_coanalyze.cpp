@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <stdexcept>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -24,18 +26,47 @@ struct CoanalyzeSettings {
   CoanalysisOptions options;
   std::string up = "y";
   std::string weights;
+  std::string clusters = "3";
   bool json = false;
 };
 
+/// `--clusters N` or `--clusters auto` (the eigengap estimate, as --auto-clusters).
+void parse_clusters_option(const std::string& text, CoanalysisOptions& o) {
+  if (text == "auto") {
+    o.auto_clusters = true;
+    return;
+  }
+  size_t used = 0;
+  int k = 0;
+  try {
+    k = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || k < 1)
+    throw UsageError("--clusters: expected a count >= 1 or 'auto', got '" + text + "'");
+  o.clusters = k;
+}
+
 int run_coanalyze(CoanalyzeSettings s) {
+  parse_clusters_option(s.clusters, s.options);
   s.options.features.up = parse_up_axis(s.up);
   s.options.features.weights = parse_weights_option(s.weights, coanalysis_feature_weights());
   Database db = Database::open(s.db);
   const CoanalyzeReport r = coanalyze_database(db, s.options);
+  const LabelDiagnostics& d = r.diagnostics;
   if (s.json) {
+    nlohmann::json per_label = nlohmann::json::array();
+    for (const auto& l : d.labels)
+      per_label.push_back({{"name", l.name}, {"shapes", l.shapes}, {"shape_share", l.shape_share},
+                           {"area_share", l.area_share}});
     nlohmann::json j = {{"database", s.db.string()},
                         {"shapes", r.shapes},
                         {"labels", r.label_names},
+                        {"label_statistics", per_label},
+                        {"single_label_shapes", d.single_label_shapes},
+                        {"degenerate", d.degenerate()},
+                        {"warnings", d.warnings},
                         {"features_computed", r.features.computed},
                         {"features_cached", r.features.cached},
                         {"seconds", {{"features", r.seconds_features},
@@ -52,6 +83,10 @@ int run_coanalyze(CoanalyzeSettings s) {
               s.db.string().c_str(), r.shapes, r.num_labels, names.c_str(), r.features.computed,
               r.features.cached, r.seconds_features, r.seconds_segmentation, r.seconds_clustering,
               r.seconds_refinement);
+  for (const auto& l : d.labels)
+    std::printf("  %-16s in %5.1f%% of the shapes (%d), %5.1f%% of the area\n", l.name.c_str(),
+                100.0 * l.shape_share, l.shapes, 100.0 * l.area_share);
+  for (const auto& w : d.warnings) std::fprintf(stderr, "warning: degenerate result: %s\n", w.c_str());
   std::fprintf(stderr, "note: labels changed: run `partsynth analyze %s` again\n", s.db.string().c_str());
   return k_ok;
 }
@@ -72,7 +107,8 @@ void add_coanalyze_command(CLI::App& root, const GlobalOptions&, Action& action)
   cmd->add_option("--segments", s->options.segments, "Segments per shape")->capture_default_str();
   cmd->add_option("--cluster", s->options.clustering, "Clustering method: " + cl_names)
       ->capture_default_str();
-  cmd->add_option("--clusters", s->options.clusters, "Number of labels")->capture_default_str();
+  cmd->add_option("--clusters", s->clusters, "Number of labels, or 'auto' (eigengap estimate)")
+      ->capture_default_str();
   cmd->add_flag("--auto-clusters", s->options.auto_clusters,
                 "Estimate the number of labels from the eigengap");
   cmd->add_flag("--refine", s->options.refine,

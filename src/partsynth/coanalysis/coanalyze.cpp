@@ -188,6 +188,7 @@ CoanalyzeReport coanalyze_database(Database& db, const CoanalysisOptions& option
     });
   report.num_labels = r.num_labels;
   report.label_names = label_names(c, r.labels, r.num_labels, options.keep_names);
+  report.diagnostics = diagnose_labels(c.shapes, r.labels, report.label_names);
   step("write", 0, [&](Progress&) {
     LabelSet labels;
     for (const auto& name : report.label_names) labels.add(name);

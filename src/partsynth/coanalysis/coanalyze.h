@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "partsynth/coanalysis/features/compute_features.h"
+#include "partsynth/coanalysis/label_diagnostics.h"
 #include "partsynth/coanalysis/refinement/refine_labels.h"
 #include "partsynth/core/progress.h"
 #include "partsynth/core/shape.h"
@@ -104,6 +105,7 @@ struct CoanalyzeReport {
   int num_labels = 0;
   std::vector<std::string> label_names;
   FeatureCacheReport features;
+  LabelDiagnostics diagnostics;  ///< per label shapes and area; warnings when degenerate
   double seconds_features = 0, seconds_segmentation = 0, seconds_clustering = 0,
          seconds_refinement = 0;
 };

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "partsynth/coanalysis/clustering/bhattacharyya_distance.h"
@@ -15,6 +16,27 @@ namespace partsynth {
 namespace {
 
 using testing::synthetic_collection;
+
+/// Every other node as a neighbour, with the distances of D.
+NeighborGraph complete_graph(const Eigen::MatrixXd& D) {
+  NeighborGraph g;
+  g.neighbors.resize(static_cast<size_t>(D.rows()));
+  for (Eigen::Index i = 0; i < D.rows(); ++i) {
+    for (Eigen::Index j = 0; j < D.cols(); ++j)
+      if (j != i) g.neighbors[static_cast<size_t>(i)].push_back({static_cast<int>(j), D(i, j)});
+    std::sort(g.neighbors[static_cast<size_t>(i)].begin(), g.neighbors[static_cast<size_t>(i)].end(),
+              [](const Neighbor& a, const Neighbor& b) { return a.distance < b.distance; });
+  }
+  return g;
+}
+
+Eigen::MatrixXd gaussian_affinity(const Eigen::MatrixXd& D) {
+  return Eigen::MatrixXd(partsynth::gaussian_affinity(complete_graph(D)));
+}
+
+Eigen::MatrixXd local_scaling_affinity(const Eigen::MatrixXd& D, int k) {
+  return Eigen::MatrixXd(partsynth::local_scaling_affinity(complete_graph(D), k));
+}
 
 TEST(Bhattacharyya, KnownValues) {
   Eigen::RowVectorXd a(2), b(2), c(2);
@@ -78,7 +100,6 @@ TEST(LocalScalingAffinity, ScalesByKthNeighbour) {
   EXPECT_EQ(Z(2, 2), 0.0);
   EXPECT_EQ(local_scaling_affinity(Eigen::MatrixXd::Zero(1, 1), 7)(0, 0), 0.0);
   EXPECT_THROW(local_scaling_affinity(D, 0), UsageError);
-  EXPECT_THROW(local_scaling_affinity(Eigen::MatrixXd::Zero(2, 3), 1), UsageError);
 }
 
 TEST(HistogramClustering, RejectsNegativeAffinityNeighbors) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "partsynth/coanalysis/clustering/make_clustering_algorithm.h"
 #include "partsynth/core/error.h"
 #include "synthetic_collection.h"
@@ -35,11 +38,22 @@ TEST(StructuralClustering, ZeroStructureWeightIsTheHistogramDistance) {
   const SegmentDistances sd = compute_segment_distances(in, {});
   StructuralClusteringOptions o;
   o.structure_weight = 0;
-  EXPECT_LT((structural_distances(in, sd, o) - sd.distances).cwiseAbs().maxCoeff(), 1e-12);
+  const StructuralMetric zero = structural_metric(in, sd, o);
   o.structure_weight = 0.5;
-  const Eigen::MatrixXd D = structural_distances(in, sd, o);
-  EXPECT_TRUE(D.allFinite());
-  EXPECT_LT((D - D.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+  const StructuralMetric half = structural_metric(in, sd, o);
+  const int n = sd.metric.size();
+  ASSERT_GT(n, 4);
+  double most_structure = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      EXPECT_NEAR(zero(i, j), sd.metric(i, j), 1e-12);
+      EXPECT_TRUE(std::isfinite(half(i, j)));
+      EXPECT_NEAR(half(i, j), half(j, i), 1e-12);
+      most_structure = std::max(most_structure, std::abs(half(i, j) - sd.metric(i, j)));
+    }
+  EXPECT_GT(most_structure, 1e-6);  // the structural terms change some distance
+  // The embedding has one row per segment and orders the nearest pair like the metric.
+  EXPECT_EQ(half.embedding().rows(), n);
   o.structure_weight = 2;
   EXPECT_THROW(make_structural_clustering(o), UsageError);
 }

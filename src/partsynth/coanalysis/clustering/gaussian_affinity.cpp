@@ -2,57 +2,73 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <vector>
 
 #include "partsynth/core/error.h"
 
 namespace partsynth {
+namespace {
 
-Eigen::MatrixXd gaussian_affinity(const Eigen::MatrixXd& D) {
-  const Eigen::Index n = D.rows();
-  double sum = 0, sum2 = 0;
-  long count = 0;
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = i + 1; j < n; ++j) {
-      sum += D(i, j);
-      sum2 += D(i, j) * D(i, j);
-      ++count;
-    }
-  double var = 0;
-  if (count > 1) {
-    const double mean = sum / static_cast<double>(count);
-    var = std::max(0.0, (sum2 - static_cast<double>(count) * mean * mean) / static_cast<double>(count - 1));
+struct Pair {
+  int i, j;
+  double d;
+};
+
+/// The graph's unordered pairs (i < j), each once.
+std::vector<Pair> graph_pairs(const NeighborGraph& g) {
+  std::vector<Pair> pairs;
+  for (int i = 0; i < g.size(); ++i)
+    for (const Neighbor& nb : g.neighbors[static_cast<size_t>(i)])
+      pairs.push_back({std::min(i, nb.node), std::max(i, nb.node), nb.distance});
+  std::sort(pairs.begin(), pairs.end(),
+            [](const Pair& a, const Pair& b) { return a.i < b.i || (a.i == b.i && a.j < b.j); });
+  pairs.erase(std::unique(pairs.begin(), pairs.end(),
+                          [](const Pair& a, const Pair& b) { return a.i == b.i && a.j == b.j; }),
+              pairs.end());
+  return pairs;
+}
+
+template <class Kernel>
+Eigen::SparseMatrix<double> symmetric_affinity(int n, const std::vector<Pair>& pairs, Kernel kernel) {
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(pairs.size() * 2);
+  for (const Pair& p : pairs) {
+    if (p.i == p.j) continue;
+    const double a = kernel(p);
+    t.emplace_back(p.i, p.j, a);
+    t.emplace_back(p.j, p.i, a);
   }
-  Eigen::MatrixXd A(n, n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j)
-      A(i, j) = (i == j) ? 0.0 : (var > 1e-300 ? std::exp(-D(i, j) / (2.0 * var)) : 1.0);
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
   return A;
 }
 
-Eigen::MatrixXd local_scaling_affinity(const Eigen::MatrixXd& D, int neighbors) {
+}  // namespace
+
+Eigen::SparseMatrix<double> gaussian_affinity(const NeighborGraph& g) {
+  const std::vector<Pair> pairs = graph_pairs(g);
+  double sum = 0, sum2 = 0;
+  for (const Pair& p : pairs) sum += p.d, sum2 += p.d * p.d;
+  const double count = static_cast<double>(pairs.size());
+  double var = 0;
+  if (pairs.size() > 1) var = std::max(0.0, (sum2 - count * (sum / count) * (sum / count)) / (count - 1));
+  return symmetric_affinity(g.size(), pairs, [&](const Pair& p) {
+    return var > 1e-300 ? std::exp(-p.d / (2.0 * var)) : 1.0;
+  });
+}
+
+Eigen::SparseMatrix<double> local_scaling_affinity(const NeighborGraph& g, int neighbors) {
   if (neighbors < 1) throw UsageError("local scaling affinity: neighbors must be >= 1");
-  if (D.rows() != D.cols())
-    throw UsageError("local scaling affinity: " + std::to_string(D.rows()) + " x " +
-                     std::to_string(D.cols()) + " distances");
-  const Eigen::Index n = D.rows();
-  Eigen::VectorXd sigma = Eigen::VectorXd::Constant(n, 1e-12);
-  std::vector<double> row;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    row.clear();
-    for (Eigen::Index j = 0; j < n; ++j)
-      if (j != i) row.push_back(D(i, j));
-    if (row.empty()) continue;
-    const size_t k = std::min(row.size(), static_cast<size_t>(neighbors)) - 1;
-    std::nth_element(row.begin(), row.begin() + static_cast<std::ptrdiff_t>(k), row.end());
-    sigma[i] = std::max(row[k], 1e-12);
+  std::vector<double> sigma(static_cast<size_t>(g.size()), 1e-12);
+  for (int i = 0; i < g.size(); ++i) {
+    const auto& list = g.neighbors[static_cast<size_t>(i)];
+    if (list.empty()) continue;
+    const size_t k = std::min(list.size(), static_cast<size_t>(neighbors)) - 1;
+    sigma[static_cast<size_t>(i)] = std::max(list[k].distance, 1e-12);
   }
-  Eigen::MatrixXd A(n, n);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (Eigen::Index j = 0; j < n; ++j)
-      A(i, j) = i == j ? 0.0 : std::exp(-D(i, j) * D(i, j) / (sigma[i] * sigma[j]));
-  return A;
+  return symmetric_affinity(g.size(), graph_pairs(g), [&](const Pair& p) {
+    return std::exp(-p.d * p.d / (sigma[static_cast<size_t>(p.i)] * sigma[static_cast<size_t>(p.j)]));
+  });
 }
 
 }  // namespace partsynth

@@ -1,5 +1,6 @@
 #include "partsynth/coanalysis/clustering/histogram_clustering.h"
 
+#include <algorithm>
 #include <string>
 
 #include "partsynth/coanalysis/clustering/bhattacharyya_distance.h"
@@ -39,22 +40,37 @@ SegmentDistances compute_segment_distances(const ClusteringInput& input,
   sd.segments = collect_segments(shapes, *input.segments, sd.areas);
   sd.binning = make_feature_binning(*input.features, options.binning);
   sd.histograms = segment_histograms(*input.features, sd.areas, sd.segments, sd.binning);
-  sd.distances = segment_distances(sd.histograms, input.feature_weights);
+  sd.metric = HistogramMetric(sd.histograms, input.feature_weights);
   return sd;
 }
 
 std::vector<std::vector<int>> cluster_segments_spectral(const ClusteringInput& input,
                                                         const SegmentDistances& sd,
-                                                        const Eigen::MatrixXd& affinity,
-                                                        const NormalizedCutsOptions& options) {
+                                                        const Eigen::SparseMatrix<double>& affinity,
+                                                        const HistogramClusteringOptions& options) {
   const int n = static_cast<int>(sd.segments.size());
   if (n == 0) throw UsageError("segment clustering: the collection has no faces");
+  if (!input.auto_clusters && input.n_clusters < 1)
+    throw UsageError("segment clustering: the number of clusters must be >= 1");
   if (!input.auto_clusters && input.n_clusters > n)
     throw UsageError("cannot make " + std::to_string(input.n_clusters) + " clusters from " +
                      std::to_string(n) + " segments (ask for fewer clusters or more segments)");
-  const NormalizedCutsResult r =
-      normalized_cuts(affinity, input.n_clusters, input.auto_clusters, options);
-  return labels_from_segments(*input.shapes, sd.segments, r.labels);
+  const int kmax = options.ncuts.max_auto_clusters;
+  const int count = input.auto_clusters ? std::min(n, kmax + 1) : input.n_clusters;
+  const SpectralEmbedding e = laplacian_eigenvectors(affinity, count, options.ncuts);
+  const int k = input.auto_clusters ? eigengap_clusters(e.eigenvalues, n, kmax) : input.n_clusters;
+  std::vector<SupportNode> nodes(static_cast<size_t>(n));
+  std::vector<double> shape_area(input.shapes->size(), 0.0);
+  for (const CollectionSegment& seg : sd.segments) shape_area[static_cast<size_t>(seg.shape)] += seg.area;
+  for (int i = 0; i < n; ++i) {
+    const CollectionSegment& seg = sd.segments[static_cast<size_t>(i)];
+    const double total = shape_area[static_cast<size_t>(seg.shape)];
+    nodes[static_cast<size_t>(i)] = {seg.shape, total > 0 ? seg.area / total : 1.0};
+  }
+  const Eigen::VectorXi labels = supported_clusters(e.eigenvectors.leftCols(k), nodes,
+                                                    static_cast<int>(input.shapes->size()), k,
+                                                    options.support, options.ncuts.kmeans);
+  return labels_from_segments(*input.shapes, sd.segments, labels);
 }
 
 namespace {
@@ -69,10 +85,12 @@ class HistogramClustering : public ClusteringAlgorithm {
   bool requires_features() const override { return true; }
   std::vector<std::vector<int>> cluster(const ClusteringInput& input) const override {
     const SegmentDistances sd = compute_segment_distances(input, options_);
-    const Eigen::MatrixXd A = options_.affinity_neighbors > 0
-                                  ? local_scaling_affinity(sd.distances, options_.affinity_neighbors)
-                                  : gaussian_affinity(sd.distances);
-    return cluster_segments_spectral(input, sd, A, options_.ncuts);
+    const NeighborGraph g = nearest_neighbors(
+        sd.metric.embedding(), [&](int i, int j) { return sd.metric(i, j); }, options_.search);
+    const Eigen::SparseMatrix<double> A = options_.affinity_neighbors > 0
+                                              ? local_scaling_affinity(g, options_.affinity_neighbors)
+                                              : gaussian_affinity(g);
+    return cluster_segments_spectral(input, sd, A, options_);
   }
 
  private:

@@ -3,8 +3,13 @@
 /// without their optimization step — see refinement/ for that): area-weighted feature histograms
 /// per segment, Bhattacharyya distances (eq. 4.1), combined weighted distance (eq. 4.2),
 /// Gaussian affinity — by default with local scaling (Zelnik-Manor & Perona 2004) instead of the
-/// single σ of eq. 4.3, see HistogramClusteringOptions::affinity_neighbors — normalized cuts
-/// (§2.4).
+/// single σ of eq. 4.3, see HistogramClusteringOptions::affinity_neighbors — on the sparse graph
+/// of each segment's nearest neighbours (neighbor_graph.h), normalized cuts (§2.4) with labels
+/// that must be supported by a share of the shapes (supported_clusters.h).
+///
+/// Cost: near-linear in the number of segments n — histograms O(faces), the neighbour search
+/// O(n log n · candidates), the affinity O(n · neighbors), a sparse eigen-solve O(nnz) per Lanczos
+/// iteration, k-means O(n · k) per iteration. Nothing is n × n.
 #include <memory>
 #include <vector>
 
@@ -13,8 +18,11 @@
 #include "partsynth/coanalysis/clustering/clustering_algorithm.h"
 #include "partsynth/coanalysis/clustering/collection_segments.h"
 #include "partsynth/coanalysis/clustering/feature_bins.h"
+#include "partsynth/coanalysis/clustering/histogram_metric.h"
+#include "partsynth/coanalysis/clustering/neighbor_graph.h"
 #include "partsynth/coanalysis/clustering/normalized_cuts.h"
 #include "partsynth/coanalysis/clustering/segment_histograms.h"
+#include "partsynth/coanalysis/clustering/supported_clusters.h"
 
 namespace partsynth {
 
@@ -26,6 +34,8 @@ struct HistogramClusteringOptions {
   /// 7 is Zelnik-Manor & Perona's choice; on the COSEG chairs it lifts accuracy without
   /// refinement 0.836 → 0.886 and with refinement 0.884 → 0.890 (docs/BENCHMARKS.md).
   int affinity_neighbors = 7;
+  NeighborSearchOptions search;  ///< the sparse neighbour graph of the affinity
+  SupportOptions support;        ///< minimum support of a label, small segments
 };
 
 /// Everything the histogram option computes before the affinity (reused by `structural`).
@@ -34,7 +44,7 @@ struct SegmentDistances {
   std::vector<CollectionSegment> segments;   ///< the collection's non-empty segments
   FeatureBinning binning;
   SegmentHistograms histograms;              ///< per feature: segments × bins
-  Eigen::MatrixXd distances;                 ///< eq. 4.2, segments × segments
+  HistogramMetric metric;                    ///< eq. 4.2 for any pair of segments
 };
 
 /// Validate a ClusteringInput for a feature-based algorithm and compute eq. 4.1–4.2.
@@ -45,11 +55,12 @@ SegmentDistances compute_segment_distances(const ClusteringInput& input,
                                            const HistogramClusteringOptions& options);
 
 /// Turn segment clusters into per-face labels after validating k (shared by both spectral
-/// options): runs normalized cuts on `affinity`.
+/// options): the spectral embedding of `affinity` (normalized_cuts.h; k from the eigengap with
+/// input.auto_clusters), then supported_clusters on its rows.
 std::vector<std::vector<int>> cluster_segments_spectral(const ClusteringInput& input,
                                                         const SegmentDistances& sd,
-                                                        const Eigen::MatrixXd& affinity,
-                                                        const NormalizedCutsOptions& options);
+                                                        const Eigen::SparseMatrix<double>& affinity,
+                                                        const HistogramClusteringOptions& options);
 
 /// The `histogram` clustering algorithm. @throws UsageError when options.affinity_neighbors < 0.
 std::unique_ptr<ClusteringAlgorithm> make_histogram_clustering(

@@ -1,6 +1,8 @@
 #include "partsynth/coanalysis/clustering/normalized_cuts.h"
 
 #include <Eigen/Eigenvalues>
+#include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/SymEigsSolver.h>
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -9,8 +11,64 @@
 #include "partsynth/core/error.h"
 
 namespace partsynth {
+namespace {
 
-NormalizedCutsResult normalized_cuts(const Eigen::MatrixXd& A, int k, bool auto_k,
+using SpMat = Eigen::SparseMatrix<double>;
+
+/// D^{-1/2} A D^{-1/2}.
+SpMat normalized_affinity(const SpMat& A) {
+  const Eigen::VectorXd deg = A * Eigen::VectorXd::Ones(A.cols());
+  Eigen::VectorXd inv_sqrt(A.rows());
+  for (Eigen::Index i = 0; i < A.rows(); ++i) inv_sqrt[i] = deg[i] > 0 ? 1.0 / std::sqrt(deg[i]) : 0.0;
+  return inv_sqrt.asDiagonal() * A * inv_sqrt.asDiagonal();
+}
+
+SpectralEmbedding dense_eigenvectors(const SpMat& M, int count) {
+  Eigen::MatrixXd L = -Eigen::MatrixXd(M);
+  L.diagonal().array() += 1.0;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(L);
+  if (eig.info() != Eigen::Success) throw Error("normalized cuts: eigen decomposition failed");
+  return {eig.eigenvalues().head(count), eig.eigenvectors().leftCols(count)};
+}
+
+}  // namespace
+
+SpectralEmbedding laplacian_eigenvectors(const SpMat& A, int count, const NormalizedCutsOptions& options) {
+  const Eigen::Index n = A.rows();
+  if (count < 1 || count > n)
+    throw UsageError("normalized cuts: " + std::to_string(count) + " eigenvectors of " +
+                     std::to_string(n) + " nodes");
+  const SpMat M = normalized_affinity(A);
+  if (n <= options.dense_limit || count + 1 >= n) return dense_eigenvectors(M, count);
+  Spectra::SparseSymMatProd<double> op(M);
+  const Eigen::Index ncv = std::min<Eigen::Index>(n, std::max(2 * count + 1, count + 30));
+  Spectra::SymEigsSolver<Spectra::SparseSymMatProd<double>> eigs(op, count, ncv);
+  eigs.init();
+  eigs.compute(Spectra::SortRule::LargestAlge, 5000, 1e-10, Spectra::SortRule::LargestAlge);
+  if (eigs.info() != Spectra::CompInfo::Successful) {
+    if (n <= 8L * options.dense_limit) return dense_eigenvectors(M, count);
+    throw Error("normalized cuts: the sparse eigen-solve of " + std::to_string(n) +
+                " segments did not converge");
+  }
+  // μ descending ⇔ λ = 1 − μ ascending.
+  SpectralEmbedding e{Eigen::VectorXd::Ones(count) - eigs.eigenvalues(), eigs.eigenvectors()};
+  return e;
+}
+
+int eigengap_clusters(const Eigen::VectorXd& eigenvalues, Eigen::Index n, int kmax_option) {
+  if (n <= 1) return 1;
+  const int kmax = static_cast<int>(std::min<Eigen::Index>(n, kmax_option));
+  int k = 2;
+  double best_gap = -1;
+  for (int c = 2; c <= kmax; ++c) {
+    const double next = c < n && c < eigenvalues.size() ? eigenvalues[c] : 2.0;
+    const double gap = next - eigenvalues[c - 1];
+    if (gap > best_gap) best_gap = gap, k = c;
+  }
+  return k;
+}
+
+NormalizedCutsResult normalized_cuts(const SpMat& A, int k, bool auto_k,
                                      const NormalizedCutsOptions& options) {
   const Eigen::Index n = A.rows();
   if (A.cols() != n) throw UsageError("normalized cuts: affinity matrix is not square");
@@ -19,27 +77,16 @@ NormalizedCutsResult normalized_cuts(const Eigen::MatrixXd& A, int k, bool auto_
   if (!auto_k && k > n)
     throw UsageError("cannot make " + std::to_string(k) + " clusters from " + std::to_string(n) +
                      " segments (ask for fewer clusters or more segments)");
-  const Eigen::VectorXd deg = A.rowwise().sum();
-  Eigen::VectorXd inv_sqrt(n);
-  for (Eigen::Index i = 0; i < n; ++i) inv_sqrt[i] = deg[i] > 0 ? 1.0 / std::sqrt(deg[i]) : 0.0;
-  Eigen::MatrixXd L = -(inv_sqrt.asDiagonal() * A * inv_sqrt.asDiagonal());
-  L.diagonal().array() += 1.0;
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(L);
-  if (eig.info() != Eigen::Success) throw Error("normalized cuts: eigen decomposition failed");
   NormalizedCutsResult r;
-  r.eigenvalues = eig.eigenvalues();
+  SpectralEmbedding e;
   if (auto_k) {
-    const int kmax = static_cast<int>(std::min<Eigen::Index>(n, options.max_auto_clusters));
-    k = std::min<int>(static_cast<int>(n), 2);
-    double best_gap = -1;
-    for (int c = 2; c <= kmax; ++c) {
-      const double next = c < n ? r.eigenvalues[c] : 2.0;
-      const double gap = next - r.eigenvalues[c - 1];
-      if (gap > best_gap) best_gap = gap, k = c;
-    }
-    if (n == 1) k = 1;
+    e = laplacian_eigenvectors(A, static_cast<int>(std::min<Eigen::Index>(n, options.max_auto_clusters + 1)), options);
+    k = eigengap_clusters(e.eigenvalues, n, options.max_auto_clusters);
+  } else {
+    e = laplacian_eigenvectors(A, k, options);
   }
-  Eigen::MatrixXd U = eig.eigenvectors().leftCols(k);
+  r.eigenvalues = e.eigenvalues;
+  Eigen::MatrixXd U = e.eigenvectors.leftCols(k);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double len = U.row(i).norm();
     if (len > 1e-12) U.row(i) /= len;
@@ -56,7 +103,14 @@ NormalizedCutsResult normalized_cuts(const Eigen::MatrixXd& A, int k, bool auto_
     r.labels[i] = m;
   }
   r.k = next;
+  r.embedding = std::move(U);
   return r;
+}
+
+NormalizedCutsResult normalized_cuts(const Eigen::MatrixXd& A, int k, bool auto_k,
+                                     const NormalizedCutsOptions& options) {
+  if (A.cols() != A.rows()) throw UsageError("normalized cuts: affinity matrix is not square");
+  return normalized_cuts(SpMat(A.sparseView()), k, auto_k, options);
 }
 
 }  // namespace partsynth

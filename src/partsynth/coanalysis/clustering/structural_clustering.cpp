@@ -3,7 +3,6 @@
 #include <cmath>
 #include <string>
 
-#include "partsynth/coanalysis/clustering/bhattacharyya_distance.h"
 #include "partsynth/coanalysis/clustering/gaussian_affinity.h"
 #include "partsynth/core/error.h"
 
@@ -25,8 +24,27 @@ void mean_histogram(const SegmentHistograms& H, const std::vector<int>& members,
 
 }  // namespace
 
-Eigen::MatrixXd structural_distances(const ClusteringInput& input, const SegmentDistances& sd,
-                                     const StructuralClusteringOptions& options) {
+StructuralMetric::StructuralMetric(const HistogramMetric& own, HistogramMetric context,
+                                   HistogramMetric group, Eigen::MatrixXd profile, double beta)
+    : own_(&own), context_(std::move(context)), group_(std::move(group)),
+      profile_(std::move(profile)), beta_(beta) {}
+
+double StructuralMetric::operator()(int i, int j) const {
+  if (i == j) return 0.0;
+  const double de2 = (profile_.row(i) - profile_.row(j)).squaredNorm();
+  const double dt2 = context_.squared(i, j) + group_.squared(i, j) + de2;
+  return std::sqrt((1 - beta_) * own_->squared(i, j) + beta_ * dt2);
+}
+
+Eigen::MatrixXd StructuralMetric::embedding() const {
+  const Eigen::MatrixXd a = own_->embedding(), b = context_.embedding(), c = group_.embedding();
+  Eigen::MatrixXd X(a.rows(), a.cols() + b.cols() + c.cols() + profile_.cols());
+  X << std::sqrt(1 - beta_) * a, std::sqrt(beta_) * b, std::sqrt(beta_) * c, std::sqrt(beta_) * profile_;
+  return X;
+}
+
+StructuralMetric structural_metric(const ClusteringInput& input, const SegmentDistances& sd,
+                                   const StructuralClusteringOptions& options) {
   if (!(options.structure_weight >= 0 && options.structure_weight <= 1))
     throw UsageError("structural clustering: structure weight must be in [0, 1]");
   const auto& shapes = *input.shapes;
@@ -47,7 +65,7 @@ Eigen::MatrixXd structural_distances(const ClusteringInput& input, const Segment
       for (int f : seg.faces) local[static_cast<size_t>(f)] = i;
       areas[i] = seg.area;
     }
-    const Eigen::MatrixXd block = sd.distances.block(begin, begin, local_n, local_n);
+    const Eigen::MatrixXd block = sd.metric.block(begin, end);
     const StructuralGraph g =
         build_structural_graph(shapes[s], local, local_n, areas, block, options.graph);
     for (int i = 0; i < local_n; ++i) {
@@ -69,17 +87,9 @@ Eigen::MatrixXd structural_distances(const ClusteringInput& input, const Segment
     }
     begin = end;
   }
-  const Eigen::MatrixXd DN = segment_distances(context, input.feature_weights);
-  const Eigen::MatrixXd DG = segment_distances(group, input.feature_weights);
-  const double beta = options.structure_weight;
-  Eigen::MatrixXd D(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const double de2 = (profile.row(i) - profile.row(j)).squaredNorm();
-      const double dt2 = DN(i, j) * DN(i, j) + DG(i, j) * DG(i, j) + de2;
-      D(i, j) = std::sqrt((1 - beta) * sd.distances(i, j) * sd.distances(i, j) + beta * dt2);
-    }
-  return D;
+  return StructuralMetric(sd.metric, HistogramMetric(context, input.feature_weights),
+                          HistogramMetric(group, input.feature_weights), std::move(profile),
+                          options.structure_weight);
 }
 
 namespace {
@@ -91,8 +101,14 @@ class StructuralClustering : public ClusteringAlgorithm {
   bool requires_features() const override { return true; }
   std::vector<std::vector<int>> cluster(const ClusteringInput& input) const override {
     const SegmentDistances sd = compute_segment_distances(input, options_.histogram);
-    const Eigen::MatrixXd D = structural_distances(input, sd, options_);
-    return cluster_segments_spectral(input, sd, gaussian_affinity(D), options_.histogram.ncuts);
+    const StructuralMetric metric = structural_metric(input, sd, options_);
+    const NeighborGraph g = nearest_neighbors(
+        metric.embedding(), [&](int i, int j) { return metric(i, j); }, options_.histogram.search);
+    const Eigen::SparseMatrix<double> A =
+        options_.histogram.affinity_neighbors > 0
+            ? local_scaling_affinity(g, options_.histogram.affinity_neighbors)
+            : gaussian_affinity(g);
+    return cluster_segments_spectral(input, sd, A, options_.histogram);
   }
 
  private:

@@ -14,6 +14,9 @@
 /// - d_E: Euclidean distance of the edge-type profiles (log(1 + #adjacency edges),
 ///   log(1 + #symmetry edges), log(1 + size of the enclosing group)) — similarity of edge types.
 /// Combined: d(i,j) = sqrt((1 − β) d_S(i,j)² + β d_T(i,j)²), β = structure_weight.
+/// Clustered like the histogram option: the sparse neighbour graph under d (its embedding
+/// concatenates the four terms' embeddings, weighted as in d), local-scaling affinity,
+/// normalized cuts with supported labels.
 #include <memory>
 
 #include "partsynth/coanalysis/clustering/clustering_algorithm.h"
@@ -28,9 +31,26 @@ struct StructuralClusteringOptions {
   double structure_weight = 0.5;  ///< β in [0, 1]: 0 is the histogram option
 };
 
-/// The combined geometric + structural distance matrix described above (exposed for tests).
-Eigen::MatrixXd structural_distances(const ClusteringInput& input, const SegmentDistances& sd,
-                                     const StructuralClusteringOptions& options);
+/// The combined geometric + structural distance described above, for any pair of segments.
+class StructuralMetric {
+ public:
+  StructuralMetric(const HistogramMetric& own, HistogramMetric context, HistogramMetric group,
+                   Eigen::MatrixXd profile, double beta);
+  double operator()(int i, int j) const;
+  /// Per segment √(1−β)·(own embedding), √β·(context, group embeddings, edge profile).
+  Eigen::MatrixXd embedding() const;
+
+ private:
+  const HistogramMetric* own_;
+  HistogramMetric context_, group_;
+  Eigen::MatrixXd profile_;
+  double beta_;
+};
+
+/// The structural metric of the collection's segments (builds every shape's structural graph).
+/// @throws UsageError for structure_weight outside [0, 1].
+StructuralMetric structural_metric(const ClusteringInput& input, const SegmentDistances& sd,
+                                   const StructuralClusteringOptions& options);
 
 /// The `structural` clustering algorithm. @throws UsageError as the histogram option, and for
 /// structure_weight outside [0, 1].
