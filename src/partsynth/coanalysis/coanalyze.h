@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "partsynth/coanalysis/features/compute_features.h"
-#include "partsynth/coanalysis/label_diagnostics.h"
+#include "partsynth/coanalysis/evaluation/label_diagnostics.h"
 #include "partsynth/coanalysis/refinement/refine_labels.h"
 #include "partsynth/core/progress.h"
 #include "partsynth/core/shape.h"

@@ -1,4 +1,4 @@
-#include "partsynth/coanalysis/label_diagnostics.h"
+#include "partsynth/coanalysis/evaluation/label_diagnostics.h"
 
 #include <gtest/gtest.h>
 
@@ -49,6 +49,22 @@ TEST(LabelDiagnostics, SharesOfShapesAndArea) {
   EXPECT_THROW(diagnose_labels(shapes, labels, {"a"}), UsageError);
   labels.pop_back();
   EXPECT_THROW(diagnose_labels(shapes, labels, {"a", "b", "c"}), UsageError);
+}
+
+TEST(LabelDiagnostics, BecameDegenerate) {
+  LabelDiagnostics before, after;
+  EXPECT_FALSE(became_degenerate(before, after, 100));
+  after.dominant_labels = 1;
+  EXPECT_TRUE(became_degenerate(before, after, 100));
+  after.dominant_labels = 0;
+  after.rare_labels = 1;
+  EXPECT_TRUE(became_degenerate(before, after, 100));
+  before.rare_labels = 1;
+  EXPECT_FALSE(became_degenerate(before, after, 100));
+  after.single_label_shapes = 5;  // 5 % of 100: tolerated
+  EXPECT_FALSE(became_degenerate(before, after, 100));
+  after.single_label_shapes = 6;
+  EXPECT_TRUE(became_degenerate(before, after, 100));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "partsynth/coanalysis/clustering/collection_segments.h"
+#include "partsynth/coanalysis/evaluation/label_diagnostics.h"
 #include "partsynth/core/error.h"
 #include "partsynth/geometry/dual_graph.h"
 
@@ -44,6 +45,9 @@ std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
     smooth[s] = face_smoothness(dual_graph(shapes[s].mesh.V, shapes[s].mesh.F), options.smoothness);
   });
   std::vector<std::vector<int>> labels = initial;
+  std::vector<std::string> names;
+  for (int l = 0; l < num_labels; ++l) names.push_back(std::to_string(l));
+  LabelDiagnostics diagnostics = diagnose_labels(shapes, labels, names);
   for (int it = 0; it < options.iterations; ++it) {
     const LabelFeatureModel model = fit_label_model(features, areas, labels, num_labels, options.model);
     const std::vector<std::vector<int>> before = labels;
@@ -70,15 +74,19 @@ std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
     bool any = false;
     for (char c : changed) any = any || c;
     if (!any) break;
-    // A round that takes a label off the whole collection is undone, and the refinement ends.
+    // A round that takes a label off the whole collection, or makes the labeling degenerate
+    // (one label over most of the area, a label left to one or two shapes, many shapes with a
+    // single label), is undone, and the refinement ends.
     const std::vector<char> had = labels_present(before, num_labels);
     const std::vector<char> has = labels_present(labels, num_labels);
     bool lost = false;
     for (size_t l = 0; l < had.size(); ++l) lost = lost || (had[l] && !has[l]);
-    if (lost) {
+    const LabelDiagnostics now = diagnose_labels(shapes, labels, names);
+    if (lost || became_degenerate(diagnostics, now, static_cast<int>(shapes.size()))) {
       labels = before;
       break;
     }
+    diagnostics = now;
   }
   return labels;
 }

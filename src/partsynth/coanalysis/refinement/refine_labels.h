@@ -30,7 +30,9 @@ struct RefinementOptions {
 /// whole collection: a round after which a label carried before is on no face is undone and the
 /// refinement stops there — the number of labels is the user's choice, and a label model fitted
 /// to its own output can otherwise let one label absorb another, e.g. all of them on the
-/// built-in sample chairs with the label model's kernel at σ = 3 bins).
+/// built-in sample chairs with the label model's kernel at σ = 3 bins). Likewise a round after
+/// which the labeling became degenerate (became_degenerate, evaluation/label_diagnostics.h) is
+/// undone: on polygon soups the label model can otherwise spread one label over 89 % of the area.
 /// Shapes run in parallel (TBB). One-face shapes and shapes without adjacency are labeled by the
 /// data term alone. `progress` ticks once per shape and iteration.
 /// @param initial  per shape a label in [0, num_labels) per face (e.g. the clustering output)

@@ -33,6 +33,8 @@ struct LabelDiagnostics {
   int single_label_shapes = 0;               ///< shapes whose faces all carry one label
   std::vector<std::string> single_label_examples;  ///< up to 5 of their names
   std::vector<std::string> warnings;         ///< one sentence each; empty when not degenerate
+  int dominant_labels = 0;                   ///< labels over dominant_area_share of the area
+  int rare_labels = 0;                       ///< labels in rare_shapes shapes or fewer
   bool degenerate() const { return !warnings.empty(); }
 };
 
@@ -42,5 +44,10 @@ LabelDiagnostics diagnose_labels(const std::vector<Shape>& shapes,
                                  const std::vector<std::vector<int>>& labels,
                                  const std::vector<std::string>& names,
                                  const LabelDiagnosticsOptions& options = {});
+
+/// True when `after` is degenerate in a way `before` was not: a dominant label or more rare
+/// labels appeared, or the shapes with a single label grew by more than 5 % of the collection.
+/// (The refinement undoes a round for which this holds.)
+bool became_degenerate(const LabelDiagnostics& before, const LabelDiagnostics& after, int num_shapes);
 
 }  // namespace partsynth

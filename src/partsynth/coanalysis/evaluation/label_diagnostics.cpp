@@ -1,4 +1,4 @@
-#include "partsynth/coanalysis/label_diagnostics.h"
+#include "partsynth/coanalysis/evaluation/label_diagnostics.h"
 
 #include <cstdio>
 
@@ -64,6 +64,8 @@ LabelDiagnostics diagnose_labels(const std::vector<Shape>& shapes,
     st.shape_share = n > 0 ? static_cast<double>(st.shapes) / n : 0.0;
     st.area_share = total_area > 0 ? label_area[l] / total_area : 0.0;
     d.labels.push_back(st);
+    if (k >= 2 && st.area_share > options.dominant_area_share) ++d.dominant_labels;
+    if (st.shapes <= options.rare_shapes && 2 * st.shapes < n) ++d.rare_labels;
     if (k >= 2 && st.area_share > options.dominant_area_share)
       d.warnings.push_back("label " + st.name + " covers " + percent(st.area_share) +
                            " of the collection's area: the co-analysis found almost no parts");
@@ -79,6 +81,11 @@ LabelDiagnostics diagnose_labels(const std::vector<Shape>& shapes,
                          (d.single_label_shapes > static_cast<int>(d.single_label_examples.size()) ? ", ..." : "") + ")");
   }
   return d;
+}
+
+bool became_degenerate(const LabelDiagnostics& before, const LabelDiagnostics& after, int num_shapes) {
+  return after.dominant_labels > before.dominant_labels || after.rare_labels > before.rare_labels ||
+         after.single_label_shapes > before.single_label_shapes + 0.05 * num_shapes;
 }
 
 }  // namespace partsynth
