@@ -13,6 +13,14 @@ option(PARTSYNTH_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(PARTSYNTH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PARTSYNTH_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
+# Sanitizers for every target (CI's second pass: `make sanitize`, address,undefined).
+set(PARTSYNTH_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+if(PARTSYNTH_SANITIZE)
+  add_compile_options(-fsanitize=${PARTSYNTH_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${PARTSYNTH_SANITIZE})
+endif()
+
 include(cmake/dependencies.cmake)
 include(cmake/stages.cmake)
 

@@ -5,7 +5,7 @@ WERROR ?= OFF
 SERVE  ?= 1
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench sanitize clean
 
 all: build
 
@@ -24,8 +24,20 @@ test: build
 demo: build
 	@SERVE=$(SERVE) BUILD=$(BUILD) bash tools/demo.sh
 
+# Every test but the browser ones under AddressSanitizer + UndefinedBehaviorSanitizer, in a
+# Debug-like build (-O1, assertions and the floating-point trap test on); CI runs it after `test`.
+SANITIZE_BUILD ?= build-sanitize
+sanitize: deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+	  -DPARTSYNTH_SANITIZE=address,undefined -DPARTSYNTH_BUILD_BENCH=OFF \
+	  -DPARTSYNTH_WERROR=$(WERROR) $(CMAKE_FLAGS)
+	cmake --build $(SANITIZE_BUILD) -j$(JOBS)
+	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j$(JOBS) --timeout 1800 -E '^e2e_'
+
 bench: build
 	@BUILD=$(BUILD) bash tools/bench.sh
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD)

@@ -33,7 +33,7 @@ struct NeighborGraph {
 struct NeighborSearchOptions {
   int neighbors = 30;       ///< kept per node
   int candidates = 90;      ///< proposed per node by the k-d tree (>= neighbors)
-  int embedding_dims = 24;  ///< PCA dimensions of the candidate search
+  int embedding_dims = 10;  ///< PCA dimensions of the candidate search
 };
 
 /// Exact distance of two nodes (symmetric, >= 0, finite). Called concurrently.

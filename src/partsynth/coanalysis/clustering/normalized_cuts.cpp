@@ -41,10 +41,10 @@ SpectralEmbedding laplacian_eigenvectors(const SpMat& A, int count, const Normal
   const SpMat M = normalized_affinity(A);
   if (n <= options.dense_limit || count + 1 >= n) return dense_eigenvectors(M, count);
   Spectra::SparseSymMatProd<double> op(M);
-  const Eigen::Index ncv = std::min<Eigen::Index>(n, std::max(2 * count + 1, count + 30));
+  const Eigen::Index ncv = std::min<Eigen::Index>(n, std::max(4 * count + 1, count + 60));
   Spectra::SymEigsSolver<Spectra::SparseSymMatProd<double>> eigs(op, count, ncv);
   eigs.init();
-  eigs.compute(Spectra::SortRule::LargestAlge, 5000, 1e-10, Spectra::SortRule::LargestAlge);
+  eigs.compute(Spectra::SortRule::LargestAlge, 5000, 1e-7, Spectra::SortRule::LargestAlge);
   if (eigs.info() != Spectra::CompInfo::Successful) {
     if (n <= 8L * options.dense_limit) return dense_eigenvectors(M, count);
     throw Error("normalized cuts: the sparse eigen-solve of " + std::to_string(n) +
