@@ -13,13 +13,24 @@
 namespace partsynth::cli {
 namespace fs = std::filesystem;
 
-void write_collection_folder(const fs::path& dir, const Collection& c, bool force,
+fs::path folder_path(const fs::path& given) {
+  fs::path dir = given.lexically_normal();
+  // "chairs/" names the folder "chairs": its filename() is empty and its parent_path() is it.
+  if (!dir.has_filename() && dir.has_relative_path()) dir = dir.parent_path();
+  const std::string name = dir.filename().string();
+  if (name.empty() || name == "." || name == "..")
+    throw UsageError(given.string() + ": names no new folder (give a folder name, e.g. chairs/)");
+  return dir;
+}
+
+void write_collection_folder(const fs::path& given, const Collection& c, bool force,
                              Progress* progress) {
+  const fs::path dir = folder_path(given);
   if (fs::exists(dir) && !force)
-    throw UsageError(dir.string() + ": exists (use --force to replace it)");
+    throw UsageError(given.string() + ": exists (use --force to replace it)");
   fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
   if (!fs::is_directory(parent))
-    throw UsageError(dir.string() + ": parent folder " + parent.string() + " does not exist");
+    throw UsageError(given.string() + ": parent folder " + parent.string() + " does not exist");
   const fs::path tmp = parent / (dir.filename().string() + ".partial-" + std::to_string(getpid()));
   fs::remove_all(tmp);
   try {

@@ -8,7 +8,12 @@
 
 namespace partsynth::cli {
 
-/// Write `c` to `dir` atomically: everything goes to a sibling temporary folder that is renamed
+/// The folder a user's `-o` names: trailing separators dropped ("chairs/" and "chairs" are the
+/// same folder), lexically normalized. Throws UsageError for a path that names no folder of its
+/// own ("", "/", ".", "..", "a/..").
+std::filesystem::path folder_path(const std::filesystem::path& given);
+
+/// Write `c` to `dir` (as folder_path(dir)) atomically: everything goes to a sibling temporary folder that is renamed
 /// to `dir` at the end, so an interrupted or failing write leaves no partial collection.
 /// Throws UsageError when `dir` exists and `force` is false.
 void write_collection_folder(const std::filesystem::path& dir, const Collection& c, bool force,
