@@ -6,6 +6,7 @@
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
+#include "partsynth/core/error.h"
 #include "partsynth/core/progress.h"
 #include "partsynth/io/collection_reader.h"
 #include "partsynth/store/database.h"
@@ -18,10 +19,19 @@ struct ImportSettings {
   std::filesystem::path input;
   std::filesystem::path db;
   std::filesystem::path label_names;
+  bool no_labels = false;
   bool json = false;
 };
 
+/// Every face unlabeled and no label names: what --no-labels imports (for the co-analysis).
+void drop_labels(Collection& c) {
+  c.labels = LabelSet();
+  for (Shape& sh : c.shapes) sh.labels = Eigen::VectorXi::Constant(sh.num_faces(), -1);
+}
+
 int run_import(const ImportSettings& s) {
+  if (s.no_labels && !s.label_names.empty())
+    throw UsageError("--no-labels and --label-names exclude each other");
   ImportOptions opt;
   opt.label_names_csv = s.label_names;
   // Read and validate everything first: a bad file stops the import before the database exists.
@@ -30,6 +40,7 @@ int run_import(const ImportSettings& s) {
     Progress progress("read", static_cast<long>(list_collection(s.input).size()));
     c = read_collection(s.input, opt, &progress);
   }
+  if (s.no_labels) drop_labels(c);
   Database db = Database::create_or_open(s.db);
   ImportReport report;
   {
@@ -63,6 +74,9 @@ void add_import_command(CLI::App& root, const GlobalOptions&, Action& action) {
       ->required();
   cmd->add_option("--label-names", s->label_names,
                   "CSV shape,label,name mapping each shape's label numbers to names");
+  cmd->add_flag("--no-labels", s->no_labels,
+                "Import every face unlabeled: ignore the label files (.seg) and the labels stored "
+                "in the mesh files (they are still read and must be valid); for `coanalyze`");
   cmd->add_flag("--json", s->json, "Report as JSON");
   cmd->callback([s, &action] { action = [s] { return run_import(*s); }; });
 }
