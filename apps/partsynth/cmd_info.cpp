@@ -10,7 +10,7 @@
 #include "partsynth/commands.h"
 #include "partsynth/core/progress.h"
 #include "partsynth/core/error.h"
-#include "partsynth/graph/parts.h"
+#include "partsynth/graph/build_shape_graph.h"
 #include "partsynth/param/analyze_database.h"
 #include "partsynth/store/database.h"
 
@@ -46,16 +46,20 @@ int run_info(const InfoSettings& s) {
     const Shape shape = db.load_shape(row.name);
     total_faces += shape.num_faces();
     total_vertices += shape.mesh.num_vertices();
-    const std::vector<Part> parts = find_parts(shape);
+    // Parts as `analyze` has them — intersecting same-label parts merged (thesis §4.3.1) —
+    // from the stored analysis when there is one, else computed the same way.
+    const std::vector<PartNode> parts =
+        analysis ? analysis->graphs[si].parts : shape_graph_parts(shape);
     std::vector<long> faces_of(labels.size(), 0), parts_of(labels.size(), 0);
-    for (const Part& p : parts) {
-      if (p.label < 0 || p.label >= labels.size()) {
-        unlabeled_faces += static_cast<long>(p.faces.size());
-        continue;
-      }
-      faces_of[p.label] += static_cast<long>(p.faces.size());
-      parts_of[p.label] += 1;
+    for (Eigen::Index f = 0; f < shape.labels.size(); ++f) {
+      const int l = shape.labels[f];
+      if (l < 0 || l >= labels.size())
+        ++unlabeled_faces;
+      else
+        ++faces_of[l];
     }
+    for (const PartNode& p : parts)
+      if (p.label >= 0 && p.label < labels.size()) parts_of[p.label] += 1;
     nlohmann::json parts_json = nlohmann::json::object();
     for (int l = 0; l < labels.size(); ++l) {
       if (parts_of[l] == 0) continue;

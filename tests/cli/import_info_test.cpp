@@ -7,6 +7,7 @@
 
 #include "run_cli.h"
 #include "test_data.h"
+#include "test_meshes.h"
 
 namespace fs = std::filesystem;
 using partsynth::testing::run_cli;
@@ -136,4 +137,80 @@ TEST(CliErrors, EveryBadInputCaseExitsThreeNamesTheProblemAndWritesNothing) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one clear error: " << r.err;
     EXPECT_FALSE(fs::exists(db));
   }
+}
+
+namespace {
+
+/// Write `parts` (mesh, raw label) as one OFF file with a .seg beside it.
+void write_off_with_seg(const fs::path& folder, const std::string& name,
+                        const std::vector<std::pair<partsynth::Mesh, int>>& parts) {
+  fs::create_directories(folder);
+  int nv = 0, nf = 0;
+  for (const auto& [m, l] : parts) nv += m.num_vertices(), nf += m.num_faces();
+  std::ofstream off(folder / (name + ".off"));
+  std::ofstream seg(folder / (name + ".seg"));
+  off << "OFF\n" << nv << " " << nf << " 0\n";
+  for (const auto& [m, l] : parts)
+    for (int v = 0; v < m.num_vertices(); ++v)
+      off << m.V(v, 0) << " " << m.V(v, 1) << " " << m.V(v, 2) << "\n";
+  int base = 0;
+  for (const auto& [m, l] : parts) {
+    for (int f = 0; f < m.num_faces(); ++f) {
+      off << "3 " << base + m.F(f, 0) << " " << base + m.F(f, 1) << " " << base + m.F(f, 2) << "\n";
+      seg << l << "\n";
+    }
+    base += m.num_vertices();
+  }
+}
+
+}  // namespace
+
+// thesis §4.3.1: same-label parts whose triangles intersect are one part; `info` counts parts as
+// `analyze` has them, before and after the analysis.
+TEST(CliInfo, PartsPerLabelAreCountedAfterMerging) {
+  using partsynth::testing::box_mesh;
+  const fs::path dir = scratch_dir();
+  write_off_with_seg(dir / "c", "1",
+                     {{box_mesh({0, 0.5, 0}, {0.5, 0.5, 0.5}), 0},        // two interpenetrating
+                      {box_mesh({0.3, 0.8, 0.3}, {0.5, 0.5, 0.5}), 0},    // boxes of label 0
+                      {box_mesh({0, 1.6, 0}, {1.0, 0.1, 1.0}), 1}});      // and a slab on top
+  ASSERT_EQ(run_cli("import " + q(dir / "c") + " -o " + q(dir / "c.psdb") + " --quiet", dir).exit_code, 0);
+  auto parts_of = [&](const std::string& label) {
+    auto r = run_cli("info " + q(dir / "c.psdb") + " --json --shapes", dir);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    for (const auto& l : j["labels"])
+      if (l["name"] == label) {
+        EXPECT_EQ(j["per_shape"][0]["parts_per_label"][label], l["parts"]);
+        return l["parts"].get<int>();
+      }
+    ADD_FAILURE() << "no label " << label << " in " << r.out;
+    return -1;
+  };
+  EXPECT_EQ(parts_of("0"), 1);  // not 2: the boxes intersect
+  EXPECT_EQ(parts_of("1"), 1);
+  ASSERT_EQ(run_cli("analyze " + q(dir / "c.psdb") + " --quiet", dir).exit_code, 0);
+  EXPECT_EQ(parts_of("0"), 1);
+  auto r = run_cli("info " + q(dir / "c.psdb") + " --json --shapes", dir);
+  EXPECT_EQ(nlohmann::json::parse(r.out)["per_shape"][0]["graph_parts"], 2);
+}
+
+// `import --no-labels`: every face unlabeled although gt/*.seg is there (for `coanalyze`).
+TEST(CliImport, NoLabelsImportsEveryFaceUnlabeled) {
+  const fs::path dir = scratch_dir();
+  ASSERT_EQ(run_cli("sample --family vases --count 3 -o " + q(dir / "v") + " --quiet", dir).exit_code, 0);
+  auto imp = run_cli("import " + q(dir / "v") + " -o " + q(dir / "v.psdb") + " --no-labels --quiet", dir);
+  ASSERT_EQ(imp.exit_code, 0) << imp.err;
+  auto info = run_cli("info " + q(dir / "v.psdb") + " --json", dir);
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const auto j = nlohmann::json::parse(info.out);
+  EXPECT_EQ(j["labels"].size(), 0u);
+  EXPECT_GT(j["faces"].get<long>(), 0);
+  EXPECT_EQ(j["unlabeled_faces"], j["faces"]);
+  // Without the flag the same folder imports labeled.
+  ASSERT_EQ(run_cli("import " + q(dir / "v") + " -o " + q(dir / "l.psdb") + " --quiet", dir).exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(run_cli("info " + q(dir / "l.psdb") + " --json", dir).out)["unlabeled_faces"], 0);
+  // --no-labels with --label-names is a usage error.
+  EXPECT_EQ(run_cli("import " + q(dir / "v") + " -o " + q(dir / "x.psdb") +
+                        " --no-labels --label-names " + q(dir / "none.csv"), dir).exit_code, 2);
 }

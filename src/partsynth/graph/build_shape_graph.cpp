@@ -10,6 +10,39 @@
 
 namespace partsynth {
 
+std::vector<PartNode> shape_graph_parts(const Shape& shape, const GraphOptions& options,
+                                        Eigen::VectorXi* part_of_face_out,
+                                        std::vector<std::string>* notes,
+                                        const Eigen::MatrixXi* adjacency) {
+  std::vector<PartNode> parts;
+  Eigen::VectorXi part_of_face;
+  if (shape.num_faces() > 0) {
+    const MeshCheck check = check_mesh(shape.mesh);
+    if (notes && !check.degenerate_faces.empty())
+      notes->push_back(std::to_string(check.degenerate_faces.size()) +
+                       " degenerate face(s) left out of the parts");
+    if (notes && !check.duplicate_faces.empty())
+      notes->push_back(std::to_string(check.duplicate_faces.size()) +
+                       " duplicate face(s) left out of the parts");
+    for (const Part& p : find_parts(shape, &check.usable, &part_of_face, adjacency)) {
+      PartNode node;
+      node.label = p.label;
+      node.component = p.component;
+      node.faces = p.faces;
+      node.obb = obb_from_faces(shape.mesh.V, shape.mesh.F, node.faces);
+      parts.push_back(std::move(node));
+    }
+    if (options.merge_intersecting_parts) {
+      const int merges = merge_intersecting_parts(shape.mesh, parts, part_of_face);
+      if (notes && merges > 0)
+        notes->push_back("merged " + std::to_string(merges) +
+                         " intersecting same-label part pair(s)");
+    }
+  }
+  if (part_of_face_out) *part_of_face_out = std::move(part_of_face);
+  return parts;
+}
+
 ShapeGraph build_shape_graph(const Shape& shape, const GraphOptions& options,
                              Eigen::VectorXi* part_of_face_out) {
   ShapeGraph g;
@@ -18,31 +51,10 @@ ShapeGraph build_shape_graph(const Shape& shape, const GraphOptions& options,
     if (part_of_face_out) part_of_face_out->resize(0);
     return g;
   }
-  const MeshCheck check = check_mesh(shape.mesh);
-  if (!check.degenerate_faces.empty())
-    g.notes.push_back(std::to_string(check.degenerate_faces.size()) +
-                      " degenerate face(s) left out of the parts");
-  if (!check.duplicate_faces.empty())
-    g.notes.push_back(std::to_string(check.duplicate_faces.size()) +
-                      " duplicate face(s) left out of the parts");
   Eigen::VectorXi part_of_face;
   const Eigen::MatrixXi adjacency = face_adjacency(shape.mesh.F);
-  const std::vector<Part> found = find_parts(shape, &check.usable, &part_of_face, &adjacency);
   g.shape_diagonal = shape.mesh.num_vertices() > 0 ? bounding_box_diagonal(shape.mesh.V) : 0.0;
-  for (const Part& p : found) {
-    PartNode node;
-    node.label = p.label;
-    node.component = p.component;
-    node.faces = p.faces;
-    node.obb = obb_from_faces(shape.mesh.V, shape.mesh.F, node.faces);
-    g.parts.push_back(std::move(node));
-  }
-  if (options.merge_intersecting_parts) {
-    const int merges = merge_intersecting_parts(shape.mesh, g.parts, part_of_face);
-    if (merges > 0)
-      g.notes.push_back("merged " + std::to_string(merges) +
-                        " intersecting same-label part pair(s)");
-  }
+  g.parts = shape_graph_parts(shape, options, &part_of_face, &g.notes, &adjacency);
   g.adjacency = find_adjacency(shape, g.parts, part_of_face, adjacency, g.shape_diagonal, options,
                                g.notes);
   g.symmetry = find_symmetry(shape.mesh, g.parts, g.shape_diagonal, options);
