@@ -129,11 +129,13 @@ TEST(LabelSegmentations, LabelsSplitAndComponents) {
   s.labels.segment(0, 12).setConstant(4);
   s.labels.segment(12, 12).setConstant(7);
   s.labels.segment(24, 12).setConstant(4);  // same label, disconnected from the first box
+  // "labels" keeps the label identity: id = label + 1 (not renumbered by first appearance).
   const auto labels = make_segmentation_algorithm("labels")->segment(s, 99);
-  expect_valid(s, labels, 2);
-  EXPECT_EQ(labels[0], 0);
-  EXPECT_EQ(labels[12], 1);
-  EXPECT_EQ(labels[24], 0);
+  ASSERT_EQ(static_cast<int>(labels.size()), s.num_faces());
+  EXPECT_EQ(count_segments(labels), 2);
+  EXPECT_EQ(labels[0], 5);
+  EXPECT_EQ(labels[12], 8);
+  EXPECT_EQ(labels[24], 5);
   const auto split = make_segmentation_algorithm("labels-split")->segment(s, 1);
   expect_valid(s, split, 3);
   const auto comps = make_segmentation_algorithm("components")->segment(s, 1);

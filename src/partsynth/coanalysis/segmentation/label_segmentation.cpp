@@ -8,15 +8,16 @@
 namespace partsynth {
 namespace {
 
+/// Segment id per face: label index + 1, 0 for unlabeled faces (label_segment_id).
 std::vector<int> imported_labels(const std::string& algo, const Shape& shape) {
   const int nf = shape.num_faces();
   if (nf < 1) throw UsageError(algo + ": shape " + shape.name + ": the mesh has no faces");
   if (shape.labels.size() != nf || (shape.labels.array() < 0).all())
     throw UsageError(algo + ": shape " + shape.name +
-                     " has no labels (import it with --labels, or choose another method)");
-  std::vector<int> labels(shape.labels.data(), shape.labels.data() + nf);
-  compact_labels(labels);
-  return labels;
+                     " has no labels (import it with labels, or choose another method)");
+  std::vector<int> ids(static_cast<size_t>(nf));
+  for (int f = 0; f < nf; ++f) ids[static_cast<size_t>(f)] = label_segment_id(shape.labels[f]);
+  return ids;
 }
 
 class LabelSegmentation : public SegmentationAlgorithm {
@@ -58,6 +59,8 @@ class ComponentSegmentation : public SegmentationAlgorithm {
 };
 
 }  // namespace
+
+int label_segment_id(int label) { return label < 0 ? 0 : label + 1; }
 
 std::unique_ptr<SegmentationAlgorithm> make_label_segmentation() {
   return std::make_unique<LabelSegmentation>();

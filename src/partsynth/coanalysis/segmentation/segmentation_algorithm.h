@@ -14,8 +14,10 @@ class SegmentationAlgorithm {
   virtual ~SegmentationAlgorithm() = default;
   /// Short name used on the command line ("ncuts", "ncuts-recursive", "labels", …).
   virtual std::string name() const = 0;
-  /// Segment ids 0..n-1 for every face of `shape` (#F entries, every id used at least once).
-  /// `n_segments` is the requested count; algorithms that derive segments from data ignore it.
+  /// A segment id >= 0 for every face of `shape` (#F entries): 0..n-1, every id used at least
+  /// once, except for "labels", whose ids are the shape's label indices + 1 (sparse, the same
+  /// label the same id in every shape; label_segmentation.h). `n_segments` is the requested
+  /// count; algorithms that derive segments from data ignore it.
   virtual std::vector<int> segment(const Shape& shape, int n_segments) const = 0;
   /// True when segment() reads only the mesh (V, F) — not labels or components — so a stored
   /// result stays valid when the shape is relabeled (segmentation_store.h keys it by the
