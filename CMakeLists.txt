@@ -18,11 +18,12 @@ include(cmake/stages.cmake)
 
 # Library stages, in dependency order (imports go one way: core <- io/store/... <- apps).
 partsynth_stage(core     DEPS Eigen3::Eigen)
-partsynth_stage(geometry DEPS partsynth_core)
+partsynth_stage(geometry DEPS partsynth_core nanoflann::nanoflann)
 partsynth_stage(io       DEPS partsynth_core partsynth_geometry tinyobjloader::tinyobjloader_double TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 partsynth_stage(store    DEPS partsynth_core SQLite::SQLite3)
 partsynth_stage(sample   DEPS partsynth_core partsynth_geometry)
 partsynth_stage(coanalysis DEPS partsynth_core partsynth_geometry partsynth_store TBB::tbb embree Spectra::Spectra nanoflann::nanoflann Boost::boost)
+target_compile_definitions(partsynth_coanalysis PRIVATE PARTSYNTH_EMBREE_MAJOR=${PARTSYNTH_EMBREE_MAJOR})
 partsynth_stage(graph    DEPS partsynth_core partsynth_geometry TBB::tbb nanoflann::nanoflann nlohmann_json::nlohmann_json)
 partsynth_stage(param    DEPS partsynth_graph partsynth_store TBB::tbb)
 partsynth_stage(explore  DEPS partsynth_param nanoflann::nanoflann)

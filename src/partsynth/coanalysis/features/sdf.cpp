@@ -6,7 +6,14 @@
 #include <numbers>
 #include <vector>
 
+// Embree 3 (Debian 12) or 4 (Debian 13), as CMake found it (cmake/dependencies.cmake).
+#if !defined(PARTSYNTH_EMBREE_MAJOR)
+#error "PARTSYNTH_EMBREE_MAJOR (3 or 4) must be defined by the build"
+#elif PARTSYNTH_EMBREE_MAJOR >= 4
+#include <embree4/rtcore.h>
+#else
 #include <embree3/rtcore.h>
+#endif
 #include <tbb/enumerable_thread_specific.h>
 #if defined(__SSE__) || defined(__x86_64__)
 #include <xmmintrin.h>
@@ -46,6 +53,28 @@ struct EmbreeScene {
   ~EmbreeScene() {
     if (scene) rtcReleaseScene(scene);
   }
+};
+
+/// Closest-hit queries of one thread, over the API difference of Embree 3 and 4: Embree 3's
+/// rtcIntersect1 takes an intersect context (rtcInitIntersectContext) before the ray; Embree 4
+/// replaced it by optional intersect arguments after the ray (rtcInitIntersectArguments), with
+/// the same defaults for a plain closest-hit query (incoherent rays, no filter callbacks).
+class ClosestHit {
+ public:
+#if PARTSYNTH_EMBREE_MAJOR >= 4
+  ClosestHit() { rtcInitIntersectArguments(&args_); }
+  void operator()(RTCScene scene, RTCRayHit& rh) { rtcIntersect1(scene, &rh, &args_); }
+#else
+  ClosestHit() { rtcInitIntersectContext(&ctx_); }
+  void operator()(RTCScene scene, RTCRayHit& rh) { rtcIntersect1(scene, &ctx_, &rh); }
+#endif
+
+ private:
+#if PARTSYNTH_EMBREE_MAJOR >= 4
+  RTCIntersectArguments args_;
+#else
+  RTCIntersectContext ctx_;
+#endif
 };
 
 /// Sets flush-to-zero and denormals-are-zero for the current thread while alive (Embree's
@@ -229,8 +258,7 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
   // slower here — a cone of 120° is not coherent enough for packet traversal to pay.
   tbb::parallel_for(tbb::blocked_range<int>(0, nf, 64), [&](const tbb::blocked_range<int>& range) {
     const FlushDenormals ftz;
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
+    ClosestHit intersect;
     std::vector<double> rays;
     rays.reserve(cone.size());
     for (int f = range.begin(); f < range.end(); ++f) {
@@ -262,7 +290,7 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
         rh.ray.flags = 0;
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(es.scene, &ctx, &rh);
+        intersect(es.scene, rh);
         if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
         const int g = static_cast<int>(rh.hit.primID);
         const double* ng = &normal[3 * static_cast<size_t>(g)];
