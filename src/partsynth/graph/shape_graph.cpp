@@ -73,10 +73,13 @@ bool ShapeGraph::connected() const {
 }
 
 std::string GraphOptions::cache_key() const {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "graph-v1 gap=%.17g merge=%d symtol=%.17g symext=%.17g n=%d sym=%d",
+  char buf[384];
+  std::snprintf(buf, sizeof buf,
+                "graph-v2 gap=%.17g merge=%d symtol=%.17g symext=%.17g n=%d sym=%d "
+                "up=%.17g,%.17g,%.17g upt=%.17g",
                 gap_fraction, merge_intersecting_parts ? 1 : 0, symmetry_tolerance,
-                symmetry_extent_tolerance, symmetry_samples, detect_symmetry ? 1 : 0);
+                symmetry_extent_tolerance, symmetry_samples, detect_symmetry ? 1 : 0, up.x(),
+                up.y(), up.z(), symmetry_up_tolerance_degrees);
   return buf;
 }
 

@@ -53,6 +53,7 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
   AnalyzeReport report;
   const auto rows = db.list_shapes();
   const std::string shash = settings_hash(options.shape_cache_key());
+  const GraphOptions graph_options = options.graph_options();
   const int n = static_cast<int>(rows.size());
   CollectionAnalysis analysis;
   analysis.graphs.resize(n);
@@ -80,7 +81,7 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
     tbb::parallel_for(size_t(0), todo.size(), [&](size_t t) {
       const int i = todo[t];
       const Shape& shape = shapes[i - start];
-      analysis.graphs[i] = build_shape_graph(shape, options.graph);
+      analysis.graphs[i] = build_shape_graph(shape, graph_options);
       analysis.features[i] = edge_features(analysis.graphs[i], options.features);
       if (progress) progress->tick();
     });

@@ -6,11 +6,17 @@
 
 namespace partsynth {
 
+GraphOptions AnalysisOptions::graph_options() const {
+  GraphOptions g = graph;
+  g.up = features.up;
+  return g;
+}
+
 std::string AnalysisOptions::shape_cache_key() const {
   char buf[160];
   std::snprintf(buf, sizeof buf, " features-v1 up=%.17g,%.17g,%.17g iso=%.17g", features.up.x(),
                 features.up.y(), features.up.z(), features.isotropy_tolerance);
-  return graph.cache_key() + buf;
+  return graph_options().cache_key() + buf;
 }
 
 std::vector<Eigen::Vector4d> edge_features(const ShapeGraph& graph,

@@ -16,6 +16,9 @@ struct AnalysisOptions {
   GraphOptions graph;
   SpatialFeatureOptions features;
   RelationOptions relations;
+  /// `graph` with the up direction of `features` (GraphOptions::up): what the graphs are built
+  /// with, so one --up serves both.
+  GraphOptions graph_options() const;
   /// Identifies the per-shape settings (graph + features) for the result cache.
   std::string shape_cache_key() const;
 };
