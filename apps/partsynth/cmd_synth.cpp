@@ -41,13 +41,32 @@ void print_step(const StepReport& r, const CollectionContext& ctx) {
     for (const auto& f : j)
       std::printf(" %s (%.4g)", f["name"].get<std::string>().c_str(), f["distance"].get<double>());
   } else if (r.op == "exchange") {
-    double gap = 0, surface = 0;
+    double gap = 0, surface = 0, kmin = 1e300, kmax = 0, rmin = 1e300, rmax = 0;
+    int out_of_proportion = 0;
     for (const auto& q : j["quality"]) {
       gap = std::max(gap, q["center_gap"].get<double>());
       surface = std::max(surface, q["surface_gap"].get<double>());
+      kmin = std::min(kmin, q["scale"].get<double>());
+      kmax = std::max(kmax, q["scale"].get<double>());
+      const auto& pr = q["proportions"];
+      rmin = std::min(rmin, pr["size_ratio"].get<double>());
+      rmax = std::max(rmax, pr["size_ratio"].get<double>());
+      out_of_proportion += pr["out_of_proportion"].get<bool>() ? 1 : 0;
     }
-    std::printf(": %zu part(s) from %s, max contact gap %.2g, max surface gap %.2g of the diagonal",
-                j["new_parts"].size(), j["donor"].get<std::string>().c_str(), gap, surface);
+    std::printf(": %zu part(s) from %s", j["new_parts"].size(), j["donor"].get<std::string>().c_str());
+    if (!j["quality"].empty()) {
+      const auto& q0 = j["quality"][0];
+      std::printf(", scaled %.3g", kmin);
+      if (kmax > kmin) std::printf("-%.3g", kmax);
+      std::printf(" (%s), %.3g", q0["scale_mode"].get<std::string>().c_str(), rmin);
+      if (rmax > rmin) std::printf("-%.3g", rmax);
+      std::printf(" the size of the part it sits on");
+      const auto& range = q0["proportions"]["size_ratio_range"];
+      if (!range[0].is_null())
+        std::printf(" (collection %.3g-%.3g)", range[0].get<double>(), range[1].get<double>());
+      if (out_of_proportion) std::printf(", %d out of proportion", out_of_proportion);
+    }
+    std::printf(", max contact gap %.2g, max surface gap %.2g of the diagonal", gap, surface);
   } else if (r.op == "export") {
     std::printf(": %s", j["path"].get<std::string>().c_str());
   }

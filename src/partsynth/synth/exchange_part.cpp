@@ -2,11 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
+#include <tuple>
+#include <utility>
 
 #include "partsynth/core/error.h"
 #include "partsynth/explore/edit_parameters.h"
 #include "partsynth/explore/session_parts.h"
+#include "partsynth/graph/spatial_features.h"
 #include "partsynth/synth/surface_gap.h"
 
 namespace partsynth {
@@ -68,6 +73,19 @@ int choose_donor_edge(const CollectionContext& ctx, int donor, int lp, int lq,
     }
   }
   return best;
+}
+
+/// d(a) / d(b) of two OBB diameters (1 when b has none).
+double diameter_ratio(const Obb& a, const Obb& b) {
+  const double db = b.diameter();
+  return db > 0 ? a.diameter() / db : 1.0;
+}
+
+/// "4.8×" for a scale factor or a size ratio.
+std::string format_factor(double k) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g×", k);
+  return buf;
 }
 
 }  // namespace
@@ -166,11 +184,8 @@ ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& s
     pl.target = x.contact;
     pl.target_part_center = g.parts[static_cast<size_t>(replaced[i])].obb.center;
     const int anchor_i = x.p == replaced[i] ? x.q : x.p;
-    pl.scale_mode = options.scale;
-    if (pl.scale_mode == ExchangeScale::automatic)
-      pl.scale_mode = shape.part_origin[static_cast<size_t>(replaced[i])].copy
-                          ? ExchangeScale::anchor_size
-                          : ExchangeScale::contact_diameter;
+    pl.scale_mode =
+        options.scale == ExchangeScale::automatic ? ExchangeScale::anchor_size : options.scale;
     double forced = 0.0;
     if (pl.scale_mode == ExchangeScale::none) forced = 1.0;
     if (pl.scale_mode == ExchangeScale::anchor_size) {
@@ -180,6 +195,13 @@ ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& s
     }
     pl.alignment =
         align_contacts(x.contact, pl.target_part_center, dedge.contact, donor_obb.center, forced);
+    const double k = pl.alignment.scale;
+    if (!(k <= options.max_scale && k * options.max_scale >= 1.0))
+      throw UsageError("exchange: the " + lname(lm) + " of " + donor_name + " would be scaled " +
+                       format_factor(k) + " to replace part " + std::to_string(replaced[i]) +
+                       " (" + exchange_scale_name(pl.scale_mode) + " scale; the bound is " +
+                       format_factor(options.max_scale) + " either way): try scale \"anchor\" or "
+                       "\"none\", or another donor");
     pl.mesh = part.mesh;
     transform_points(pl.mesh.V, pl.alignment.transform);
     if (pl.alignment.mirrored) pl.mesh.F.col(1).swap(pl.mesh.F.col(2));  // keep normals outward
@@ -246,6 +268,43 @@ ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& s
     q.mirrored = pl.alignment.mirrored;
     q.scale = pl.alignment.scale;
     q.scale_mode = pl.scale_mode;
+    q.donor_size_ratio = diameter_ratio(donor_obb, dg.parts[static_cast<size_t>(dq)].obb);
+    q.replaced_size_ratio = diameter_ratio(g.parts[static_cast<size_t>(replaced[i])].obb,
+                                           g.parts[static_cast<size_t>(anchor_old)].obb);
+    q.size_ratio = diameter_ratio(res.graph.parts[static_cast<size_t>(q.part)].obb,
+                                  res.graph.parts[static_cast<size_t>(q.anchor)].obb);
+    const int new_edge = find_edge(res.graph, q.part, q.anchor);
+    const int rel = new_edge >= 0 ? res.edge_relation[static_cast<size_t>(new_edge)] : -1;
+    if (new_edge >= 0) q.scale_feature = res.base_features[static_cast<size_t>(new_edge)][k_scale];
+    if (rel >= 0) {
+      const Relation& R = ctx.analysis.relations[static_cast<size_t>(rel)];
+      q.scale_feature_min = R.feature_min[k_scale];
+      q.scale_feature_max = R.feature_max[k_scale];
+      // s is stored with the lower label first: d(label_a part) / d(label_b part).
+      double lo = relative_scale_from_bounded(q.scale_feature_min, true);
+      double hi = relative_scale_from_bounded(q.scale_feature_max, true);
+      if (lm != R.label_a) std::tie(lo, hi) = std::make_pair(1.0 / hi, 1.0 / lo);
+      q.size_ratio_min = lo;
+      q.size_ratio_max = hi;
+      const double tol = std::max(1.0, options.proportion_tolerance);
+      q.out_of_proportion = !(q.size_ratio * tol >= lo && q.size_ratio <= hi * tol);
+    }
+    const double change = std::max(1.0, options.proportion_change);
+    const double distortion = q.size_ratio / q.donor_size_ratio;
+    if (!(distortion <= change && distortion * change >= 1.0)) q.out_of_proportion = true;
+    if (q.out_of_proportion) {
+      std::string range;
+      if (rel >= 0)
+        range = ", the collection's " + lname(lm) + "-" + lname(la) + " pairs " +
+                format_factor(q.size_ratio_min) + "–" + format_factor(q.size_ratio_max);
+      out.notices.push_back("part " + std::to_string(q.part) + " (" + lname(lm) + " of " +
+                            donor_name + ", scaled " + format_factor(q.scale) + " by " +
+                            exchange_scale_name(q.scale_mode) + ") is out of proportion: " +
+                            format_factor(q.size_ratio) + " the size of the " + lname(la) +
+                            " it sits on, against " + format_factor(q.donor_size_ratio) +
+                            " on " + donor_name + range + " (the replaced part: " +
+                            format_factor(q.replaced_size_ratio) + ")");
+    }
     const Similarity& T = pl.alignment.transform;
     q.center_gap = (T.apply(dedge.contact.center) - pl.target.center).norm() / diag;
     const Eigen::Vector3d nt = pl.alignment.target_frame.col(2);

@@ -1,6 +1,7 @@
 #pragma once
 /// Exchanging a part of the session shape for the same-label part of another shape of the
 /// collection (thesis §4.5), with a quality report of every placement.
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,9 +13,11 @@ namespace partsynth {
 
 /// How an exchanged part is scaled.
 enum class ExchangeScale {
-  /// contact_diameter, except for a replaced part that is a copy (a proxy, PartOrigin::copy):
-  /// its contact was only approximated from OBB crossings (thesis §4.4.2), so its diameter says
-  /// little about the size the swapped-in part should have; anchor_size is used instead.
+  /// The default: anchor_size. The thesis's contact_diameter (§4.5) scales by how large the two
+  /// contacts happen to be, which on real meshes says little about the part's size: on the COSEG
+  /// chairs it scaled shape 109's legs 4.8–5.7× onto shape 1 (each leg differently), while the
+  /// anchors' ratio keeps the donor's proportions (1.81×). anchor_size also suits a proxy part
+  /// (PartOrigin::copy), whose contact is only an OBB estimate (thesis §4.4.2).
   automatic,
   contact_diameter,  ///< thesis §4.5: ratio of the contact diameters of a_pq and a*
   anchor_size,       ///< ratio of the OBB diameters of q and q* (keeps the donor's proportions)
@@ -35,6 +38,17 @@ struct ExchangeOptions {
   /// Radius, in target contact diameters, of the neighbourhood of the contact in which the
   /// surface gap of the quality report is measured.
   double quality_radius = 1.5;
+  /// A placed part is reported out of proportion (ExchangeQuality::out_of_proportion, and a
+  /// notice) when its size against its anchor's lies outside the collection's range of that
+  /// ratio over the relation (from the relation's range of the scale feature s), widened by
+  /// proportion_tolerance each way, or differs from the same ratio on the donor by more than a
+  /// factor proportion_change (the scaling distorted the donor's proportions: a relation's range
+  /// can be wide — one pedestal and four thin legs are both legs–seat — and hide that).
+  double proportion_tolerance = 1.25;
+  double proportion_change = 2.0;
+  /// The largest scale factor an exchange applies (1/max_scale the smallest): a placement that
+  /// needs more is refused with a UsageError naming the factor, before anything changes.
+  double max_scale = 10.0;
 };
 
 /// How well one placed part fits (all lengths relative to the result's bounding-box diagonal).
@@ -52,7 +66,22 @@ struct ExchangeQuality {
   bool same_side = true;
   bool mirrored = false;
   double scale = 1.0;
-  ExchangeScale scale_mode = ExchangeScale::contact_diameter;  ///< the rule that gave `scale`
+  ExchangeScale scale_mode = ExchangeScale::anchor_size;  ///< the rule that gave `scale`
+  /// Proportions, as OBB diameters of a part over its anchor's: the placed part in the result,
+  /// the donor part on the donor (what anchor_size keeps) and the replaced part before.
+  double size_ratio = 1.0, donor_size_ratio = 1.0, replaced_size_ratio = 1.0;
+  /// The collection's range of size_ratio over the new edge's relation (from the relation's
+  /// feature range of s, eq. 4.4–4.5, read as part over anchor); NaN when the edge has no relation.
+  double size_ratio_min = std::numeric_limits<double>::quiet_NaN();
+  double size_ratio_max = std::numeric_limits<double>::quiet_NaN();
+  /// The scale feature s of the new edge and the relation's range of s (NaN without a relation).
+  double scale_feature = 0.0;
+  double scale_feature_min = std::numeric_limits<double>::quiet_NaN();
+  double scale_feature_max = std::numeric_limits<double>::quiet_NaN();
+  /// size_ratio is outside [size_ratio_min / tol, size_ratio_max · tol], or size_ratio /
+  /// donor_size_ratio outside [1/change, change] (ExchangeOptions::proportion_tolerance and
+  /// proportion_change).
+  bool out_of_proportion = false;
 };
 
 /// Result of an exchange: the new session shape and what happened.
@@ -74,8 +103,10 @@ struct ExchangeResult {
 /// aligned edge keeps its contact, which the placed part now meets; other edges keep their old
 /// contacts) and symmetry edges; their features and parameters are recomputed from the geometry,
 /// other edges keep their (edited) parameters. Every new face records (donor, p*, donor face).
-/// The result can be explored and exchanged again.
-/// @throws UsageError for an invalid selection or donor, or a donor without a suitable edge.
+/// The result can be explored and exchanged again. Each placement's proportions are reported
+/// (ExchangeQuality), with a notice for a part out of proportion.
+/// @throws UsageError for an invalid selection or donor, a donor without a suitable edge, or a
+///         placement whose scale factor exceeds options.max_scale (either way).
 ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& shape,
                              const EdgeSelection& selection, int donor,
                              const ExchangeOptions& options = {});

@@ -219,6 +219,22 @@ json edge_json(const Session& s) {
           {"parameters", std::vector<double>(y.data(), y.data() + y.size())}};
 }
 
+/// A number, or null for NaN (JSON has no NaN).
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+/// A placed part's proportions (ExchangeQuality): its size against its anchor's, the donor's
+/// and the replaced part's ratio, the collection's range for the relation, and s with its range.
+json proportions_json(const ExchangeQuality& x) {
+  return {{"size_ratio", x.size_ratio},
+          {"donor_size_ratio", x.donor_size_ratio},
+          {"replaced_size_ratio", x.replaced_size_ratio},
+          {"size_ratio_range", {number_or_null(x.size_ratio_min), number_or_null(x.size_ratio_max)}},
+          {"scale_feature", x.scale_feature},
+          {"scale_feature_range",
+           {number_or_null(x.scale_feature_min), number_or_null(x.scale_feature_max)}},
+          {"out_of_proportion", x.out_of_proportion}};
+}
+
 json exchange_json(const ExchangeResult& r, const CollectionContext& ctx) {
   json q = json::array();
   for (const ExchangeQuality& x : r.quality)
@@ -230,7 +246,8 @@ json exchange_json(const ExchangeResult& r, const CollectionContext& ctx) {
                  {"same_side", x.same_side},
                  {"mirrored", x.mirrored},
                  {"scale", x.scale},
-                 {"scale_mode", exchange_scale_name(x.scale_mode)}});
+                 {"scale_mode", exchange_scale_name(x.scale_mode)},
+                 {"proportions", proportions_json(x)}});
   return {{"donor", ctx.shapes[static_cast<size_t>(r.donor_shape)].name},
           {"donor_part", r.donor_part},
           {"donor_edge", r.donor_edge},
