@@ -1,27 +1,40 @@
 # partsynth — two commands: `make demo` and `make test`. Both install what is missing first.
+#   make demo  installs and builds only what the demo runs (the partsynth binary: no tests, no
+#              benchmarks, no CGAL, GoogleTest, Google Benchmark or Chromium), then runs it.
+#   make test  installs and builds everything and runs every test.
 BUILD  ?= build
 JOBS   ?= $(shell nproc 2>/dev/null || echo 2)
 WERROR ?= OFF
 SERVE  ?= 1
 CMAKE_FLAGS ?=
+CMAKE_CONFIGURE = cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPARTSYNTH_WERROR=$(WERROR)
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps deps-demo configure configure-demo build build-demo test demo bench clean
 
 all: build
 
 deps:
-	@bash tools/install-deps.sh
+	@bash tools/install-deps.sh all
+
+deps-demo:
+	@bash tools/install-deps.sh demo
 
 configure: deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPARTSYNTH_WERROR=$(WERROR) $(CMAKE_FLAGS)
+	$(CMAKE_CONFIGURE) -DPARTSYNTH_BUILD_TESTS=ON -DPARTSYNTH_BUILD_BENCH=ON $(CMAKE_FLAGS)
+
+configure-demo: deps-demo
+	$(CMAKE_CONFIGURE) -DPARTSYNTH_BUILD_TESTS=OFF -DPARTSYNTH_BUILD_BENCH=OFF $(CMAKE_FLAGS)
 
 build: configure
 	cmake --build $(BUILD) -j$(JOBS)
 
+build-demo: configure-demo
+	cmake --build $(BUILD) -j$(JOBS) --target partsynth
+
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS) --timeout 900
 
-demo: build
+demo: build-demo
 	@SERVE=$(SERVE) BUILD=$(BUILD) bash tools/demo.sh
 
 bench: build

@@ -1,13 +1,23 @@
 #!/usr/bin/env bash
 # Install what partsynth needs and is missing: Debian packages (apt, sudo when not root), then npm
 # packages from package-lock.json. Idempotent and quiet when everything is present.
+#   tools/install-deps.sh demo   what `make demo` needs: compiler, CMake and the libraries of the
+#                                partsynth binary, node/npm for the viewer's three.js
+#   tools/install-deps.sh [all]  also what the tests and benchmarks need: GoogleTest, Google
+#                                Benchmark, CGAL (the SDF's peer), Chromium (the browser tests)
+# The same package names serve Debian 12 and Debian 13 (libembree-dev is Embree 3 on 12, Embree 4
+# on 13; CMake picks either, cmake/dependencies.cmake).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+mode=${1:-all}
+case "$mode" in demo | all) ;; *) echo "usage: $0 [demo|all]" >&2; exit 2 ;; esac
 
 packages=(cmake g++ make pkg-config libeigen3-dev libtbb-dev libsqlite3-dev nlohmann-json3-dev
   libcli11-dev libtinyobjloader-dev libtinygltf-dev libnanoflann-dev libcpp-httplib-dev
-  libspectra-dev libembree-dev libcgal-dev libsuitesparse-dev libgtest-dev libgmock-dev
-  libbenchmark-dev chromium)
+  libspectra-dev libembree-dev libboost-dev)
+if [ "$mode" = all ]; then
+  packages+=(libcgal-dev libsuitesparse-dev libgtest-dev libgmock-dev libbenchmark-dev chromium)
+fi
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)
 
@@ -26,7 +36,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-# npm packages (the glTF validator for tests; three.js for the viewer; playwright-core drives
+# npm packages (three.js for the viewer; the glTF validator for tests; playwright-core drives
 # Debian's chromium in the browser tests).
 if [ -f package-lock.json ]; then
   stamp=node_modules/.partsynth-lock
