@@ -17,7 +17,7 @@ include(cmake/dependencies.cmake)
 include(cmake/stages.cmake)
 
 # Library stages, in dependency order (imports go one way: core <- io/store/... <- apps).
-partsynth_stage(core     DEPS Eigen3::Eigen)
+partsynth_stage(core     DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
 partsynth_stage(geometry DEPS partsynth_core)
 partsynth_stage(io       DEPS partsynth_core partsynth_geometry tinyobjloader::tinyobjloader_double TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
 partsynth_stage(store    DEPS partsynth_core SQLite::SQLite3)
@@ -37,3 +37,4 @@ endif()
 if(PARTSYNTH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+

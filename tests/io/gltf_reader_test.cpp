@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -16,9 +17,8 @@ using testing::put;
 using testing::scratch_dir;
 using testing::write_file;
 
-/// Pack a glTF JSON document and its binary buffer into GLB bytes.
-std::string make_glb(const json& doc, std::string bin) {
-  std::string js = doc.dump();
+/// Pack glTF JSON text and its binary buffer into GLB bytes.
+std::string make_glb_text(std::string js, std::string bin) {
   while (js.size() % 4) js += ' ';
   while (bin.size() % 4) bin += '\0';
   std::string out;
@@ -36,6 +36,9 @@ std::string make_glb(const json& doc, std::string bin) {
   }
   return out;
 }
+
+/// Pack a glTF JSON document and its binary buffer into GLB bytes.
+std::string make_glb(const json& doc, std::string bin) { return make_glb_text(doc.dump(), bin); }
 
 /// A scene exercising transforms, instancing, strips, mirroring, u16 indices and point primitives.
 /// Buffer: [0,36) triangle positions, [36,42) u16 indices (+2 pad), [44,92) strip positions.
@@ -110,14 +113,153 @@ TEST(GltfReader, GlbWithTransformsStripsAndInstances) {
       << warnings.messages[0];
 }
 
-TEST(GltfReader, GltfWithExternalBuffer) {
+std::string base64(const std::string& bytes) {
+  static const char* abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    uint32_t v = static_cast<uint32_t>(static_cast<unsigned char>(bytes[i])) << 16;
+    if (i + 1 < bytes.size())
+      v |= static_cast<uint32_t>(static_cast<unsigned char>(bytes[i + 1])) << 8;
+    if (i + 2 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 2]);
+    out += abc[v >> 18 & 63];
+    out += abc[v >> 12 & 63];
+    out += i + 1 < bytes.size() ? abc[v >> 6 & 63] : '=';
+    out += i + 2 < bytes.size() ? abc[v & 63] : '=';
+  }
+  return out;
+}
+
+TEST(GltfReader, GltfWithDataUriBuffer) {
   testing::WarningCapture warnings;
+  TestScene t = make_scene();
+  t.doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64(t.bin);
+  expect_scene(read_gltf(write_file(scratch_dir(), "scene.GLTF", t.doc.dump(2))));
+}
+
+TEST(GltfReader, ExternalBufferUriIsRefusedWithoutOpeningIt) {
+  // A file beside the .gltf would have been read before: it must not be now.
   auto dir = scratch_dir();
   TestScene t = make_scene();
   t.doc["buffers"][0]["uri"] = "scene data.bin";
   write_file(dir, "scene data.bin", t.bin);
-  auto p = write_file(dir, "scene.GLTF", t.doc.dump(2));
-  expect_scene(read_gltf(p));
+  expect_input_error([&] { read_gltf(write_file(dir, "scene.gltf", t.doc.dump())); }, "scene.gltf",
+                     "buffer 0", "external URI refused");
+}
+
+TEST(GltfReader, GlbBufferUriToPasswdIsRefusedAndNeverEchoed) {
+  // The upload attack: a GLB whose buffer points at ../../etc/passwd with the file's size.
+  TestScene t = make_scene();
+  t.doc["buffers"] = {{{"byteLength", t.bin.size()}},
+                      {{"uri", "../../etc/passwd"}, {"byteLength", 1}}};
+  t.doc["bufferViews"][0]["buffer"] = 1;
+  const auto p = write_file(scratch_dir(), "upload.glb", make_glb(t.doc, t.bin));
+  try {
+    read_gltf(p);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.element(), "buffer 1");
+    EXPECT_NE(what.find("external URI refused"), std::string::npos) << what;
+    EXPECT_EQ(what.find("passwd"), std::string::npos) << what;
+    EXPECT_EQ(what.find("/etc"), std::string::npos) << what;
+    EXPECT_EQ(what, p.string() +
+                        ": buffer 1: external URI refused (only data: URIs and the "
+                        "GLB's own binary chunk are read)");
+    std::error_code ec;
+    const auto size = std::filesystem::file_size("/etc/passwd", ec);
+    if (!ec) EXPECT_EQ(what.find(std::to_string(size)), std::string::npos) << what;
+  }
+}
+
+TEST(GltfReader, ExternalImageUriIsRefused) {
+  TestScene t = make_scene();
+  t.doc["images"] = {{{"uri", "/etc/hostname"}}};
+  expect_input_error(
+      [&] { read_gltf(write_file(scratch_dir(), "img.glb", make_glb(t.doc, t.bin))); }, "img.glb",
+      "image 0", "external URI refused");
+}
+
+TEST(GltfReader, DeeplyNestedExtrasAreRefused) {
+  // 100,000 levels inside a node's extras: tinygltf has no limit, the reader checks first.
+  TestScene t = make_scene();
+  std::string js = t.doc.dump();
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  js.insert(js.find("{\"name\":\"tri\"") + 1, "\"extras\":" + deep + ",");
+  expect_input_error(
+      [&] { read_gltf(write_file(scratch_dir(), "deep.glb", make_glb_text(js, t.bin))); },
+      "deep.glb", "", "nested deeper than 64 levels");
+  // The same document as .gltf text.
+  expect_input_error([&] { read_gltf(write_file(scratch_dir(), "deep.gltf", js)); }, "deep.gltf",
+                     "", "nested deeper than 64 levels");
+}
+
+TEST(GltfReader, NodeDagInstancedBillionsOfTimesIsRefusedQuickly) {
+  // Node k has node k+1 twice as children: 2^40 paths to the triangle at the bottom.
+  TestScene t = make_scene();
+  json nodes = json::array();
+  for (int k = 0; k < 40; ++k) nodes.push_back({{"children", {k + 1, k + 1}}});
+  nodes.push_back({{"mesh", 0}});
+  t.doc["nodes"] = nodes;
+  t.doc["scenes"][0]["nodes"] = {0};
+  const auto p = write_file(scratch_dir(), "dag.glb", make_glb(t.doc, t.bin));
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    read_gltf(p);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.problem()).find("instances more than 1000000"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+  // A modest DAG (2^4 instances) is still read: instancing itself is allowed.
+  t.doc["nodes"] = json::array();
+  for (int k = 0; k < 4; ++k) t.doc["nodes"].push_back({{"children", {k + 1, k + 1}}});
+  t.doc["nodes"].push_back({{"mesh", 0}});
+  EXPECT_EQ(
+      read_gltf(write_file(scratch_dir(), "dag16.glb", make_glb(t.doc, t.bin))).shape.num_faces(),
+      16);
+}
+
+TEST(GltfReader, NodeCycleIsRefused) {
+  TestScene t = make_scene();
+  t.doc["nodes"][1]["children"] = {0};  // root -> tri -> root
+  expect_input_error(
+      [&] { read_gltf(write_file(scratch_dir(), "cycle.glb", make_glb(t.doc, t.bin))); },
+      "cycle.glb", "node 0", "the node hierarchy has a cycle");
+}
+
+TEST(GltfReader, HugeComponentIdDoesNotAllocateOneNamePerId) {
+  // partsynth_component near 2^31 with a name: names_by_component was resized to 2^31 entries.
+  TestScene t = make_scene();
+  t.doc["scenes"][0]["nodes"] = {1, 4};
+  t.doc["nodes"][1]["extras"] = {{"partsynth_component", 2147483000},
+                                 {"partsynth_component_name", "big"}};
+  t.doc["nodes"][4]["extras"] = {{"partsynth_component", 3}, {"partsynth_component_name", "small"}};
+  MeshFile m = read_gltf(write_file(scratch_dir(), "bigcomp.glb", make_glb(t.doc, t.bin)));
+  Eigen::VectorXi comps(2);
+  comps << 1, 0;  // renumbered in id order: 3 -> 0, 2147483000 -> 1
+  EXPECT_EQ(m.shape.components, comps);
+  EXPECT_EQ(m.shape.component_names, (std::vector<std::string>{"small", "big"}));
+  EXPECT_EQ(m.shape.num_components(), 2);
+}
+
+TEST(GltfReader, CoordinatesBeyondTheRangeAreRefused) {
+  // float positions cannot hold -5e303, a node scale can.
+  TestScene t = make_scene();
+  t.doc["scenes"][0]["nodes"] = {4};
+  t.doc["nodes"][4]["scale"] = {-5e300, 1, 1};
+  expect_input_error(
+      [&] { read_gltf(write_file(scratch_dir(), "far.glb", make_glb(t.doc, t.bin))); }, "far.glb",
+      "vertex 1", "coordinate -5e+300 is outside the accepted range [-1e12, 1e12]");
+}
+
+TEST(GltfReader, LabelNameWithBidiOverrideIsRefused) {
+  TestScene t = make_scene();
+  t.doc["scenes"][0]["nodes"] = {1};
+  t.doc["nodes"][1]["extras"] = {{"partsynth_label", "seat\u202Etfel"}};
+  expect_input_error(
+      [&] { read_gltf(write_file(scratch_dir(), "rtl.glb", make_glb(t.doc, t.bin))); }, "rtl.glb",
+      "label 0", "bidirectional formatting character U+202E");
 }
 
 TEST(GltfReader, PartNodeNamesGiveLabels) {

@@ -123,6 +123,12 @@ TEST(CliSynth, BadScriptsNameTheStepAndWriteNothing) {
        2, "step 2 (select_edge)"},
       {R"({"steps": [{"op": "select_shape", "shape": "chairs_9999"}]})", 2,
        "step 0 (select_shape): no shape named"},
+      // Hostile scripts: a 100,000-deep comment (exit 139 before) and number overflow (exit 1).
+      {"{\"comment\": " + std::string(100000, '[') + std::string(100000, ']') + ", \"steps\": []}",
+       3, "nested deeper than 64 levels"},
+      {R"({"steps": [{"op": "undo", "count": 1e999999}]})", 3, "number overflow"},
+      {R"({"steps": [{"op": "undo", "count": )" + std::string(400, '9') + "}]}", 3,
+       "number overflow"},
   };
   for (const Case& c : cases) {
     const auto script = dir / "script.json";

@@ -32,6 +32,24 @@ TEST(ScriptParse, MalformedJsonNamesTheFile) {
   }
 }
 
+TEST(ScriptParse, DeepNestingAndNumberOverflowAreInputErrors) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  for (const std::string& text :
+       {"{\"comment\": " + deep + ", \"steps\": []}", "[{\"op\": \"undo\", \"x\": " + deep + "}]",
+        std::string(R"({"steps": [{"op": "undo", "count": 1e999999}]})")}) {
+    try {
+      parse_script(text, "s.json");
+      FAIL() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "s.json");
+      EXPECT_NE(e.problem().find("not valid JSON"), std::string::npos) << e.what();
+      EXPECT_TRUE(e.problem().find("nested deeper than 64 levels") != std::string::npos ||
+                  e.problem().find("number overflow") != std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 TEST(ScriptParse, UnknownStepIsNamedWithItsIndex) {
   try {
     parse_script(R"({"steps": [{"op": "select_shape", "shape": "a"}, {"op": "teleport"}]})",

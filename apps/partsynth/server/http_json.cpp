@@ -2,6 +2,8 @@
 
 #include <charconv>
 
+#include "partsynth/core/bounded_json.h"
+
 namespace partsynth::server {
 
 void send_json(httplib::Response& res, const nlohmann::json& body, int status) {
@@ -20,11 +22,11 @@ nlohmann::json parse_json_body(const httplib::Request& req, bool allow_empty) {
     if (allow_empty) return nlohmann::json::object();
     throw HttpError(400, "the request needs a JSON body");
   }
-  try {
-    return nlohmann::json::parse(req.body);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw HttpError(400, std::string("malformed JSON: ") + e.what());
-  }
+  nlohmann::json body;
+  JsonProblem problem;
+  if (!try_parse_bounded_json(req.body, body, problem))
+    throw HttpError(400, "malformed JSON: " + problem.message);
+  return body;
 }
 
 int index_in_path(const httplib::Request& req, size_t group) {

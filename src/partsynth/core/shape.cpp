@@ -1,5 +1,8 @@
 #include "partsynth/core/shape.h"
 
+#include <algorithm>
+#include <vector>
+
 namespace partsynth {
 
 bool Shape::fully_labeled() const {
@@ -7,7 +10,10 @@ bool Shape::fully_labeled() const {
 }
 
 int Shape::num_components() const {
-  return components.size() == 0 ? 0 : components.maxCoeff() + 1;
+  // Counted, not taken as the largest id + 1: ids may be sparse (a PLY component 2147483647).
+  std::vector<int> ids(components.data(), components.data() + components.size());
+  std::sort(ids.begin(), ids.end());
+  return static_cast<int>(std::unique(ids.begin(), ids.end()) - ids.begin());
 }
 
 }  // namespace partsynth

@@ -8,8 +8,10 @@
 #include <optional>
 #include <set>
 
+#include "partsynth/core/bounded_json.h"
 #include "partsynth/core/error.h"
 #include "partsynth/core/mesh_check.h"
+#include "partsynth/core/name_check.h"
 #include "partsynth/io/file_bytes.h"
 #include "partsynth/io/label_csv.h"
 #include "partsynth/io/mesh_file.h"
@@ -20,14 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-struct CollectionSource {
-  std::vector<CollectionEntry> entries;
-  std::string family;
-  LabelSet manifest_labels;
-  bool has_manifest_labels = false;
-  fs::path csv;
-};
 
 bool all_digits(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -88,6 +82,7 @@ CollectionSource scan_folder(const fs::path& dir) {
     CollectionEntry e;
     e.mesh = p;
     e.name = p.stem().string();
+    check_name(e.name, p.string(), "", "shape name (the file name)");
     for (const fs::path& cand : {label_dir / (e.name + ".seg"), mesh_dir / (e.name + ".seg")})
       if (fs::is_regular_file(cand, ec2)) {
         e.labels = cand;
@@ -115,17 +110,25 @@ Color parse_color(const std::string& file, const std::string& el, const json& c)
 }
 
 CollectionSource read_manifest(const fs::path& manifest) {
-  const std::string file = manifest.string();
-  const std::string text = read_file_bytes(manifest);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    long line = 1;
-    for (size_t i = 0; i < std::min(e.byte, text.size()); ++i) line += text[i] == '\n';
-    throw InputError(file, "line " + std::to_string(line),
-                     std::string("invalid JSON: ") + e.what());
+  return parse_manifest(read_file_bytes(manifest), manifest);
+}
+
+CollectionSource open_source(const fs::path& p) {
+  std::error_code ec;
+  if (fs::is_directory(p, ec)) {
+    if (fs::is_regular_file(p / "manifest.json", ec)) return read_manifest(p / "manifest.json");
+    return scan_folder(p);
   }
+  if (!fs::exists(p, ec))
+    throw InputError(p.string(), "", std::string("cannot open file: ") + std::strerror(ENOENT));
+  return read_manifest(p);
+}
+
+}  // namespace
+
+CollectionSource parse_manifest(std::string_view text, const std::filesystem::path& manifest) {
+  const std::string file = manifest.string();
+  const json j = parse_bounded_json(text, file);
   if (!j.is_object()) throw InputError(file, "", "the manifest must be a JSON object");
   const fs::path base = manifest.parent_path();
   auto resolve = [&](const std::string& p) {
@@ -136,6 +139,7 @@ CollectionSource read_manifest(const fs::path& manifest) {
   if (j.contains("family")) {
     if (!j["family"].is_string()) throw InputError(file, "family", "must be a string");
     src.family = j["family"];
+    check_name(src.family, file, "family", "family name");
   }
   if (j.contains("label_names_csv")) {
     if (!j["label_names_csv"].is_string())
@@ -162,6 +166,7 @@ CollectionSource read_manifest(const fs::path& manifest) {
                          "must be {\"name\": \"...\", \"color\": [r, g, b]} or a name string");
       }
       if (name.empty()) throw InputError(file, el, "empty label name");
+      check_name(name, file, el, "label name");
       if (src.manifest_labels.find(name))
         throw InputError(file, el, "duplicate label name '" + name + "'");
       src.manifest_labels.add(name);
@@ -186,6 +191,7 @@ CollectionSource read_manifest(const fs::path& manifest) {
         throw InputError(file, el, "\"name\" must be a non-empty string");
       e.name = s["name"];
     }
+    check_name(e.name, file, el, "shape name");
     if (s.contains("labels")) {
       if (!s["labels"].is_string())
         throw InputError(file, el, "\"labels\" must be the path of a .seg file");
@@ -196,19 +202,6 @@ CollectionSource read_manifest(const fs::path& manifest) {
   check_unique_names(file, src.entries, true);
   return src;
 }
-
-CollectionSource open_source(const fs::path& p) {
-  std::error_code ec;
-  if (fs::is_directory(p, ec)) {
-    if (fs::is_regular_file(p / "manifest.json", ec)) return read_manifest(p / "manifest.json");
-    return scan_folder(p);
-  }
-  if (!fs::exists(p, ec))
-    throw InputError(p.string(), "", std::string("cannot open file: ") + std::strerror(ENOENT));
-  return read_manifest(p);
-}
-
-}  // namespace
 
 std::vector<CollectionEntry> list_collection(const std::filesystem::path& dir_or_manifest) {
   return open_source(dir_or_manifest).entries;

@@ -22,6 +22,7 @@
 /// Raw label -1 stays unlabeled.
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "partsynth/core/collection.h"
@@ -41,6 +42,20 @@ struct CollectionEntry {
   std::filesystem::path labels;  ///< .seg file, empty when none
   std::string name;              ///< unique shape name (file stem, or the manifest's "name")
 };
+
+/// What a collection folder or manifest describes, before any mesh is read.
+struct CollectionSource {
+  std::vector<CollectionEntry> entries;
+  std::string family;        ///< the manifest's "family", else the folder name
+  LabelSet manifest_labels;  ///< the manifest's "labels", in order
+  bool has_manifest_labels = false;
+  std::filesystem::path csv;  ///< the manifest's "label_names_csv" (resolved), or empty
+};
+
+/// Parse manifest JSON text (nesting depth at most k_max_json_depth; names checked with
+/// check_name); `manifest` names it in messages and is the folder relative paths resolve from.
+/// Reads no file. Throws InputError as list_collection does for a manifest.
+CollectionSource parse_manifest(std::string_view text, const std::filesystem::path& manifest);
 
 /// The mesh files a collection folder or manifest refers to, with their label files.
 /// Folder entries are sorted by stem: numeric stems first in numeric order, then the others by

@@ -3,13 +3,17 @@
 #include <tiny_gltf.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "partsynth/core/bounded_json.h"
 #include "partsynth/core/error.h"
 #include "partsynth/core/log.h"
 #include "partsynth/io/file_bytes.h"
@@ -26,10 +30,96 @@ bool no_image_loader(tinygltf::Image*, const int, std::string*, std::string*, in
   return true;  // images are not needed; do not decode them
 }
 
+/// tinygltf file-system callbacks that open nothing: external buffer and image URIs are refused
+/// before tinygltf runs (refuse_external_uris), these make sure no other path reaches the disk.
+bool no_file_exists(const std::string&, void*) { return false; }
+std::string no_path_expansion(const std::string& path, void*) { return path; }
+bool no_file_read(std::vector<unsigned char>*, std::string* err, const std::string&, void*) {
+  if (err) *err = "external files are not read";
+  return false;
+}
+bool no_file_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err = "files are not written";
+  return false;
+}
+
 json parse_extras(const std::string& s) {
-  if (s.empty()) return json();
-  json j = json::parse(s, nullptr, false);
-  return j.is_discarded() ? json() : j;
+  json j;
+  JsonProblem problem;
+  if (s.empty() || !try_parse_bounded_json(s, j, problem)) return json();
+  return j;
+}
+
+uint32_t get_u32_le(std::string_view d, size_t at) {
+  const auto b = [&](size_t k) {
+    return static_cast<uint32_t>(static_cast<unsigned char>(d[at + k]));
+  };
+  return b(0) | b(1) << 8 | b(2) << 16 | b(3) << 24;
+}
+
+/// The glTF JSON of a .gltf text or of a GLB's first chunk (empty when the GLB is too short to
+/// have one; tinygltf reports that).
+std::string_view gltf_json_text(std::string_view data, bool binary) {
+  if (!binary) return data;
+  if (data.size() < 20) return {};
+  const uint32_t len = get_u32_le(data, 12);
+  return data.substr(20, std::min<size_t>(len, data.size() - 20));
+}
+
+/// Parse the document with the depth limit (tinygltf has none) and refuse every buffer or image
+/// whose "uri" is not a data: URI. Messages name only the element, never a path or size.
+void refuse_external_uris(const std::string& fname, std::string_view json_text) {
+  json doc;
+  JsonProblem problem;
+  if (!try_parse_bounded_json(json_text, doc, problem))
+    throw InputError(fname, "",
+                     "invalid glTF: " +
+                         (problem.line > 0 ? "JSON line " + std::to_string(problem.line) + ": "
+                                           : std::string()) +
+                         problem.message);
+  if (!doc.is_object()) return;  // tinygltf reports the missing structure
+  for (const char* kind : {"buffers", "images"}) {
+    if (!doc.contains(kind) || !doc[kind].is_array()) continue;
+    const json& list = doc[kind];
+    for (size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].is_object() || !list[i].contains("uri")) continue;
+      const json& uri = list[i]["uri"];
+      if (uri.is_string() && uri.get_ref<const std::string&>().rfind("data:", 0) == 0) continue;
+      throw InputError(fname,
+                       std::string(kind[0] == 'b' ? "buffer " : "image ") + std::to_string(i),
+                       "external URI refused (only data: URIs and the GLB's own binary chunk "
+                       "are read)");
+    }
+  }
+}
+
+/// Fails when the node hierarchy has a cycle (iterative depth-first search over children).
+void check_acyclic(const std::string& fname, const std::vector<tinygltf::Node>& nodes) {
+  const int nn = static_cast<int>(nodes.size());
+  std::vector<char> state(nodes.size(), 0);  // 0 new, 1 on the current path, 2 done
+  std::vector<std::pair<int, size_t>> path;  // node, next child to visit
+  for (int start = 0; start < nn; ++start) {
+    if (state[static_cast<size_t>(start)]) continue;
+    path.push_back({start, 0});
+    state[static_cast<size_t>(start)] = 1;
+    while (!path.empty()) {
+      auto& [node, next] = path.back();
+      const std::vector<int>& children = nodes[static_cast<size_t>(node)].children;
+      if (next == children.size()) {
+        state[static_cast<size_t>(node)] = 2;
+        path.pop_back();
+        continue;
+      }
+      const int c = children[next++];
+      if (c < 0 || c >= nn) continue;  // reported when the traversal reaches it
+      if (state[static_cast<size_t>(c)] == 1)
+        throw InputError(fname, "node " + std::to_string(c), "the node hierarchy has a cycle");
+      if (state[static_cast<size_t>(c)] == 0) {
+        state[static_cast<size_t>(c)] = 1;
+        path.push_back({c, 0});
+      }
+    }
+  }
 }
 
 Eigen::Matrix4d local_matrix(const tinygltf::Node& n) {
@@ -51,8 +141,21 @@ Eigen::Matrix4d local_matrix(const tinygltf::Node& n) {
 
 class GltfBuilder {
  public:
-  GltfBuilder(std::string fname, const tinygltf::Model& model)
-      : fname_(std::move(fname)), model_(model) {}
+  GltfBuilder(std::string fname, const tinygltf::Model& model, size_t file_bytes)
+      : fname_(std::move(fname)),
+        model_(model),
+        budget_(std::min(k_gltf_max_instanced_elements,
+                         std::max<size_t>(k_gltf_min_instanced_elements,
+                                          k_gltf_instanced_elements_per_byte * file_bytes))) {}
+
+  /// Count `n` more instanced vertices, indices, primitives or node visits against the budget.
+  void spend(size_t n, const std::string& el) {
+    if (n > budget_ - spent_)
+      fail(el, "the node hierarchy instances more than " + std::to_string(budget_) +
+                   " vertices, indices, primitives and nodes in total (the limit for a file of "
+                   "this size)");
+    spent_ += n;
+  }
 
   [[noreturn]] void fail(const std::string& element, const std::string& problem) const {
     throw InputError(fname_, element, problem);
@@ -73,15 +176,20 @@ class GltfBuilder {
       fail(el, "has no valid buffer");
     const tinygltf::Buffer& buf = model_.buffers[static_cast<size_t>(bv.buffer)];
     stride = bv.byteStride ? bv.byteStride : elem_size;
-    const size_t begin = bv.byteOffset + a.byteOffset;
-    const size_t need = a.count == 0 ? 0 : stride * (a.count - 1) + elem_size;
-    if (bv.byteOffset + bv.byteLength > buf.data.size() || a.byteOffset + need > bv.byteLength)
+    // Overflow-safe form of: view inside buffer, accessor's last element inside view.
+    const size_t size = buf.data.size();
+    if (bv.byteOffset > size || bv.byteLength > size - bv.byteOffset ||
+        a.byteOffset > bv.byteLength)
       fail(el, "data extends past the end of its buffer");
-    return buf.data.data() + begin;
+    const size_t room = bv.byteLength - a.byteOffset;
+    if (a.count > 0 && (elem_size > room || (a.count - 1) > (room - elem_size) / stride))
+      fail(el, "data extends past the end of its buffer");
+    return buf.data.data() + bv.byteOffset + a.byteOffset;
   }
 
   void add_primitive(const tinygltf::Primitive& prim, const std::string& el,
                      const Eigen::Matrix4d& world, int label, int component) {
+    spend(1, el);
     const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
     if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
         mode != TINYGLTF_MODE_TRIANGLE_FAN) {
@@ -110,6 +218,8 @@ class GltfBuilder {
     } else {
       size_t stride;
       const unsigned char* p = accessor_data(pa, TINYGLTF_TYPE_VEC3, 12, stride);
+      spend(nvp, el);
+      if (V_.size() / 3 + nvp > static_cast<size_t>(INT_MAX)) fail(el, "too many vertices");
       base = static_cast<int>(V_.size() / 3);
       const bool identity = world.isIdentity(0.0);
       for (size_t i = 0; i < nvp; ++i) {
@@ -147,6 +257,7 @@ class GltfBuilder {
       }
       size_t stride;
       const unsigned char* p = accessor_data(prim.indices, TINYGLTF_TYPE_SCALAR, sz, stride);
+      spend(ia.count, el);
       idx.resize(ia.count);
       for (size_t i = 0; i < ia.count; ++i) {
         const unsigned char* q = p + i * stride;
@@ -166,9 +277,12 @@ class GltfBuilder {
         idx[i] = v;
       }
     } else {
+      if (nvp > UINT32_MAX) fail(el, "too many vertices");
+      spend(nvp, el);
       idx.resize(nvp);
       for (size_t i = 0; i < nvp; ++i) idx[i] = static_cast<uint32_t>(i);
     }
+    if (F_.size() / 3 + idx.size() > static_cast<size_t>(INT_MAX)) fail(el, "too many triangles");
 
     const bool flip = world.topLeftCorner<3, 3>().determinant() < 0;
     auto tri = [&](uint32_t a, uint32_t b, uint32_t c) {
@@ -235,15 +349,16 @@ class GltfBuilder {
         if (!is_child[static_cast<size_t>(i)]) roots.push_back(i);
     }
 
-    // Depth-first traversal in document order.
+    // Depth-first traversal in document order. The hierarchy is a DAG (checked): a node reached
+    // along several paths is instanced once per path, within the budget.
+    check_acyclic(fname_, model_.nodes);
     struct Item {
       int node;
       Eigen::Matrix4d parent;
-      int depth;
     };
     std::vector<Item> stack;
     for (auto it = roots.rbegin(); it != roots.rend(); ++it)
-      stack.push_back({*it, Eigen::Matrix4d::Identity(), 0});
+      stack.push_back({*it, Eigen::Matrix4d::Identity()});
     bool any_partsynth_label = false, all_partsynth_components = true, all_part_names = true;
     struct NodeInfo {
       std::string name;
@@ -254,17 +369,17 @@ class GltfBuilder {
     std::map<std::string, int> label_by_name;
     for (size_t i = 0; i < out.raw_label_names.size(); ++i)
       label_by_name.emplace(out.raw_label_names[i], static_cast<int>(i));
-    std::vector<std::string> names_by_component;
+    std::map<int, std::string> names_by_component;  // sparse: ids come from the file
     while (!stack.empty()) {
       Item item = stack.back();
       stack.pop_back();
       const std::string el = "node " + std::to_string(item.node);
       if (item.node < 0 || item.node >= nn) fail(el, "does not exist");
-      if (item.depth > nn) fail(el, "the node hierarchy has a cycle");
+      spend(1, el);
       const tinygltf::Node& node = model_.nodes[static_cast<size_t>(item.node)];
       const Eigen::Matrix4d world = item.parent * local_matrix(node);
       for (auto c = node.children.rbegin(); c != node.children.rend(); ++c)
-        stack.push_back({*c, world, item.depth + 1});
+        stack.push_back({*c, world});
       if (node.mesh < 0) continue;
       if (node.mesh >= static_cast<int>(model_.meshes.size()))
         fail(el, "mesh " + std::to_string(node.mesh) + " does not exist");
@@ -295,11 +410,8 @@ class GltfBuilder {
           ex["partsynth_component"].is_number_integer() &&
           ex["partsynth_component"].get<int>() >= 0) {
         component = ex["partsynth_component"].get<int>();
-        if (ex.contains("partsynth_component_name") && ex["partsynth_component_name"].is_string()) {
-          if (names_by_component.size() <= static_cast<size_t>(component))
-            names_by_component.resize(static_cast<size_t>(component) + 1);
-          names_by_component[static_cast<size_t>(component)] = ex["partsynth_component_name"];
-        }
+        if (ex.contains("partsynth_component_name") && ex["partsynth_component_name"].is_string())
+          names_by_component[component] = ex["partsynth_component_name"];
       } else {
         all_partsynth_components = false;
         component = 0;  // replaced by the node index below
@@ -332,7 +444,30 @@ class GltfBuilder {
     s.components = Eigen::Map<const Eigen::VectorXi>(components_.data(), nf);
     out.has_labels = any_partsynth_label;
     if (all_partsynth_components) {
-      s.component_names = component_names.empty() ? names_by_component : component_names;
+      if (!component_names.empty()) {
+        s.component_names = component_names;
+      } else if (!names_by_component.empty()) {
+        // Ids at or above the face count are renumbered by finish_mesh_file: name them densely
+        // here, in id order, so that the names follow.
+        const int max_id = s.components.maxCoeff();
+        if (max_id < nf) {
+          s.component_names.assign(static_cast<size_t>(max_id) + 1, "");
+          for (const auto& [id, name] : names_by_component)
+            if (id <= max_id) s.component_names[static_cast<size_t>(id)] = name;
+        } else {
+          std::vector<int> ids(s.components.data(), s.components.data() + nf);
+          std::sort(ids.begin(), ids.end());
+          ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+          s.component_names.clear();
+          for (int id : ids) {
+            const auto it = names_by_component.find(id);
+            s.component_names.push_back(it == names_by_component.end() ? "" : it->second);
+          }
+          for (Eigen::Index i = 0; i < nf; ++i)
+            s.components[i] = static_cast<int>(
+                std::lower_bound(ids.begin(), ids.end(), s.components[i]) - ids.begin());
+        }
+      }
     } else {
       // One component per mesh node that has triangles, in traversal order, named after the node.
       std::vector<int> id(mesh_nodes.size(), -1);
@@ -404,27 +539,36 @@ class GltfBuilder {
   int current_node_ = 0;  ///< index into the mesh nodes of the node being read
   std::map<std::array<double, 17>, int> vertex_base_;
   int skipped_primitives_ = 0;
+  size_t budget_;     ///< instanced vertices + indices + primitives + node visits allowed
+  size_t spent_ = 0;  ///< of budget_
 };
 
 }  // namespace
 
 MeshFile read_gltf(const std::filesystem::path& path) {
+  return parse_gltf(read_file_bytes(path), path);
+}
+
+MeshFile parse_gltf(std::string_view data, const std::filesystem::path& path) {
   const std::string fname = path.string();
-  const std::string data = read_file_bytes(path);
+  if (data.size() > UINT32_MAX) throw InputError(fname, "", "glTF files are limited to 4 GiB");
+  const bool binary = data.size() >= 4 && std::memcmp(data.data(), "glTF", 4) == 0;
+  refuse_external_uris(fname, gltf_json_text(data, binary));
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(no_image_loader, nullptr);
   loader.SetStoreOriginalJSONForExtrasAndExtensions(true);
+  loader.SetFsCallbacks(tinygltf::FsCallbacks{no_file_exists, no_path_expansion, no_file_read,
+                                              no_file_write, nullptr});
   tinygltf::Model model;
   std::string err, warning;
-  const std::string base_dir = path.parent_path().string();
   bool ok;
-  if (data.size() >= 4 && std::memcmp(data.data(), "glTF", 4) == 0)
+  if (binary)
     ok = loader.LoadBinaryFromMemory(&model, &err, &warning,
                                      reinterpret_cast<const unsigned char*>(data.data()),
-                                     static_cast<unsigned int>(data.size()), base_dir);
+                                     static_cast<unsigned int>(data.size()), "");
   else
     ok = loader.LoadASCIIFromString(&model, &err, &warning, data.data(),
-                                    static_cast<unsigned int>(data.size()), base_dir);
+                                    static_cast<unsigned int>(data.size()), "");
   if (!ok || !err.empty())
     throw InputError(
         fname, "",
@@ -435,7 +579,7 @@ MeshFile read_gltf(const std::filesystem::path& path) {
     if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression" ||
         ext == "KHR_mesh_quantization")
       throw InputError(fname, "", "requires unsupported extension " + ext);
-  MeshFile out = GltfBuilder(fname, model).build();
+  MeshFile out = GltfBuilder(fname, model, data.size()).build();
   finish_mesh_file(out, path);
   return out;
 }

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "partsynth/core/error.h"
+#include "partsynth/core/name_check.h"
 #include "partsynth/io/file_bytes.h"
 #include "partsynth/io/text_scan.h"
 
@@ -58,9 +59,12 @@ const std::string* LabelNameTable::find(const std::string& shape, int label) con
 }
 
 LabelNameTable read_label_csv(const std::filesystem::path& csv) {
+  return parse_label_csv(read_file_bytes(csv), csv.string());
+}
+
+LabelNameTable parse_label_csv(std::string_view data, const std::string& file) {
   LabelNameTable table;
-  table.file = csv.string();
-  const std::string data = read_file_bytes(csv);
+  table.file = file;
   text::LineReader lines(data);
   std::string_view line;
   std::vector<std::string> fields;
@@ -83,9 +87,12 @@ LabelNameTable read_label_csv(const std::filesystem::path& csv) {
       fail("expected 3 fields 'shape,label,name', got " + std::to_string(fields.size()));
     int label;
     if (fields[0].empty()) fail("empty shape name");
+    const std::string element = "line " + std::to_string(lines.line_no());
+    check_name(fields[0], table.file, element, "shape name");
     if (!text::parse_int(std::string_view(fields[1]), label) || label < 0)
-      fail("label " + text::quoted(fields[1]) + " is not a non-negative integer");
+      fail("label " + text::quoted(fields[1]) + " is not a non-negative integer below 2^31");
     if (fields[2].empty()) fail("empty label name");
+    check_name(fields[2], table.file, element, "label name");
     auto [it, inserted] = table.rows.emplace(std::make_pair(fields[0], label),
                                              std::make_pair(fields[2], lines.line_no()));
     if (!inserted && it->second.first != fields[2])

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace partsynth {
@@ -20,10 +21,13 @@ struct LabelNameTable {
 /// Read a label-name CSV. The first non-blank line must be the header "shape,label,name"
 /// (case-insensitive, blanks around fields ignored); every other non-blank line has exactly three
 /// fields (double quotes allow commas inside a field): a non-empty shape name, an integer raw
-/// label >= 0 and a non-empty label name. The same (shape, label) twice with different names is
-/// an error, with the same name it is ignored.
-/// Throws InputError(csv, "line N", problem) on any violation, InputError(csv, "", "cannot open
-/// file: ...") when unreadable.
+/// label in [0, 2^31) and a non-empty label name; both names must pass check_name (UTF-8, no
+/// control or bidirectional-override characters). The same (shape, label) twice with different
+/// names is an error, with the same name it is ignored. Throws InputError(csv, "line N", problem)
+/// on any violation, InputError(csv, "", "cannot open file: ...") when unreadable.
 LabelNameTable read_label_csv(const std::filesystem::path& csv);
+
+/// read_label_csv on bytes already in memory; `file` names them in messages.
+LabelNameTable parse_label_csv(std::string_view data, const std::string& file);
 
 }  // namespace partsynth

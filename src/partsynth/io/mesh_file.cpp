@@ -3,14 +3,36 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "partsynth/core/error.h"
+#include "partsynth/core/name_check.h"
 #include "partsynth/io/gltf_reader.h"
 #include "partsynth/io/obj_reader.h"
 #include "partsynth/io/off_reader.h"
 #include "partsynth/io/ply_reader.h"
+#include "partsynth/io/text_scan.h"
 
 namespace partsynth {
+namespace {
+
+/// Renumber the component ids of `s` to 0..k-1 in increasing id order; names follow their ids.
+void compact_components(Shape& s) {
+  std::vector<int> ids(s.components.data(), s.components.data() + s.components.size());
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::vector<std::string> names(ids.size());
+  for (size_t r = 0; r < ids.size(); ++r)
+    if (static_cast<size_t>(ids[r]) < s.component_names.size())
+      names[r] = s.component_names[static_cast<size_t>(ids[r])];
+  for (Eigen::Index f = 0; f < s.components.size(); ++f)
+    s.components[f] =
+        static_cast<int>(std::lower_bound(ids.begin(), ids.end(), s.components[f]) - ids.begin());
+  s.component_names = std::move(names);
+}
+
+}  // namespace
 
 std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
@@ -46,10 +68,18 @@ void finish_mesh_file(MeshFile& file, const std::filesystem::path& path) {
   if (m.F.cols() != 3 || m.V.cols() != 3)
     throw InputError(fname, "", "internal error: mesh matrices must have 3 columns");
   for (int v = 0; v < nv; ++v)
-    for (int k = 0; k < 3; ++k)
-      if (!std::isfinite(m.V(v, k)))
+    for (int k = 0; k < 3; ++k) {
+      const double x = m.V(v, k);
+      if (!std::isfinite(x))
         throw InputError(fname, "vertex " + std::to_string(v),
-                         "non-finite coordinate (" + std::to_string(m.V(v, k)) + ")");
+                         "non-finite coordinate (" + std::to_string(x) + ")");
+      if (std::fabs(x) > k_max_abs_coordinate) {
+        std::string text;
+        text::append_double(text, x);
+        throw InputError(fname, "vertex " + std::to_string(v),
+                         "coordinate " + text + " is outside the accepted range [-1e12, 1e12]");
+      }
+    }
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k)
       if (m.F(f, k) < 0 || m.F(f, k) >= nv)
@@ -75,6 +105,11 @@ void finish_mesh_file(MeshFile& file, const std::filesystem::path& path) {
     if (s.components[f] < 0)
       throw InputError(fname, "face " + std::to_string(f),
                        "component " + std::to_string(s.components[f]) + " is negative");
+  if (s.components.maxCoeff() >= nf) compact_components(s);
+  for (size_t i = 0; i < file.raw_label_names.size(); ++i)
+    check_name(file.raw_label_names[i], fname, "label " + std::to_string(i), "label name");
+  for (size_t i = 0; i < s.component_names.size(); ++i)
+    check_name(s.component_names[i], fname, "component " + std::to_string(i), "component name");
 }
 
 }  // namespace partsynth

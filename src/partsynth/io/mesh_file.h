@@ -33,10 +33,19 @@ bool is_mesh_file(const std::filesystem::path& path);
 /// Lower-case extension of `path` including the dot (".off"), or "".
 std::string lower_extension(const std::filesystem::path& path);
 
+/// Largest absolute coordinate a mesh file may hold. Beyond it, squared distances and volumes
+/// computed from the mesh stop being meaningful in double precision (and 1e303 overflows them).
+inline constexpr double k_max_abs_coordinate = 1e12;
+
 /// Final checks and defaults shared by all readers: sets shape.name (stem) and source_path,
 /// fills missing labels with -1 and missing components with 0, and verifies that the mesh has
-/// faces, that face indices are in range, coordinates finite and labels >= -1.
-/// Throws InputError(path, "face K" / "vertex K" / "", problem) otherwise.
+/// faces, that face indices are in range, coordinates finite and within ±k_max_abs_coordinate,
+/// labels >= -1, components >= 0, and that every label and component name the file records
+/// passes check_name. Component ids are renumbered 0..k-1 (in increasing id order, names
+/// following their ids) when an id is not below the number of faces, so that a shape never has
+/// more component ids than faces.
+/// Throws InputError(path, "face K" / "vertex K" / "label K" / "component K" / "", problem)
+/// otherwise.
 void finish_mesh_file(MeshFile& file, const std::filesystem::path& path);
 
 }  // namespace partsynth

@@ -31,8 +31,10 @@ struct ObjScan {
   long face_order_line = 0;
 };
 
-void set_indexed(std::vector<std::string>& v, long long i, std::string_view s) {
-  if (i < 0 || i > 1'000'000) return;
+/// v[i] = s; indices beyond what the file could hold as comments (`limit`, its size) are ignored
+/// so that a comment cannot make the reader allocate more than the file is long.
+void set_indexed(std::vector<std::string>& v, long long i, std::string_view s, size_t limit) {
+  if (i < 0 || i > 1'000'000 || static_cast<size_t>(i) >= limit) return;
   if (v.size() <= static_cast<size_t>(i)) v.resize(static_cast<size_t>(i) + 1);
   v[static_cast<size_t>(i)] = std::string(s);
 }
@@ -56,9 +58,9 @@ ObjScan prescan(const std::string& fname, std::string_view data) {
         std::string_view a, b, c;
         long long i = 0, j = 0, k = 0;
         if (tok == "partsynth-label" && t.next(a) && text::parse_int(a, i)) {
-          set_indexed(scan.label_names, i, t.rest());
+          set_indexed(scan.label_names, i, t.rest(), data.size());
         } else if (tok == "partsynth-component" && t.next(a) && text::parse_int(a, i)) {
-          set_indexed(scan.component_names, i, t.rest());
+          set_indexed(scan.component_names, i, t.rest(), data.size());
         } else if (tok == "partsynth-face-order") {
           if (!scan.face_order_line) scan.face_order_line = lines.line_no();
           while (t.next(a)) {
@@ -168,8 +170,11 @@ void check_tinyobj_messages(const std::string& fname, const std::string& msg, bo
 }  // namespace
 
 MeshFile read_obj(const std::filesystem::path& path) {
+  return parse_obj(read_file_bytes(path), path);
+}
+
+MeshFile parse_obj(const std::string& data, const std::filesystem::path& path) {
   const std::string fname = path.string();
-  const std::string data = read_file_bytes(path);
   const ObjScan scan = prescan(fname, data);
 
   tinyobj::ObjReaderConfig config;
@@ -215,6 +220,11 @@ MeshFile read_obj(const std::filesystem::path& path) {
   F.reserve(static_cast<size_t>(scan.num_triangles) * 3);
   group_of_face.reserve(static_cast<size_t>(scan.num_triangles));
   for (const tinyobj::shape_t& s : reader.GetShapes()) {
+    // tinyobjloader counts a polygon's vertices in an unsigned char.
+    size_t corners = 0;
+    for (unsigned char n : s.mesh.num_face_vertices) corners += n;
+    if (corners != s.mesh.indices.size())
+      throw InputError(fname, "", "a face has more than 255 vertices (not supported)");
     const std::string name(text::trim(s.name));
     auto [it, inserted] = group_index.emplace(name, static_cast<int>(group_names.size()));
     if (inserted) group_names.push_back(name);

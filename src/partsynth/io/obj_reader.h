@@ -21,4 +21,7 @@ namespace partsynth {
 /// error and every warning that is not about materials, and for files without faces.
 MeshFile read_obj(const std::filesystem::path& path);
 
+/// read_obj on bytes already in memory; `path` names them in messages and gives shape.name.
+MeshFile parse_obj(const std::string& data, const std::filesystem::path& path);
+
 }  // namespace partsynth

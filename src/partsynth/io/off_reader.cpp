@@ -176,7 +176,11 @@ class OffParser {
 
 MeshFile read_off(const std::filesystem::path& path) {
   const FileView file(path);
-  MeshFile out = OffParser(path.string(), file.bytes()).parse();
+  return parse_off(file.bytes(), path);
+}
+
+MeshFile parse_off(std::string_view data, const std::filesystem::path& path) {
+  MeshFile out = OffParser(path.string(), data).parse();
   finish_mesh_file(out, path);
   return out;
 }

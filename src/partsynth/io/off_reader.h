@@ -16,4 +16,7 @@ namespace partsynth {
 /// polygons with fewer than 3 vertices, zero faces, or fewer vertex/face lines than announced.
 MeshFile read_off(const std::filesystem::path& path);
 
+/// read_off on bytes already in memory; `path` names them in messages and gives shape.name.
+MeshFile parse_off(std::string_view data, const std::filesystem::path& path);
+
 }  // namespace partsynth

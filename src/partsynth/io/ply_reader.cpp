@@ -78,8 +78,11 @@ struct PlyHeader {
   size_t body_offset = 0;
 };
 
-void set_indexed_name(std::vector<std::string>& names, long long i, std::string_view name) {
-  if (i < 0 || i > 1'000'000) return;
+/// names[i] = name; indices at or beyond `limit` (the file's size) are ignored so that a header
+/// comment cannot make the reader allocate more than the file is long.
+void set_indexed_name(std::vector<std::string>& names, long long i, std::string_view name,
+                      size_t limit) {
+  if (i < 0 || i > 1'000'000 || static_cast<size_t>(i) >= limit) return;
   if (names.size() <= static_cast<size_t>(i)) names.resize(static_cast<size_t>(i) + 1);
   names[static_cast<size_t>(i)] = std::string(name);
 }
@@ -110,7 +113,7 @@ PlyHeader parse_header(const std::string& fname, std::string_view data) {
           long long i;
           if (text::parse_int(num, i))
             set_indexed_name(tag == "partsynth-label" ? h.label_names : h.component_names, i,
-                             t.rest());
+                             t.rest(), data.size());
         }
       }
       continue;
@@ -488,9 +491,12 @@ void read_body(Body& b, const std::string& fname, const PlyHeader& h, size_t bod
 }  // namespace
 
 MeshFile read_ply(const std::filesystem::path& path) {
-  const std::string fname = path.string();
   const FileView file(path);
-  const std::string_view data = file.bytes();
+  return parse_ply(file.bytes(), path);
+}
+
+MeshFile parse_ply(std::string_view data, const std::filesystem::path& path) {
+  const std::string fname = path.string();
   const PlyHeader h = parse_header(fname, data);
 
   // Header-level checks: the elements and properties we need.

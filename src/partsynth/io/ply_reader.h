@@ -19,4 +19,7 @@ namespace partsynth {
 /// [0, #vertices), polygons with fewer than 3 vertices, or no faces.
 MeshFile read_ply(const std::filesystem::path& path);
 
+/// read_ply on bytes already in memory; `path` names them in messages and gives shape.name.
+MeshFile parse_ply(std::string_view data, const std::filesystem::path& path);
+
 }  // namespace partsynth

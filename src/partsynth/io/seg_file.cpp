@@ -1,5 +1,6 @@
 #include "partsynth/io/seg_file.h"
 
+#include <algorithm>
 #include <vector>
 
 #include "partsynth/core/error.h"
@@ -10,11 +11,15 @@
 namespace partsynth {
 
 Eigen::VectorXi read_seg(const std::filesystem::path& path, int expected_faces) {
-  const std::string fname = path.string();
   const FileView file(path);
-  const std::string_view data = file.bytes();
+  return parse_seg(file.bytes(), path.string(), expected_faces);
+}
+
+Eigen::VectorXi parse_seg(std::string_view data, const std::string& fname, int expected_faces) {
   std::vector<int> labels;
-  if (expected_faces > 0) labels.reserve(static_cast<size_t>(expected_faces));
+  // Every label takes at least 2 bytes ("0\n"): reserve no more than the file can hold.
+  if (expected_faces > 0)
+    labels.reserve(std::min(static_cast<size_t>(expected_faces), data.size() / 2 + 1));
   text::LineReader lines(data);
   std::string_view line;
   long first_blank = 0;  // line number of a blank line seen after some labels, 0 if none
@@ -29,9 +34,15 @@ Eigen::VectorXi read_seg(const std::filesystem::path& path, int expected_faces) 
       throw InputError(fname, "line " + std::to_string(first_blank),
                        "empty line before the last label (line i must hold the label of face i-1)");
     int v;
-    if (!text::parse_int(s, v))
+    if (!text::parse_int(s, v)) {
+      const std::string_view magnitude = s[0] == '+' || s[0] == '-' ? s.substr(1) : s;
+      const bool integer_text =
+          !magnitude.empty() && magnitude.find_first_not_of("0123456789") == std::string_view::npos;
       throw InputError(fname, "line " + std::to_string(lines.line_no()),
-                       "label " + text::quoted(s) + " is not an integer");
+                       "label " + text::quoted(s) +
+                           (integer_text ? " is out of range (labels are integers below 2^31)"
+                                         : " is not an integer"));
+    }
     if (v < -1)
       throw InputError(
           fname, "line " + std::to_string(lines.line_no()),

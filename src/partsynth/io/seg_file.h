@@ -2,6 +2,8 @@
 /// Per-face label files (.seg): one integer per line, line i = label of face i.
 #include <Eigen/Core>
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 namespace partsynth {
 
@@ -13,6 +15,9 @@ namespace partsynth {
 /// InputError(path, "", "has N labels but the mesh has M faces") for a count mismatch, and
 /// InputError(path, "", "cannot open file: ...") when unreadable.
 Eigen::VectorXi read_seg(const std::filesystem::path& path, int expected_faces);
+
+/// read_seg on bytes already in memory; `file` names them in messages.
+Eigen::VectorXi parse_seg(std::string_view data, const std::string& file, int expected_faces);
 
 /// Write `labels` as a .seg file (one integer per line), atomically.
 /// Throws InputError(path, "", "cannot write file: ...") on I/O failure.

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "partsynth/core/bounded_json.h"
 #include "partsynth/core/error.h"
 #include "partsynth/io/atomic_write.h"
 #include "partsynth/io/write_glb.h"
@@ -153,7 +154,8 @@ void export_session_shape(const std::filesystem::path& path, const SessionShape&
     if (glb.size() < 20 || get_u32(glb, 0) != 0x46546C67u || get_u32(glb, 16) != 0x4E4F534Au)
       throw InputError(tmp.path.string(), "", "unexpected GLB layout from the writer");
     const uint32_t json_len = get_u32(glb, 12);
-    nlohmann::json doc = nlohmann::json::parse(glb.substr(20, json_len));
+    nlohmann::json doc =
+        parse_bounded_json(std::string_view(glb).substr(20, json_len), tmp.path.string());
     for (auto& node : doc["nodes"]) {
       if (!node.contains("extras") || !node["extras"].contains("partsynth_component")) continue;
       const int c = node["extras"]["partsynth_component"].get<int>();

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "partsynth/core/bounded_json.h"
 #include "partsynth/core/error.h"
 #include "partsynth/explore/copy_part.h"
 #include "partsynth/explore/explore_json.h"
@@ -252,12 +253,10 @@ const std::vector<std::string>& script_operations() {
 
 Script parse_script(const std::string& text, const std::string& file) {
   json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(file, "byte " + std::to_string(e.byte),
-                     std::string("not valid JSON: ") + e.what());
-  }
+  JsonProblem problem;
+  if (!try_parse_bounded_json(text, doc, problem))
+    throw InputError(file, problem.line > 0 ? "line " + std::to_string(problem.line) : "",
+                     "not valid JSON: " + problem.message);
   const json* steps = &doc;
   if (doc.is_object()) {
     for (auto it = doc.begin(); it != doc.end(); ++it)
