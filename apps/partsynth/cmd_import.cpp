@@ -1,7 +1,6 @@
 // `partsynth import DIR -o DB`: read a collection folder or manifest into a collection database.
 #include <cstdio>
 #include <filesystem>
-
 #include <nlohmann/json.hpp>
 
 #include "partsynth/cli.h"
@@ -30,13 +29,14 @@ int run_import(const ImportSettings& s) {
     Progress progress("read", static_cast<long>(list_collection(s.input).size()));
     c = read_collection(s.input, opt, &progress);
   }
-  Database db = Database::create_or_open(s.db);
+  // All or nothing: a new database appears only when complete, an existing one changes in one
+  // transaction (import_collection_file).
   ImportReport report;
   {
     Progress progress("import", static_cast<long>(c.shapes.size()));
-    report = import_collection(db, c, &progress);
+    report = import_collection_file(s.db, c, &progress);
   }
-  if (!c.family.empty() && !db.meta("family")) db.set_meta("family", c.family);
+  const Database db = Database::open(s.db);
   long faces = 0;
   for (const Shape& sh : c.shapes) faces += sh.num_faces();
   if (s.json) {

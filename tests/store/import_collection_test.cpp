@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "child_process.h"
 #include "partsynth/core/content_hash.h"
 #include "partsynth/core/error.h"
 #include "store_test_shapes.h"
@@ -169,17 +170,7 @@ bool import_and_kill(const std::filesystem::path& file, const Collection& c, int
   } else if (started) {
     std::this_thread::sleep_for(std::chrono::duration<double>(delay));
   }
-  kill(pid, SIGKILL);
-  int status = 0;
-  if (waitpid(pid, &status, 0) != pid) {
-    ADD_FAILURE() << "waitpid failed";
-    return false;
-  }
-  if (!(WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) == 0))) {
-    ADD_FAILURE() << "child failed with status " << status;
-    return false;
-  }
-  return true;
+  return kill_and_reap(pid);
 }
 
 }  // namespace

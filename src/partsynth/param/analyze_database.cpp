@@ -2,8 +2,10 @@
 
 #include <tbb/parallel_for.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "partsynth/core/bounded_json.h"
 #include "partsynth/core/content_hash.h"
 #include "partsynth/core/error.h"
 #include "partsynth/graph/build_shape_graph.h"
@@ -24,6 +26,24 @@ std::string collection_hash(const std::vector<Database::ShapeRow>& rows) {
   return h.hex();
 }
 
+/// JSON pointer of the first NaN or infinite number in `j` ("" when every number is finite).
+/// JSON has no such numbers: nlohmann would write them as null, which no later read accepts.
+std::string first_non_finite(const nlohmann::json& j, const std::string& at = "") {
+  if (j.is_number_float()) return std::isfinite(j.get<double>()) ? "" : (at.empty() ? "/" : at);
+  if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i) {
+      std::string found = first_non_finite(j[i], at + "/" + std::to_string(i));
+      if (!found.empty()) return found;
+    }
+  } else if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      std::string found = first_non_finite(it.value(), at + "/" + it.key());
+      if (!found.empty()) return found;
+    }
+  }
+  return "";
+}
+
 nlohmann::json shape_result(const ShapeGraph& g, const std::vector<Eigen::Vector4d>& x) {
   nlohmann::json feats = nlohmann::json::array();
   for (const auto& v : x) feats.push_back({v[0], v[1], v[2], v[3]});
@@ -32,17 +52,19 @@ nlohmann::json shape_result(const ShapeGraph& g, const std::vector<Eigen::Vector
 
 void parse_shape_result(const std::string& blob, ShapeGraph& g, std::vector<Eigen::Vector4d>& x) {
   nlohmann::json j;
+  JsonProblem problem;
+  if (!try_parse_bounded_json(blob, j, problem))
+    throw StoreError("stored graph is not valid JSON: " + problem.message);
   try {
-    j = nlohmann::json::parse(blob);
+    g = graph_from_json(j.at("graph"));
+    x.clear();
+    for (const auto& v : j.at("features")) {
+      const auto a = v.get<std::vector<double>>();
+      if (a.size() != 4) throw StoreError("stored features: expected 4 values per edge");
+      x.emplace_back(a[0], a[1], a[2], a[3]);
+    }
   } catch (const nlohmann::json::exception& e) {
-    throw StoreError(std::string("stored graph is not valid JSON: ") + e.what());
-  }
-  g = graph_from_json(j.at("graph"));
-  x.clear();
-  for (const auto& v : j.at("features")) {
-    const auto a = v.get<std::vector<double>>();
-    if (a.size() != 4) throw StoreError("stored features: expected 4 values per edge");
-    x.emplace_back(a[0], a[1], a[2], a[3]);
+    throw StoreError(std::string("stored graph has an unexpected structure: ") + e.what());
   }
   if (x.size() != g.adjacency.size()) throw StoreError("stored features: edge count mismatch");
 }
@@ -85,10 +107,20 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
       if (progress) progress->tick();
     });
     if (!todo.empty()) {
+      std::vector<std::string> blobs;
+      for (int i : todo) {
+        const nlohmann::json result = shape_result(analysis.graphs[i], analysis.features[i]);
+        const std::string bad = first_non_finite(result);
+        if (!bad.empty())
+          throw InputError(rows[i].name, "analysis result " + bad,
+                           "the shape's graph or edge features came out NaN or infinite (its "
+                           "geometry is degenerate); nothing was stored — fix or remove the shape");
+        blobs.push_back(result.dump());
+      }
       db.transaction([&] {
-        for (int i : todo)
-          db.put_result(k_graph_stage, rows[i].name, shash, rows[i].content_hash,
-                        shape_result(analysis.graphs[i], analysis.features[i]).dump());
+        for (size_t t = 0; t < todo.size(); ++t)
+          db.put_result(k_graph_stage, rows[todo[t]].name, shash, rows[todo[t]].content_hash,
+                        blobs[t]);
       });
       report.computed += static_cast<int>(todo.size());
     }
@@ -111,6 +143,10 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
       report.notes.push_back("relation " + labels.names[r.label_a] + "-" +
                              labels.names[r.label_b] + ": not explorable (" + r.note + ")");
   }
+  const std::string bad = first_non_finite(rel);
+  if (!bad.empty())
+    throw Error("internal error: relation fitting produced a non-finite value at " + bad +
+                " from finite features; nothing was stored");
   db.transaction([&] {
     db.put_result(k_relations_stage, "", shash, collection_hash(rows), rel.dump());
     db.set_meta("analysis_settings", shash);
@@ -130,7 +166,11 @@ CollectionAnalysis load_analysis(const Database& db) {
   if (!blob)
     throw UsageError(db.path().string() +
                      ": the analysis is out of date (shapes changed); run `partsynth analyze`");
-  const nlohmann::json rel = nlohmann::json::parse(*blob);
+  nlohmann::json rel;
+  JsonProblem problem;
+  if (!try_parse_bounded_json(*blob, rel, problem))
+    throw StoreError(db.path().string() + ": stored relations are not valid JSON: " +
+                     problem.message + " (run `partsynth analyze`)");
   a.standardized = rel.at("standardized");
   for (const auto& r : rel.at("relations")) a.relations.push_back(relation_from_json(r));
   a.shape_names.reserve(rows.size());

@@ -19,11 +19,16 @@ struct AnalyzeReport {
 /// Compute (in parallel over shapes) every shape graph that is missing or stale, store them in
 /// batches, then fit and store the relations. Shapes that are not fully labeled are analyzed with
 /// their labeled faces only and reported. Interrupting leaves finished batches stored.
+/// A non-finite value is never stored (JSON cannot hold it and every later read would fail):
+/// a shape whose graph or features come out NaN or infinite is an InputError naming the shape
+/// and the value's JSON pointer; a non-finite relation is an internal Error. Either way the
+/// batch with the bad value and the relations are not written.
 AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options,
                                Progress* progress = nullptr);
 
 /// Load the stored analysis (graphs, features, relations) of a database.
-/// @throws UsageError when the database has not been analyzed (or is stale: shapes changed since).
+/// @throws UsageError when the database has not been analyzed (or is stale: shapes changed since),
+/// StoreError when a stored result cannot be read.
 CollectionAnalysis load_analysis(const Database& db);
 
 /// Stage names in the result table.

@@ -1,11 +1,15 @@
 #include "partsynth/store/import_collection.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 #include <string>
 #include <unordered_set>
 #include <vector>
 
 #include "partsynth/core/error.h"
+#include "partsynth/core/name_check.h"
 
 namespace partsynth {
 namespace {
@@ -47,9 +51,16 @@ const Shape& reindexed(const Shape& s, const std::vector<int>& map, bool identit
 ImportReport import_collection(Database& db, const Collection& collection, Progress* progress) {
   {
     std::unordered_set<std::string> names;
-    for (const Shape& s : collection.shapes)
+    for (size_t i = 0; i < collection.shapes.size(); ++i) {
+      const Shape& s = collection.shapes[i];
+      check_name(s.name, s.source_path.empty() ? "import" : s.source_path,
+                 "shape " + std::to_string(i), "shape name");
       if (!names.insert(s.name).second)
         throw UsageError("the collection has two shapes named " + s.name);
+    }
+    for (size_t i = 0; i < collection.labels.names.size(); ++i)
+      check_name(collection.labels.names[i], "import", "label " + std::to_string(i), "label name");
+    check_name(collection.family, "import", "family", "family name");
   }
   ImportReport report;
   std::vector<int> map;
@@ -81,6 +92,46 @@ ImportReport import_collection(Database& db, const Collection& collection, Progr
     // Advance only after the batch committed.
     first = false;
     next = std::min(n, next + k_import_batch_size);
+  }
+  return report;
+}
+
+ImportReport import_collection_file(const std::filesystem::path& file, const Collection& collection,
+                                    Progress* progress) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  ImportReport report;
+  if (fs::exists(file, ec)) {
+    Database db = Database::open(file);
+    db.transaction([&] { report = import_collection(db, collection, progress); });
+    return report;
+  }
+  const fs::path parent = file.parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    throw StoreError(file.string() + ": cannot create: folder " + parent.string() +
+                     " does not exist");
+  std::string temp_name = ".";  // (appended, not "." + ...: GCC 12 warns falsely, -Wrestrict)
+  temp_name += file.filename().string();
+  temp_name += ".importing-";
+  temp_name += std::to_string(::getpid());
+  const fs::path temp = parent / temp_name;
+  const auto remove_temp = [&] {
+    for (const char* suffix : {"", "-wal", "-shm", "-journal"})
+      fs::remove(fs::path(temp.string() + suffix), ec);
+  };
+  remove_temp();  // left by an earlier process with the same id
+  try {
+    {
+      Database db = Database::create_or_open(temp);
+      db.transaction([&] { report = import_collection(db, collection, progress); });
+    }  // closed: SQLite checkpoints the WAL into the file and removes it
+    fs::rename(temp, file, ec);
+    if (ec)
+      throw StoreError(file.string() +
+                       ": cannot create: renaming the imported database failed: " + ec.message());
+  } catch (...) {
+    remove_temp();
+    throw;
   }
   return report;
 }

@@ -22,10 +22,24 @@ inline constexpr int k_import_batch_size = 16;
 /// Labels are merged by name in the first transaction: labels already in the database keep
 /// their ids (and colors), new ones are appended; each shape's labels are re-indexed to the
 /// merged ids before it is written. meta "family" is set from collection.family when absent.
-/// Ticks `progress` (may be null) once per shape. Throws InputError for a shape whose label
-/// index is outside the collection's label set (or that put_shape rejects), UsageError when two
-/// shapes share a name; batches committed before the error stay written.
+/// Ticks `progress` (may be null) once per shape. Throws InputError, before writing anything, for
+/// a shape, label or family name that fails check_name, and for a shape whose label index is
+/// outside the collection's label set (or that put_shape rejects); UsageError when two shapes
+/// share a name; batches committed before the error stay written (import_collection_file is
+/// all or nothing).
 ImportReport import_collection(Database& db, const Collection& collection,
                                Progress* progress = nullptr);
+
+/// import_collection into the database file `file`, all or nothing:
+/// - `file` does not exist: the shapes go into a new temporary database
+///   ".<file name>.importing-<pid>" in the same folder, renamed to `file` once complete and
+///   closed. A process killed before leaves no database at `file` (only that hidden temporary
+///   file); any error removes the temporary file.
+/// - `file` exists: the whole import is one transaction, so an error or a kill leaves the
+///   database exactly as it was.
+/// Throws what Database::create_or_open and import_collection throw, StoreError when the
+/// temporary file cannot be renamed.
+ImportReport import_collection_file(const std::filesystem::path& file, const Collection& collection,
+                                    Progress* progress = nullptr);
 
 }  // namespace partsynth
