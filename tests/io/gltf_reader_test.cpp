@@ -167,7 +167,9 @@ TEST(GltfReader, GlbBufferUriToPasswdIsRefusedAndNeverEchoed) {
                         "GLB's own binary chunk are read)");
     std::error_code ec;
     const auto size = std::filesystem::file_size("/etc/passwd", ec);
-    if (!ec) EXPECT_EQ(what.find(std::to_string(size)), std::string::npos) << what;
+    if (!ec) {
+      EXPECT_EQ(what.find(std::to_string(size)), std::string::npos) << what;
+    }
   }
 }
 
