@@ -12,9 +12,13 @@ endif()
 option(PARTSYNTH_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(PARTSYNTH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PARTSYNTH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(PARTSYNTH_FUZZ "Instrument the libraries for libFuzzer and build fuzz/ (clang; docs/FUZZING.md)" OFF)
 
 include(cmake/dependencies.cmake)
 include(cmake/stages.cmake)
+if(PARTSYNTH_FUZZ)
+  include(cmake/fuzzing.cmake)
+endif()
 
 # Library stages, in dependency order (imports go one way: core <- io/store/... <- apps).
 partsynth_stage(core     DEPS Eigen3::Eigen nlohmann_json::nlohmann_json)
@@ -37,4 +41,6 @@ endif()
 if(PARTSYNTH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-
+if(PARTSYNTH_FUZZ)
+  add_subdirectory(fuzz)
+endif()

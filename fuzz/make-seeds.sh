@@ -1,0 +1,108 @@
+#!/usr/bin/env bash
+# Seed corpora for the fuzzers (fuzz/), generated from the built-in sample families: for each
+# family one shape as OBJ (written by `partsynth sample`), PLY and GLB (`partsynth export`), OFF
+# (converted from the OBJ here) and .gltf with a data: URI (converted from the GLB), its .seg,
+# a label-name CSV, the sample's manifest.json, plus the example synthesis script and one
+# script per operation. Nothing binary is committed.
+# Usage: fuzz/make-seeds.sh PARTSYNTH_BINARY OUTPUT_FOLDER
+set -euo pipefail
+bin=$1
+out=$2
+src=$(cd "$(dirname "$0")/.." && pwd)
+python=/usr/bin/python3
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+rm -rf "$out"
+mkdir -p "$out"/{off,obj,ply,gltf,seg,label_csv,manifest,synth_script}
+
+for fam in chairs vases candelabra airplanes; do
+  "$bin" --quiet sample --family "$fam" --count 2 --resolution 6 --seed 3 -o "$work/$fam" >/dev/null
+  "$bin" --quiet import "$work/$fam" -o "$work/$fam.psdb" >/dev/null
+  shape=$(ls "$work/$fam/shapes" | head -1)
+  shape=${shape%.obj}
+  cp "$work/$fam/shapes/$shape.obj" "$out/obj/$fam.obj"
+  cp "$work/$fam/gt/$shape.seg" "$out/seg/$fam.seg"
+  cp "$work/$fam/manifest.json" "$out/manifest/$fam.json"
+  "$bin" --quiet export "$work/$fam.psdb" -s "$shape" -o "$out/ply/$fam.ply" >/dev/null
+  "$bin" --quiet export "$work/$fam.psdb" -s "$shape" -o "$out/gltf/$fam.glb" >/dev/null
+  # OFF from the OBJ's vertices and faces (1-based "f a b c" to 0-based "3 a b c").
+  awk '$1 == "v" { v[nv++] = $2 " " $3 " " $4 }
+       $1 == "f" { s = NF - 1; for (i = 2; i <= NF; i++) { split($i, p, "/"); s = s " " (p[1] - 1) }
+                   f[nf++] = s }
+       END { print "OFF"; print nv, nf, 0; for (i = 0; i < nv; i++) print v[i];
+             for (i = 0; i < nf; i++) print f[i] }' "$out/obj/$fam.obj" >"$out/off/$fam.off"
+  "$python" - "$out/gltf/$fam.glb" "$out/gltf/$fam.gltf" "$out/manifest/$fam.json" \
+      "$out/seg/$fam.seg" "$shape" "$out/label_csv/$fam.csv" <<'PY'
+import base64, json, struct, sys
+glb, gltf, manifest, seg, shape, csv = sys.argv[1:]
+data = open(glb, "rb").read()
+jlen = struct.unpack_from("<I", data, 12)[0]
+doc = json.loads(data[20:20 + jlen])
+blen = struct.unpack_from("<I", data, 20 + jlen)[0]
+binary = data[28 + jlen:28 + jlen + blen]
+doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64.b64encode(binary).decode()
+open(gltf, "w").write(json.dumps(doc))
+names = [l["name"] for l in json.load(open(manifest))["labels"]]
+used = sorted({int(x) for x in open(seg).read().split() if int(x) >= 0})
+with open(csv, "w") as f:
+    f.write("shape,label,name\n")
+    for r in used:
+        f.write('%s,%d,"%s"\n' % (shape, r, names[r]))
+PY
+done
+
+# Small hand-made variants the samples do not produce: ascii and big-endian PLY, OFF with colors.
+cat >"$out/ply/ascii.ply" <<'PLY'
+ply
+format ascii 1.0
+comment partsynth-label 0 seat
+element vertex 4
+property float x
+property float y
+property float z
+element face 4
+property list uchar int vertex_indices
+property int label
+property int component
+end_header
+0 0 0
+1 0 0
+0 1 0
+0 0 1
+3 0 2 1 0 0
+3 0 1 3 0 0
+3 0 3 2 -1 1
+3 1 2 3 -1 1
+PLY
+"$python" - "$out/ply/big_endian.ply" <<'PY'
+import struct, sys
+head = (b"ply\nformat binary_big_endian 1.0\nelement vertex 3\nproperty double x\n"
+        b"property double y\nproperty double z\nelement face 1\n"
+        b"property list uchar uint vertex_indices\nproperty short label\nend_header\n")
+body = struct.pack(">9d", 0, 0, 0, 1, 0, 0, 0, 1, 0) + struct.pack(">B3Ih", 3, 0, 1, 2, 0)
+open(sys.argv[1], "wb").write(head + body)
+PY
+printf 'COFF\n# a comment\n4 2 0\n0 0 0 1 0 0 1\n1 0 0 1 0 0 1\n0 1 0 1 0 0 1\n1 1 0 1 0 0 1\n4 0 1 3 2\n3 0 1 2\n' \
+    >"$out/off/quad_colors.off"
+
+cp "$src"/docs/examples/*.json "$out/synth_script/"
+ops='{"op": "select_shape", "shape": "chairs_0001"}
+{"op": "select_edge", "edge": [0, 1]}
+{"op": "set_parameters", "values": [0.5, 0.25], "delta": [0.1]}
+{"op": "gizmo", "translate": [1, 2, 3], "rotate": {"axis": [0, 1, 0], "degrees": 30}, "scale": 1.5}
+{"op": "gizmo", "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]}
+{"op": "best_fit", "all_relations": false, "omega": 1.5, "k": 3, "exclude_self": false}
+{"op": "copy_part", "part": "last", "to": "seat", "translate": [0, 0.1, 0], "label": "arm"}
+{"op": "relabel_part", "part": 2, "label": "back"}
+{"op": "delete_edge", "edge": "legs:seat"}
+{"op": "delete_part", "part": "legs"}
+{"op": "exchange", "shape": "chairs_0002", "donor_edge": 1, "replace_symmetric": true, "scale": "fit"}
+{"op": "undo", "count": 2}
+{"op": "redo"}
+{"op": "export", "path": "out.glb"}'
+i=0
+while IFS= read -r step; do
+  printf '{"version": 1, "steps": [%s]}\n' "$step" >"$out/synth_script/op_$i.json"
+  i=$((i + 1))
+done <<<"$ops"
+echo "seeds in $out: $(find "$out" -type f | wc -l) files"
