@@ -8,8 +8,9 @@ WERROR ?= OFF
 SERVE  ?= 1
 CMAKE_FLAGS ?=
 CMAKE_CONFIGURE = cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPARTSYNTH_WERROR=$(WERROR)
+FUZZ_SECONDS ?= 60
 
-.PHONY: all deps deps-demo configure configure-demo build build-demo test demo bench sanitize clean
+.PHONY: all deps deps-demo configure configure-demo build build-demo test demo bench sanitize fuzz clean
 
 all: build
 
@@ -51,6 +52,12 @@ sanitize: deps
 
 bench: build
 	@BUILD=$(BUILD) bash tools/bench.sh
+
+# libFuzzer targets (fuzz/, docs/FUZZING.md): each runs FUZZ_SECONDS seconds; fails on any crash.
+fuzz: build
+	@command -v clang++-14 >/dev/null && dpkg -s libfuzzer-14-dev >/dev/null 2>&1 || \
+	  (apt-get update && apt-get install -y clang-14 libfuzzer-14-dev)
+	@BUILD=$(BUILD) JOBS=$(JOBS) FUZZ_SECONDS=$(FUZZ_SECONDS) bash tools/fuzz.sh
 
 clean:
 	rm -rf $(BUILD) $(SANITIZE_BUILD)
