@@ -23,9 +23,13 @@ void analyze_job(ServerState& state, JobProgress& progress) {
   AnalysisOptions options;
   options.features = state.collection.features();
   AnalyzeReport report;
-  {
-    // analyze_database ticks the counter once per shape (computed or reused).
+  // One transaction for the whole job (analyze_database's batches become savepoints): a cancel
+  // or a failure rolls every write back, so the database is left exactly as it was.
+  db.transaction([&] {
+    // analyze_database ticks the counter once per shape (computed or reused); a cancel reaches
+    // it at once, so the loop stops at its next tick.
     Progress counter("analyze", n, /*visible=*/false);
+    const ForwardCancel forward(progress, counter);
     ProgressWatch watch(counter, [&progress](long count, long total) {
       const double f = total > 0 ? std::min(1.0, static_cast<double>(count) / total) : 1.0;
       progress.report(k_shape_share * f,
@@ -34,7 +38,9 @@ void analyze_job(ServerState& state, JobProgress& progress) {
                                     : "fitting the relations");
     });
     report = analyze_database(db, options, &counter);
-  }
+    watch.stop();
+    progress.check_cancelled();  // a cancel while the relations were fitted: the last chance
+  });
   progress.report(0.95, "loading the analysis (" + std::to_string(report.computed) +
                             " computed, " + std::to_string(report.reused) + " reused)");
   state.collection.reload_context(db);

@@ -32,6 +32,17 @@ class JobRunner::Reporter : public JobProgress {
     return runner_.jobs_[id_].cancel_requested;
   }
 
+ protected:
+  void forward(const Progress& counter) override {
+    std::lock_guard<std::mutex> lock(runner_.mutex_);
+    runner_.counters_.push_back(&counter);
+    if (runner_.jobs_[id_].cancel_requested) counter.request_stop();
+  }
+  void forget(const Progress& counter) override {
+    std::lock_guard<std::mutex> lock(runner_.mutex_);
+    std::erase(runner_.counters_, &counter);
+  }
+
  private:
   JobRunner& runner_;
   std::string id_;
@@ -58,7 +69,7 @@ std::string JobRunner::start(const std::string& kind, Work work) {
     bool cancelled = false;
     try {
       work(reporter);
-    } catch (const JobCancelled&) {
+    } catch (const Cancelled&) {
       cancelled = true;
       error = "cancelled before anything was written";
     } catch (const std::exception& e) {
@@ -96,7 +107,11 @@ std::optional<JobStatus> JobRunner::cancel(const std::string& id) {
   std::lock_guard<std::mutex> lock(mutex_);
   const auto it = jobs_.find(id);
   if (it == jobs_.end()) return std::nullopt;
-  if (it->second.state == "running") it->second.cancel_requested = true;
+  if (it->second.state == "running") {
+    it->second.cancel_requested = true;
+    if (id == running_)
+      for (const Progress* counter : counters_) counter->request_stop();
+  }
   return it->second;
 }
 

@@ -9,6 +9,10 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <vector>
+
+#include "partsynth/core/error.h"
+#include "partsynth/core/progress.h"
 
 namespace partsynth::server {
 
@@ -19,16 +23,41 @@ class JobProgress {
   /// Progress in [0, 1] and a readable message ("analyzing 400 shapes").
   virtual void report(double fraction, const std::string& message) = 0;
   /// True once the job was asked to stop (DELETE /api/jobs/{id}); a job checks it between its
-  /// steps and throws JobCancelled before it writes anything.
+  /// steps and throws JobCancelled, and inside a step the cancel reaches the engine's Progress
+  /// counter (ForwardCancel), whose next tick throws Cancelled. A job's writes are one
+  /// transaction, so a cancelled job leaves the database as it was.
   virtual bool cancel_requested() const = 0;
   /// Throw JobCancelled when cancel_requested().
   void check_cancelled() const;
+
+ protected:
+  friend class ForwardCancel;
+  /// Forward a cancel to `counter` (at once when one was already asked for) until forget().
+  virtual void forward(const Progress& counter) = 0;
+  virtual void forget(const Progress& counter) = 0;
 };
 
-/// Thrown by a job that stops because it was cancelled: its state becomes "cancelled".
-class JobCancelled : public std::runtime_error {
+/// While alive, a cancel of the job is forwarded to `counter` the moment it is asked for
+/// (Progress::request_stop): the engine loop that ticks the counter stops at its next tick.
+class ForwardCancel {
  public:
-  JobCancelled() : std::runtime_error("cancelled") {}
+  ForwardCancel(JobProgress& job, const Progress& counter) : job_(job), counter_(counter) {
+    job_.forward(counter_);
+  }
+  ~ForwardCancel() { job_.forget(counter_); }
+  ForwardCancel(const ForwardCancel&) = delete;
+  ForwardCancel& operator=(const ForwardCancel&) = delete;
+
+ private:
+  JobProgress& job_;
+  const Progress& counter_;
+};
+
+/// Thrown by a job that stops because it was cancelled: its state becomes "cancelled" (as for
+/// any partsynth::Cancelled, e.g. from an engine loop's Progress::tick).
+class JobCancelled : public Cancelled {
+ public:
+  JobCancelled() : Cancelled("cancelled") {}
 };
 
 /// A job's status as GET /api/jobs/{id} answers it.
@@ -55,7 +84,7 @@ class JobRunner {
   JobRunner& operator=(const JobRunner&) = delete;
 
   /// Start `work` as a job of `kind` on its own thread; returns the job id. An exception thrown
-  /// by `work` fails the job with its message (JobCancelled: state "cancelled"). A job that
+  /// by `work` fails the job with its message (Cancelled: state "cancelled"). A job that
   /// ends normally is "done" at progress 1 with message "done", or with its last message when
   /// it reported progress 1 itself (a summary). @throws HttpError 409 while another job runs.
   std::string start(const std::string& kind, Work work);
@@ -74,6 +103,7 @@ class JobRunner {
   mutable std::mutex mutex_;
   std::map<std::string, JobStatus> jobs_;  ///< every job of this server (a few per session)
   std::string running_;                    ///< id of the running job, "" when idle
+  std::vector<const Progress*> counters_;  ///< the running job's counters a cancel reaches
   std::thread thread_;
 };
 

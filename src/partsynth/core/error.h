@@ -36,4 +36,11 @@ class StoreError : public Error {
   using Error::Error;
 };
 
+/// Work that stopped because its caller asked it to (a cancelled server job, see Progress::
+/// request_stop): not a failure of the input or the program.
+class Cancelled : public Error {
+ public:
+  using Error::Error;
+};
+
 }  // namespace partsynth

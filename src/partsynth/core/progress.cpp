@@ -1,5 +1,7 @@
 #include "partsynth/core/progress.h"
 
+#include "partsynth/core/error.h"
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -25,6 +27,7 @@ Progress::Progress(std::string label, long total, bool visible)
 Progress::~Progress() { done(); }
 
 void Progress::tick(long n) {
+  if (stop_requested()) throw Cancelled(label_ + ": stopped on request");
   count_ += n;
   if (active_) draw(false);
 }

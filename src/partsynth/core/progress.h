@@ -1,6 +1,7 @@
 #pragma once
 /// A progress counter for loops over shapes, drawn as a bar on stderr only when stderr is a TTY
-/// and not quiet. Its count is readable from any thread (the server's job status polls it).
+/// and not quiet. Its count is readable from any thread (the server's job status polls it), and
+/// an observer can ask the loop that ticks it to stop (the server's job cancel).
 #include <atomic>
 #include <chrono>
 #include <string>
@@ -18,8 +19,14 @@ class Progress {
   ~Progress();
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
-  /// Advance by n steps (thread-safe).
+  /// Advance by n steps (thread-safe). @throws Cancelled once request_stop() was called, so the
+  /// loop that ticks stops at its next step (its transactions roll back as on any error).
   void tick(long n = 1);
+  /// Ask the loop ticking this counter to stop at its next tick() (thread-safe). Const: an
+  /// observer that only watches the counter (a job's progress watcher) may ask.
+  void request_stop() const { stop_.store(true, std::memory_order_relaxed); }
+  /// True once request_stop() was called.
+  bool stop_requested() const { return stop_.load(std::memory_order_relaxed); }
   /// Finish the bar (also done by the destructor).
   void done();
   /// Steps counted so far (thread-safe; may exceed total() when a caller over-ticks).
@@ -34,6 +41,7 @@ class Progress {
   std::string label_;
   long total_;
   std::atomic<long> count_{0};
+  mutable std::atomic<bool> stop_{false};
   bool active_;
   bool finished_ = false;
   std::chrono::steady_clock::time_point last_draw_;
