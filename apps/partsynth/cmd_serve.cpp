@@ -1,7 +1,8 @@
-// `partsynth serve DB [--host H] [--port P] [--web DIR] [--node-modules DIR]`: the HTTP server of
-// the browser viewer (docs/API.md; thesis §5.4's interface over §4.4–4.5's exploration and
-// synthesis). Prints one line "serving http://HOST:PORT/" once it listens; SIGINT / SIGTERM stop
-// it cleanly.
+// `partsynth serve DB [--host H] [--port P] [--token T] [--web DIR] [--node-modules DIR]`: the
+// HTTP server of the browser viewer (docs/API.md; thesis §5.4's interface over §4.4–4.5's
+// exploration and synthesis). Prints one line "serving http://HOST:PORT/?token=TOKEN" once it
+// listens (the token is generated unless --token or PARTSYNTH_TOKEN gives one; a non-loopback
+// --host needs one: docs/API.md "Trust model"); SIGINT / SIGTERM stop it cleanly.
 #include <pthread.h>
 #include <signal.h>
 #include <time.h>
@@ -44,6 +45,7 @@ class BlockStopSignals {
 };
 
 int run_serve(ServeSettings& s, const GlobalOptions& global) {
+  server::check_trust_settings(s.options.host, s.options.token);  // before any file is made
   s.options.features.up = parse_up_axis(s.up);
   if (!std::filesystem::exists(s.options.db)) {
     Database::create_or_open(s.options.db);  // an empty collection to upload shapes into
@@ -95,6 +97,10 @@ void add_serve_command(CLI::App& root, const GlobalOptions& global, Action& acti
   cmd->add_option("--port", s->options.port, "Port (0: any free port)")
       ->capture_default_str()
       ->check(CLI::Range(0, 65535));
+  cmd->add_option("--token", s->options.token,
+                  "Access token the API requires (default: a random one, printed in the URL; "
+                  "required with a non-loopback --host)")
+      ->envname("PARTSYNTH_TOKEN");
   cmd->add_option("--web", s->options.web_dir, "Viewer folder (default: the source tree's web/)");
   cmd->add_option("--node-modules", s->options.node_modules_dir,
                   "node_modules with three.js (default: the source tree's)");

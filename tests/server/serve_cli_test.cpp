@@ -1,11 +1,13 @@
-// `partsynth serve` as a user runs it (the built binary): the "serving URL" line, a request,
-// SIGTERM/SIGINT stopping it with exit 0, and the errors for a non-database file and a busy port.
+// `partsynth serve` as a user runs it (the built binary): the "serving URL?token=" line, a
+// request, SIGTERM/SIGINT stopping it with exit 0, a token from PARTSYNTH_TOKEN, and the errors
+// for a non-database file and a busy port.
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -76,9 +78,12 @@ TEST(ServeCli, PrintsTheUrlServesAndStopsOnSignals) {
     ServeProcess p({testing::sample_db(true).string(), "--port", "0"});
     const std::string first = p.line();
     std::smatch m;
-    ASSERT_TRUE(std::regex_match(first, m, std::regex(R"(serving http://127\.0\.0\.1:(\d+)/\n)")))
+    ASSERT_TRUE(std::regex_match(
+        first, m, std::regex(R"(serving http://127\.0\.0\.1:(\d+)/\?token=([0-9a-f]{32})\n)")))
         << first;
     httplib::Client c("127.0.0.1", std::stoi(m[1]));
+    EXPECT_EQ(c.Get("/api/collection")->status, 401) << "the API needs the announced token";
+    c.set_bearer_token_auth(m[2]);
     const auto r = c.Get("/api/collection");
     ASSERT_TRUE(r);
     EXPECT_EQ(r->status, 200);
@@ -86,6 +91,24 @@ TEST(ServeCli, PrintsTheUrlServesAndStopsOnSignals) {
     EXPECT_EQ(p.stop(sig), 0) << "signal " << sig;
     EXPECT_EQ(p.line(), "") << "exactly one line on stdout";
   }
+}
+
+TEST(ServeCli, TakesItsTokenFromTheEnvironmentForANetworkHost) {
+  REQUIRE_BINARY();
+  const std::string token = "given-token_0123456789";
+  setenv("PARTSYNTH_TOKEN", token.c_str(), 1);  // the child inherits it; not on its command line
+  ServeProcess p({testing::sample_db(true).string(), "--host", "0.0.0.0", "--port", "0"});
+  unsetenv("PARTSYNTH_TOKEN");
+  const std::string first = p.line();
+  std::smatch m;
+  ASSERT_TRUE(std::regex_match(first, m, std::regex(R"(serving http://0\.0\.0\.0:(\d+)/\?token=(.*)\n)")))
+      << first;
+  EXPECT_EQ(m[2], token);
+  httplib::Client c("127.0.0.1", std::stoi(m[1]));
+  EXPECT_EQ(c.Get("/api/collection")->status, 401);
+  c.set_bearer_token_auth(token);
+  EXPECT_EQ(c.Get("/api/collection")->status, 200);
+  EXPECT_EQ(p.stop(SIGTERM), 0);
 }
 
 TEST(ServeCli, RefusesNonDatabasesAndBusyPorts) {

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -70,21 +71,31 @@ inline std::filesystem::path db_copy(bool analyzed) {
   return f;
 }
 
-/// A server on 127.0.0.1 and a free port, answering on its own thread until destroyed.
+/// A server on 127.0.0.1 and a free port, answering on its own thread until destroyed; its
+/// client() sends the server's access token with every request (docs/API.md "Trust model").
 class TestServer {
  public:
-  explicit TestServer(const std::filesystem::path& db) {
+  /// `configure` may change the options (limits, timeouts) before the server starts.
+  explicit TestServer(const std::filesystem::path& db,
+                      const std::function<void(server::ServerOptions&)>& configure = {}) {
     server::ServerOptions o;
     o.db = db;
     o.port = 0;
     o.web_dir = std::filesystem::path(PARTSYNTH_SOURCE_DIR) / "web";
     o.node_modules_dir = std::filesystem::path(PARTSYNTH_SOURCE_DIR) / "node_modules";
+    if (configure) configure(o);
     server_ = std::make_unique<server::ViewerServer>(o);
     port_ = server_->bind();
     thread_ = std::thread([this] { server_->listen(); });
     while (!server_->running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    client_ = std::make_unique<httplib::Client>("127.0.0.1", port_);
-    client_->set_read_timeout(120, 0);
+    client_ = new_client();
+  }
+  /// Another client of the server, with the token (each has its own connection).
+  std::unique_ptr<httplib::Client> new_client() const {
+    auto c = std::make_unique<httplib::Client>("127.0.0.1", port_);
+    c->set_read_timeout(120, 0);
+    c->set_bearer_token_auth(server_->token());
+    return c;
   }
   ~TestServer() {
     server_->stop();
@@ -93,6 +104,7 @@ class TestServer {
   httplib::Client& client() { return *client_; }
   server::ViewerServer& server() { return *server_; }
   int port() const { return port_; }
+  const std::string& token() const { return server_->token(); }
 
  private:
   std::unique_ptr<server::ViewerServer> server_;

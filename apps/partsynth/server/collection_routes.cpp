@@ -1,7 +1,6 @@
 // The collection side of docs/API.md: the collection answer, shape meshes, shape upload and
 // delete, and the label editing of the co-analysis panel (thesis §5.4). Writes are transactions.
 #include <algorithm>
-#include <fstream>
 #include <set>
 
 #include "partsynth/core/error.h"
@@ -10,7 +9,6 @@
 #include "server/collection_json.h"
 #include "server/routes.h"
 #include "server/shape_mesh.h"
-#include "server/temp_folder.h"
 
 namespace partsynth::server {
 namespace {
@@ -54,25 +52,8 @@ void upload_shape(ServerState& state, const httplib::Request& req, httplib::Resp
   if (req.body.empty()) throw HttpError(400, "the body must be the mesh file's bytes");
   Database db = state.collection.open();
   if (db.find_shape(name)) throw HttpError(409, "the collection already has a shape " + name);
-  // The readers work on files: parse a private copy named like the shape.
-  const TempFolder tmp;
-  const auto file = tmp.path() / (name + "." + format);
-  {
-    std::ofstream out(file, std::ios::binary);
-    out.write(req.body.data(), static_cast<std::streamsize>(req.body.size()));
-    if (!out) throw HttpError(500, "cannot write a temporary file");
-  }
-  MeshFile mesh;
-  try {
-    mesh = read_mesh_file(file);
-  } catch (const InputError& e) {
-    // The reader names the private copy: name the upload instead.
-    std::string msg = e.what();
-    const std::string copy = file.string();
-    for (size_t at; (at = msg.find(copy)) != std::string::npos;)
-      msg.replace(at, copy.size(), name + "." + format);
-    throw HttpError(400, msg);
-  }
+  // Read on the upload reader's thread, within its time budget.
+  MeshFile mesh = state.uploads.read(name, format, req.body);
   mesh.shape.name = name;
   mesh.shape.source_path.clear();
   Collection c;
@@ -123,6 +104,7 @@ void paint_labels(ServerState& state, const httplib::Request& req, httplib::Resp
 
 /// POST /api/labels {"name"}: a new label, with the next palette color.
 void add_label(ServerState& state, const httplib::Request& req, httplib::Response& res) {
+  require_no_job(state);  // a job's writes are one transaction that holds the write lock
   const json body = parse_json_body(req);
   if (!body.is_object() || !body.contains("name") || !body["name"].is_string() ||
       body["name"].get<std::string>().empty() || body.size() != 1)
@@ -163,7 +145,7 @@ void add_collection_routes(Router& router, ServerState& state) {
       [&state](const httplib::Request& req, httplib::Response& res) {
         upload_shape(state, req, res);
       },
-      k_mesh_body_limit);
+      k_mesh_body_limit, BodyType::octets);
   router.add("DELETE", R"(/api/shapes/(\d+))",
              [&state](const httplib::Request& req, httplib::Response& res) {
                require_no_job(state);

@@ -1,5 +1,7 @@
 #include "server/router.h"
 
+#include <cctype>
+#include <charconv>
 #include <exception>
 
 #include "partsynth/core/error.h"
@@ -25,8 +27,8 @@ void Router::guarded(const httplib::Request& req, httplib::Response& res, const 
 }
 
 void Router::add(const std::string& method, const std::string& pattern, Handler handler,
-                 size_t body_limit) {
-  routes_->push_back({method, std::regex(pattern)});
+                 size_t body_limit, BodyType body_type) {
+  routes_->push_back({method, std::regex(pattern), body_limit, body_type});
   auto wrapped = [handler = std::move(handler), body_limit](const httplib::Request& req,
                                                             httplib::Response& res) {
     guarded(req, res, [&](const httplib::Request& r, httplib::Response& s) {
@@ -42,6 +44,55 @@ void Router::add(const std::string& method, const std::string& pattern, Handler 
   else if (method == "PUT") http_.Put(pattern, wrapped);
   else if (method == "DELETE") http_.Delete(pattern, wrapped);
   else throw std::logic_error("Router: unsupported method " + method);
+}
+
+namespace {
+
+/// The media type of a Content-Type value: lowercase, without parameters ("; charset=utf-8").
+std::string media_type(const std::string& content_type) {
+  std::string t = content_type.substr(0, content_type.find(';'));
+  const auto first = t.find_first_not_of(" \t");
+  const auto last = t.find_last_not_of(" \t");
+  t = first == std::string::npos ? "" : t.substr(first, last - first + 1);
+  for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return t;
+}
+
+}  // namespace
+
+Router::BodyCheck Router::body_check() const {
+  return [routes = routes_](const httplib::Request& req) {
+    const bool chunked = req.has_header("Transfer-Encoding");
+    const std::string length_text = req.get_header_value("Content-Length");
+    unsigned long long length = 0;
+    if (!length_text.empty()) {
+      const auto [end, ec] = std::from_chars(length_text.data(),
+                                             length_text.data() + length_text.size(), length);
+      if (ec != std::errc() || end != length_text.data() + length_text.size())
+        throw HttpError(400, "Content-Length '" + length_text + "' is not a byte count");
+    }
+    if (!chunked && length == 0) return;  // no body: nothing to check
+    const Route* route = nullptr;
+    for (const Route& r : *routes)
+      if (r.method == req.method && std::regex_match(req.path, r.pattern)) {
+        route = &r;
+        break;
+      }
+    if (!route) return;
+    const bool json = route->body_type == BodyType::json;
+    const char* wanted = json ? "application/json" : "application/octet-stream";
+    const std::string given = req.get_header_value("Content-Type");
+    if (media_type(given) != wanted)
+      throw HttpError(415, req.method + " " + req.path + " takes " +
+                               (json ? "a JSON body" : "the file's bytes") +
+                               " with Content-Type: " + wanted + ", not " +
+                               (given.empty() ? "a body without a Content-Type"
+                                              : "'" + given.substr(0, 100) + "'"));
+    if (length > route->body_limit)
+      throw HttpError(413, "the request body has " + std::to_string(length) +
+                               " bytes, this endpoint takes at most " +
+                               std::to_string(route->body_limit));
+  };
 }
 
 void Router::finish(std::function<bool(const httplib::Request&, httplib::Response&)> static_get) {

@@ -2,8 +2,12 @@
 
 #include <sys/socket.h>
 
+#include <algorithm>
+#include <chrono>
+
 #include "partsynth/core/error.h"
 #include "partsynth/io/file_bytes.h"
+#include "server/access_token.h"
 #include "server/routes.h"
 
 namespace partsynth::server {
@@ -14,7 +18,8 @@ std::filesystem::path default_node_modules_dir() { return PARTSYNTH_NODE_MODULES
 ServerState::ServerState(const ServerOptions& o)
     : collection(o.db, o.features),
       files(o.web_dir.empty() ? default_web_dir() : o.web_dir,
-            o.node_modules_dir.empty() ? default_node_modules_dir() : o.node_modules_dir) {}
+            o.node_modules_dir.empty() ? default_node_modules_dir() : o.node_modules_dir),
+      uploads(o.upload_read_time) {}
 
 namespace {
 
@@ -37,15 +42,32 @@ bool serve_static(StaticFiles& files, const httplib::Request& req, httplib::Resp
   return true;
 }
 
+/// The settings checked, and the token generated when none is given.
+ServerOptions checked(ServerOptions o) {
+  check_trust_settings(o.host, o.token);
+  if (o.token.empty()) o.token = generate_access_token();
+  if (o.threads <= static_cast<size_t>(std::max(o.clients.connections, 1)))
+    throw UsageError("the server needs more worker threads (" + std::to_string(o.threads) +
+                     ") than connections one client may hold (" +
+                     std::to_string(o.clients.connections) + ")");
+  return o;
+}
+
 }  // namespace
 
 ViewerServer::ViewerServer(ServerOptions options)
-    : options_(std::move(options)), state_(std::make_unique<ServerState>(options_)) {
+    : options_(checked(std::move(options))),
+      state_(std::make_unique<ServerState>(options_)),
+      clients_(options_.clients),
+      http_(options_.timeouts, clients_, options_.threads) {
   http_.set_payload_max_length(k_mesh_body_limit);
   // A slider streams small requests: without TCP_NODELAY each answer waits for a delayed ACK
   // (~40 ms), and httplib's default of 5 requests per connection keeps reconnecting.
   http_.set_tcp_nodelay(true);
   http_.set_keep_alive_max_count(10000);
+  // Announced in the Keep-Alive header; the ConnectionStream enforces it.
+  http_.set_keep_alive_timeout(std::max<time_t>(
+      1, std::chrono::duration_cast<std::chrono::seconds>(options_.timeouts.keep_alive).count()));
   // httplib's default also sets SO_REUSEPORT, which lets a second server share a busy port
   // silently; SO_REUSEADDR alone still allows a quick restart.
   http_.set_socket_options([](socket_t sock) {
@@ -59,6 +81,16 @@ ViewerServer::ViewerServer(ServerOptions options)
   add_coanalysis_routes(router, *state_);
   router.finish([this](const httplib::Request& req, httplib::Response& res) {
     return serve_static(state_->files, req, res);
+  });
+  // Rate, Host, Origin, token and body type: before routing and before the body is read.
+  guard_ = std::make_unique<RequestGuard>(options_.host, options_.token, clients_,
+                                          router.body_check());
+  http_.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+    return (*guard_)(req, res);
+  });
+  http_.set_expect_100_continue_handler([this](const httplib::Request& req,
+                                               httplib::Response& res) {
+    return guard_->expect_continue(req, res);
   });
   // Errors httplib answers itself (413 over the upload limit, 400 unparsable requests) and
   // exceptions that escaped a handler also get a JSON body.
@@ -86,6 +118,7 @@ int ViewerServer::bind() {
   if (port_ <= 0)
     throw UsageError("cannot listen on " + options_.host + ":" + std::to_string(options_.port) +
                      " (address in use or not available)");
+  guard_->set_port(port_);
   return port_;
 }
 
@@ -95,8 +128,12 @@ void ViewerServer::stop() {
   if (http_.is_running()) http_.stop();
 }
 
-std::string ViewerServer::url() const {
-  return "http://" + options_.host + ":" + std::to_string(port_) + "/";
+std::string ViewerServer::origin() const {
+  const std::string& h = options_.host;
+  return "http://" + (h.find(':') != std::string::npos ? "[" + h + "]" : h) + ":" +
+         std::to_string(port_);
 }
+
+std::string ViewerServer::url() const { return origin() + "/?token=" + options_.token; }
 
 }  // namespace partsynth::server

@@ -9,11 +9,16 @@
 #include "server/http.h"
 
 #include "partsynth/graph/spatial_features.h"
+#include "server/client_limits.h"
 #include "server/collection_state.h"
+#include "server/connection_stream.h"
 #include "server/encoded_mesh_cache.h"
+#include "server/http_server.h"
 #include "server/job_runner.h"
+#include "server/request_guard.h"
 #include "server/session_store.h"
 #include "server/static_files.h"
+#include "server/upload_reader.h"
 
 namespace partsynth::server {
 
@@ -24,6 +29,15 @@ struct ServerOptions {
   std::filesystem::path web_dir;          ///< empty: default_web_dir()
   std::filesystem::path node_modules_dir; ///< empty: default_node_modules_dir()
   SpatialFeatureOptions features;         ///< the settings the database is analyzed with (--up)
+  /// The access token every /api request must carry (docs/API.md "Trust model"); empty: a
+  /// random one is generated (allowed only on a loopback host, see check_trust_settings).
+  std::string token;
+  ClientLimitOptions clients;             ///< per-client connection and request-rate limits
+  ConnectionTimeouts timeouts;            ///< header / body / keep-alive deadlines
+  /// Worker threads: many more than a client may hold connections (clients.connections).
+  size_t threads = 96;
+  /// Longest time an uploaded mesh file may take to read (UploadReader).
+  std::chrono::milliseconds upload_read_time{20000};
 };
 
 /// The viewer folder and node_modules of the source tree this binary was built from.
@@ -37,13 +51,14 @@ struct ServerState {
   mutable EncodedMeshCache meshes;  ///< of `collection`'s shapes (thread-safe)
   SessionStore sessions;
   StaticFiles files;
+  UploadReader uploads;
   JobRunner jobs;  ///< last: its destructor waits for a job that still uses the others
 };
 
 class ViewerServer {
  public:
   /// Open the database (@throws StoreError when it is not a partsynth database) and set up
-  /// the routes.
+  /// the routes. @throws UsageError for settings check_trust_settings refuses.
   explicit ViewerServer(ServerOptions options);
   ~ViewerServer();
   ViewerServer(const ViewerServer&) = delete;
@@ -58,14 +73,20 @@ class ViewerServer {
   void stop();
   /// True while listen() answers requests.
   bool running() const { return http_.is_running(); }
-  /// "http://HOST:PORT/" once bound.
+  /// "http://HOST:PORT/?token=TOKEN" once bound: the page's URL with its access token.
   std::string url() const;
+  /// "http://HOST:PORT" once bound.
+  std::string origin() const;
+  /// The access token (given or generated).
+  const std::string& token() const { return options_.token; }
   ServerState& state() { return *state_; }
 
  private:
   ServerOptions options_;
   std::unique_ptr<ServerState> state_;
-  httplib::Server http_;
+  ClientLimits clients_;
+  HttpServer http_;
+  std::unique_ptr<RequestGuard> guard_;
   int port_ = -1;
 };
 
