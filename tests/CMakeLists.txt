@@ -65,6 +65,20 @@ partsynth_test_suite(server   DEPS partsynth_cli PkgConfig::HTTPLIB nlohmann_jso
 if(TARGET test_server)
   add_dependencies(test_server partsynth)
 endif()
+# Load and soak of `partsynth serve` (tests/load/server_load.cpp, docs/BENCHMARKS.md "Server load
+# and slow clients"): a benchmark program that `make bench` runs for 30 s with 50 clients
+# (tools/bench.sh); ctest runs a 4 s pass with 12 clients and the slow-client pass, which must
+# have no error and keep the probe under its bound.
+find_package(Threads REQUIRED)
+add_executable(server_load load/server_load.cpp)
+target_link_libraries(server_load PRIVATE partsynth_testing nlohmann_json::nlohmann_json
+                      Threads::Threads partsynth_warnings)
+add_dependencies(server_load partsynth)
+add_test(NAME server_load_short
+         COMMAND server_load --binary $<TARGET_FILE:partsynth> --seconds 4 --clients 12 --slow 8
+                 --shapes 40 --bound-ms 1000
+                 --scratch ${PROJECT_BINARY_DIR}/test-scratch/server-load-short)
+set_tests_properties(server_load_short PROPERTIES TIMEOUT 300 RESOURCE_LOCK server_load)
 # The SDF correlation test of test_features compares with CGAL::sdf_values (one file).
 if(TARGET test_features AND TARGET CGAL::CGAL)
   target_link_libraries(test_features PRIVATE CGAL::CGAL)

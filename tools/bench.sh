@@ -8,3 +8,9 @@ for b in "$BUILD"/bench/*_bench; do
   echo "== $b"
   "$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 done
+# Load and soak of `partsynth serve` (not a Google Benchmark program): 50 clients for 30 s.
+if [ -x "$BUILD/tests/server_load" ]; then
+  echo "== $BUILD/tests/server_load"
+  "$BUILD/tests/server_load" --binary "$BUILD/apps/partsynth/partsynth" --seconds 30 --clients 50 \
+    --slow 12 --shapes 60 --bound-ms 1000 --scratch "$BUILD/bench-scratch/server-load"
+fi

@@ -26,6 +26,8 @@ if "$PS" synth --help >/dev/null 2>&1 && [ -f docs/examples/chair.json ]; then
 fi
 echo "== done: outputs in $OUT/ =="
 if [ "$SERVE" = 1 ]; then
-  echo "== browse the collection: open http://127.0.0.1:8080/ (Ctrl-C stops the server) =="
+  # serve prints "serving http://127.0.0.1:8080/?token=..." (a fresh access token every start):
+  # that whole URL is the one to open (docs/API.md "Trust model").
+  echo "== browse the collection: open the URL on the next line (Ctrl-C stops the server) =="
   exec "$PS" serve "$OUT/chairs.psdb" --port 8080
 fi

@@ -46,7 +46,11 @@ export function makeCollection(bin, { count = 400 } = {}) {
   return { dir, db, seconds: (Date.now() - t0) / 1000 };
 }
 
-/** Start `partsynth serve DB --port 0`; resolves {url, proc, log} once it prints its URL. */
+/**
+ * Start `partsynth serve DB --port 0`; resolves {url, origin, token, proc, log} once it prints its
+ * URL ("serving http://HOST:PORT/?token=TOKEN": `url` is that page address with its access token,
+ * `origin` http://HOST:PORT; docs/API.md "Trust model").
+ */
 export function startServer(bin, db, { timeoutMs = 60000 } = {}) {
   return new Promise((resolve, reject) => {
     const proc = spawn(bin, ['serve', db, '--port', '0'], { stdio: ['ignore', 'pipe', 'pipe'] });
@@ -54,18 +58,18 @@ export function startServer(bin, db, { timeoutMs = 60000 } = {}) {
     let out = '';
     const timer = setTimeout(() => {
       proc.kill('SIGTERM');
-      reject(new Failure(`partsynth serve printed no 'serving http://HOST:PORT/' line within ${timeoutMs / 1000} s:\n${log.join('')}`));
+      reject(new Failure(`partsynth serve printed no 'serving http://HOST:PORT/?token=TOKEN' line within ${timeoutMs / 1000} s:\n${log.join('')}`));
     }, timeoutMs);
     const onData = (chunk) => {
       const s = chunk.toString();
       log.push(s);
       out += s;
-      const m = out.match(/serving (http:\/\/[^\s/]+(?::\d+)?\/)/);
+      const m = out.match(/serving ((http:\/\/[^\s/]+)\/\?token=([0-9a-f]+))\n/);
       if (m) {
         clearTimeout(timer);
         proc.stdout.off('data', onData);
         proc.stdout.on('data', (c) => log.push(c.toString()));
-        resolve({ url: m[1], proc, log });
+        resolve({ url: m[1], origin: m[2], token: m[3], proc, log });
       }
     };
     proc.stdout.on('data', onData);

@@ -31,6 +31,12 @@ async function scenario(context, url, sample) {
   const readyAt = await H(page, () => window.partsynth.readyAt);
   await idle(page);
   check(await page.locator('#panel-coanalysis').isVisible(), 'page loaded; the co-analysis placeholder is visible');
+  // The access token (docs/API.md "Trust model"): taken from the announced URL, gone from the
+  // address bar, kept for the tab; the API refuses a request without it.
+  check(!new URL(page.url()).searchParams.has('token') && await H(page, () => sessionStorage.getItem('partsynth.token')) === new URL(url).searchParams.get('token'),
+    `the page keeps the access token and removed it from the address bar (${page.url()})`);
+  const bare = await fetch(new URL('/api/collection', url));
+  check(bare.status === 401, `GET /api/collection without the token: ${bare.status}`);
   await shot(page, 'loaded');
 
   // Pick a chair with back, seat and legs and no arms through the collection panel (a real click).

@@ -6,6 +6,33 @@
 // awaits `session`). (Creating the WebGL context here as well was measured: no gain, the GPU
 // process start-up only moved from main.js to here.)
 (() => {
+  // The access token (docs/API.md "Trust model"): `partsynth serve` announces the page as
+  // /?token=TOKEN. Taken from the address once, kept in this tab's sessionStorage (a reload still
+  // has it), removed from the address bar (history, bookmarks and screen shares never show it),
+  // and sent with every fetch of the page to /api/ — boot.js runs before any other script, so
+  // api.js and everything else get it through the fetch wrapper below.
+  const TOKEN_KEY = 'partsynth.token';
+  let token = null;
+  try {
+    const url = new URL(location.href);
+    const given = url.searchParams.get('token');
+    if (given) {
+      sessionStorage.setItem(TOKEN_KEY, given);
+      url.searchParams.delete('token');
+      history.replaceState(history.state, '', url.pathname + url.search + url.hash);
+    }
+    token = sessionStorage.getItem(TOKEN_KEY) || given;
+  } catch { /* storage disabled: the API answers 401 and the page says so */ }
+  const nativeFetch = window.fetch.bind(window);
+  window.fetch = (input, init = {}) => {
+    const target = new URL(typeof input === 'string' || input instanceof URL ? input : input.url, location.href);
+    if (!token || target.origin !== location.origin || !target.pathname.startsWith('/api/'))
+      return nativeFetch(input, init);
+    const headers = new Headers(init.headers || (input instanceof Request ? input.headers : undefined));
+    headers.set('X-Partsynth-Token', token);
+    return nativeFetch(input, { ...init, headers });
+  };
+
   const KEY = 'partsynth.session';
   const fetches = new Map(); // "GET /path" -> Promise<Response>
   const prefetch = (path) => {

@@ -541,15 +541,34 @@ async function exchange() {
   setStatus(`exchanged with ${r?.donor ?? f.name}${r?.notices?.length ? ': ' + r.notices.join('; ') : ''}`);
 }
 
-function exportShape(format) {
+// A download through fetch (a plain link could not carry the access token), saved from a blob
+// under the server's file name (Content-Disposition).
+async function exportShape(format) {
   if (!session.id) return;
+  setStatus(`exporting ${format.toUpperCase()}…`);
+  let blob, name = `shape.${format}`;
+  try {
+    const res = await fetch(api.exportUrl(session.id, format));
+    if (!res.ok) {
+      let msg = `export: HTTP ${res.status}`;
+      try { msg = (await res.json()).error || msg; } catch { /* not JSON */ }
+      throw new Error(msg);
+    }
+    const m = (res.headers.get('Content-Disposition') || '').match(/filename="?([^";]+)"?/);
+    if (m) name = m[1];
+    blob = await res.blob();
+  } catch (e) {
+    setStatus(`export failed: ${e.message}`);
+    return;
+  }
   const a = document.createElement('a');
-  a.href = api.exportUrl(session.id, format);
-  a.download = '';
+  a.href = URL.createObjectURL(blob);
+  a.download = name;
   document.body.appendChild(a);
   a.click();
   a.remove();
-  setStatus(`exporting ${format.toUpperCase()}…`);
+  setTimeout(() => URL.revokeObjectURL(a.href), 10000);
+  setStatus(`exported ${name}`);
 }
 
 // ------------------------------------------------------------------ edit mode (gizmo, copy)
