@@ -8,6 +8,7 @@
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
+#include "partsynth/preparation_output.h"
 #include "partsynth/up_axis.h"
 #include "partsynth/weights_option.h"
 #include "partsynth/coanalysis/clustering/make_clustering_algorithm.h"
@@ -38,6 +39,7 @@ int run_coanalyze(CoanalyzeSettings s) {
                         {"labels", r.label_names},
                         {"features_computed", r.features.computed},
                         {"features_cached", r.features.cached},
+                        {"preparation", preparation_json(r.features.shape_names, r.features.preparation)},
                         {"seconds", {{"features", r.seconds_features},
                                      {"segmentation", r.seconds_segmentation},
                                      {"clustering", r.seconds_clustering},
@@ -52,6 +54,7 @@ int run_coanalyze(CoanalyzeSettings s) {
               s.db.string().c_str(), r.shapes, r.num_labels, names.c_str(), r.features.computed,
               r.features.cached, r.seconds_features, r.seconds_segmentation, r.seconds_clustering,
               r.seconds_refinement);
+  std::printf("  %s\n", preparation_line(r.features.shape_names, r.features.preparation).c_str());
   std::fprintf(stderr, "note: labels changed: run `partsynth analyze %s` again\n", s.db.string().c_str());
   return k_ok;
 }

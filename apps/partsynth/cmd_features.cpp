@@ -13,6 +13,7 @@
 #include "partsynth/coanalysis/features/compute_features.h"
 #include "partsynth/commands.h"
 #include "partsynth/core/error.h"
+#include "partsynth/preparation_output.h"
 #include "partsynth/store/database.h"
 #include "partsynth/up_axis.h"
 #include "partsynth/weights_option.h"
@@ -86,12 +87,14 @@ int run_features(FeaturesSettings s) {
     const nlohmann::json j = {{"database", s.db.string()}, {"shapes", features.size()},
                               {"faces", faces},           {"computed", report.computed},
                               {"cached", report.cached},  {"seconds", seconds},
-                              {"settings", s.options.settings_key()}, {"features", cols}};
+                              {"settings", s.options.settings_key()}, {"features", cols},
+                              {"preparation", preparation_json(report.shape_names, report.preparation)}};
     std::printf("%s\n", j.dump(2).c_str());
     return k_ok;
   }
   std::printf("%s: features of %zu shapes (%ld faces): %d computed, %d cached, %.2f s\n",
               s.db.string().c_str(), features.size(), faces, report.computed, report.cached, seconds);
+  std::printf("  %s\n", preparation_line(report.shape_names, report.preparation).c_str());
   std::printf("  %-8s %12s %12s %12s\n", "feature", "min", "median", "max");
   for (const Summary& x : sum) {
     if (x.categories > 0)

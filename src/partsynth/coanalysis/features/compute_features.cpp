@@ -17,6 +17,7 @@
 #include "partsynth/coanalysis/features/sdf.h"
 #include "partsynth/coanalysis/features/shape_context.h"
 #include "partsynth/coanalysis/kmeans.h"
+#include "partsynth/coanalysis/preparation/prepare_shape.h"
 #include "partsynth/core/error.h"
 
 namespace partsynth {
@@ -85,12 +86,19 @@ std::string FeatureOptions::settings_key() const {
     s << ";sc_bins=" << sc_distance_bins << "x" << sc_angle_bins << ";sc_clusters=" << sc_clusters
       << ";sc_sample_rows=" << sc_sample_rows << ";seed=" << seed;
   if (enabled("base")) s << ";base_height_fraction=" << num(base_height_fraction);
+  s << ";" << preparation.key();
   return s.str();
 }
 
-FaceFeatures compute_shape_features(const Mesh& mesh, const FeatureOptions& options) {
+FaceFeatures compute_shape_features(const Mesh& stored, const FeatureOptions& options,
+                                    PreparationReport* report) {
   options.validate();
-  if (const std::string p = mesh_problem(mesh); !p.empty()) throw UsageError("features: mesh: " + p);
+  if (const std::string p = mesh_problem(stored); !p.empty()) throw UsageError("features: mesh: " + p);
+  // Every feature is computed on the prepared working copy and then spread back onto the
+  // stored faces (docs/PREPARATION.md); the stored mesh is not changed.
+  const PreparedShape prepared = prepare_shape(stored, options.preparation);
+  if (report) *report = prepared.report;
+  const Mesh& mesh = prepared.mesh;
   const std::vector<std::string> names = options.enabled_names();
   const int nf = mesh.num_faces();
   FaceFeatures out;
@@ -107,7 +115,7 @@ FaceFeatures compute_shape_features(const Mesh& mesh, const FeatureOptions& opti
   tbb::parallel_invoke(
       [&] {
         if (!need_graph) return;
-        graph = connected_vertex_graph(mesh);
+        graph = mesh_edge_graph(mesh.V, mesh.F, prepared.bridges);
         tbb::parallel_invoke(
             [&] {
               if (need_samples) samples = sample_geodesics(mesh, graph, options.geodesic_samples);
@@ -144,6 +152,8 @@ FaceFeatures compute_shape_features(const Mesh& mesh, const FeatureOptions& opti
   // Belt and braces: the contract is "finite everywhere".
   for (Eigen::Index i = 0; i < out.values.size(); ++i)
     if (!std::isfinite(out.values.data()[i])) out.values.data()[i] = 0;
+  out.values = to_stored_faces(prepared, out.values);
+  if (out.sc_histograms.rows() > 0) out.sc_histograms = to_stored_faces(prepared, out.sc_histograms);
   return out;
 }
 

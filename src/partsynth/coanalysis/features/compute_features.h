@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "partsynth/coanalysis/features/face_features.h"
+#include "partsynth/coanalysis/preparation/prepare_shape.h"
 #include "partsynth/core/progress.h"
 #include "partsynth/core/shape.h"
 
@@ -49,6 +50,9 @@ struct FeatureOptions {
   std::uint64_t seed = 1;
   /// Base distance sources: vertices within this fraction of the height range above the lowest.
   double base_height_fraction = 0.01;
+  /// How the stored mesh is prepared before any feature is computed (welding, faces set aside,
+  /// winding, components; docs/PREPARATION.md). Part of settings_key().
+  PreparationOptions preparation;
 
   /// Weight of `name` (1 when missing).
   double weight(const std::string& name) const;
@@ -67,9 +71,14 @@ struct FeatureOptions {
 /// column holds −1 and the raw histograms are in FaceFeatures::sc_histograms (#F by
 /// sc_distance_bins·sc_angle_bins, rows sum to 1). Every value is finite for any valid mesh
 /// (boundaries, non-manifold edges, several components, zero-area faces, one face).
+/// The features are computed on the working copy of prepare_shape(mesh, options.preparation)
+/// (welded, degenerate and duplicate faces set aside, winding made consistent, components
+/// bridged) and returned per face of `mesh`: a face set aside gets the values of the face it
+/// duplicates or of a neighbour. `report` (optional) receives what the preparation did.
 /// @throws UsageError on an invalid mesh (wrong shapes, index out of range, non-finite V) or
 ///         options.
-FaceFeatures compute_shape_features(const Mesh& mesh, const FeatureOptions& options);
+FaceFeatures compute_shape_features(const Mesh& mesh, const FeatureOptions& options,
+                                    PreparationReport* report = nullptr);
 
 /// Replace the "sc" column of every shape by its Shape Context cluster index 0..k-1, k-means
 /// over the histograms of all shapes (§5.2 after Hu et al. 2012), and clear sc_histograms
@@ -98,6 +107,10 @@ struct FeatureCacheReport {
   int computed = 0;  ///< shapes whose features were computed (and stored)
   int cached = 0;    ///< shapes read from the database
   bool quantization_computed = false;  ///< the SC k-means ran (false: centers read from the DB)
+  /// Per shape (id order): what the preparation did (computed with the features and cached
+  /// with them, stage "preparation").
+  std::vector<std::string> shape_names;
+  std::vector<PreparationReport> preparation;
 };
 
 /// compute_collection_features over the database's shapes (id order), read from / written to

@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "partsynth/coanalysis/features/compute_features.h"
+#include "partsynth/coanalysis/preparation/prepare_shape.h"
 #include "partsynth/core/content_hash.h"
 #include "partsynth/core/error.h"
 #include "partsynth/store/database.h"
@@ -174,22 +175,52 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
       compute_every = false;
   const FeatureOptions& computed_options = compute_every ? every : options;
   const std::string& computed_settings = compute_every ? every_settings : settings;
-  if (!missing.empty()) {
+  // The preparation report of every shape: stored next to its features (stage "preparation",
+  // keyed by the preparation settings and the geometry), recomputed — it is cheap — if absent.
+  const std::string prep_settings = to_hex(Hasher().str(options.preparation.key()).value());
+  rep.shape_names.resize(rows.size());
+  rep.preparation.resize(rows.size());
+  std::vector<size_t> todo = missing;  // shapes needing preparation (with or without features)
+  {
+    std::vector<char> is_missing(rows.size(), 0);
+    for (size_t i : missing) is_missing[i] = 1;
+    for (size_t i = 0; i < rows.size(); ++i) {
+      rep.shape_names[i] = rows[i].name;
+      if (is_missing[i]) continue;
+      if (const auto blob = db.get_result("preparation", rows[i].name, prep_settings, geometry[i]))
+        if (const auto pr = decode_preparation_report(*blob)) {
+          rep.preparation[i] = *pr;
+          continue;
+        }
+      todo.push_back(i);
+    }
+  }
+  if (!todo.empty()) {
+    std::vector<char> is_missing(rows.size(), 0);
+    for (size_t i : missing) is_missing[i] = 1;
     std::vector<Shape> shapes;
-    shapes.reserve(missing.size());
-    for (size_t i : missing) shapes.push_back(db.load_shape(rows[i].name));
-    tbb::parallel_for(size_t(0), missing.size(), [&](size_t j) {
+    shapes.reserve(todo.size());
+    for (size_t i : todo) shapes.push_back(db.load_shape(rows[i].name));
+    tbb::parallel_for(size_t(0), todo.size(), [&](size_t j) {
+      const size_t i = todo[j];
       try {
-        out[missing[j]] = compute_shape_features(shapes[j].mesh, computed_options);
+        if (is_missing[i])
+          out[i] = compute_shape_features(shapes[j].mesh, computed_options, &rep.preparation[i]);
+        else
+          rep.preparation[i] = prepare_shape(shapes[j].mesh, options.preparation).report;
       } catch (const UsageError& e) {
         throw InputError(shapes[j].name, "mesh", e.what());
       }
-      if (progress) progress->tick();
+      if (progress && is_missing[i]) progress->tick();
     });
     db.transaction([&] {
-      for (size_t j = 0; j < missing.size(); ++j)
-        db.put_result("features", rows[missing[j]].name, computed_settings, geometry[missing[j]],
-                      encode_face_features(out[missing[j]]));
+      for (size_t i : todo) {
+        if (is_missing[i])
+          db.put_result("features", rows[i].name, computed_settings, geometry[i],
+                        encode_face_features(out[i]));
+        db.put_result("preparation", rows[i].name, prep_settings, geometry[i],
+                      encode_preparation_report(rep.preparation[i]));
+      }
     });
     if (compute_every)
       for (size_t i : missing) out[i] = select_columns(out[i], names);

@@ -10,14 +10,11 @@
 
 namespace partsynth {
 
-/// The mesh-edge graph of `mesh` (mesh_edge_graph) with bridge edges between its components:
-///  - every pair of vertices of different components closer than 1e-6 of the bounding-box
-///    diagonal among each vertex's 16 nearest neighbours (unwelded seams: treated as welded);
-///  - the minimum spanning forest of the components over the 16-nearest-neighbour candidate
-///    pairs (Kruskal, edge length = Euclidean distance: the path "jumps through the air"
-///    across the gap between touching parts);
-///  - any group still separate is joined to the largest group by its closest vertex pair.
-/// Vertices used by no face stay isolated. Every face vertex is then reachable from every other.
+/// The mesh-edge graph of `mesh` (mesh_edge_graph) with the proximity edges of
+/// bridge_components (preparation/bridge_components.h) between its components: coincident
+/// vertices, the minimum spanning forest of the components over nearest-neighbour pairs, and a
+/// closest-pair edge for any group still apart. Vertices used by no face stay isolated. Every
+/// face vertex is then reachable from every other.
 /// Precondition: a valid mesh (indices in range).
 VertexGraph connected_vertex_graph(const Mesh& mesh);
 
