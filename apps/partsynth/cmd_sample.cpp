@@ -22,6 +22,9 @@ struct SampleSettings {
   std::filesystem::path out;
   bool force = false;
   bool json = false;
+  bool messy = false;
+  int messy_level = -1;     ///< -1: not given (2 with --messy)
+  std::string defects;      ///< "" = all
 };
 
 int run_sample(const SampleSettings& s) {
@@ -36,6 +39,18 @@ int run_sample(const SampleSettings& s) {
   opt.count = s.count;
   opt.seed = s.seed;
   opt.resolution = s.resolution;
+  if (s.messy || s.messy_level >= 0 || !s.defects.empty()) {
+    if (s.messy_level > 3 || s.messy_level < -1)
+      throw UsageError("--messy-level must be 0, 1, 2 or 3");
+    opt.messy.level = s.messy_level >= 0 ? s.messy_level : 2;
+    if (!s.defects.empty()) {
+      try {
+        opt.messy.defects = sample::parse_defects(s.defects);
+      } catch (const UsageError& e) {
+        throw UsageError(std::string("--defects: ") + e.what());
+      }
+    }
+  }
   Collection c = sample::generate_collection(*family, opt);
   Progress progress("write", static_cast<long>(c.shapes.size()));
   write_collection_folder(s.out, c, s.force, &progress);
@@ -46,11 +61,19 @@ int run_sample(const SampleSettings& s) {
     nlohmann::json j = {{"family", c.family},   {"shapes", c.shapes.size()},
                         {"faces", faces},       {"labels", c.labels.names},
                         {"seed", s.seed},       {"output", s.out.string()}};
+    if (opt.messy.active()) {
+      nlohmann::json d = nlohmann::json::array();
+      for (sample::Defect x : sample::all_defects())
+        if (opt.messy.has(x)) d.push_back(sample::defect_name(x));
+      j["messy"] = {{"level", opt.messy.level}, {"defects", d}};
+    }
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("wrote %zu %s (%ld faces, labels:", c.shapes.size(), c.family.c_str(), faces);
     for (const auto& n : c.labels.names) std::printf(" %s", n.c_str());
-    std::printf(") to %s\n", s.out.string().c_str());
+    std::printf(")%s to %s\n",
+                opt.messy.active() ? (", messy level " + std::to_string(opt.messy.level)).c_str() : "",
+                s.out.string().c_str());
   }
   return k_ok;
 }
@@ -71,6 +94,15 @@ void add_sample_command(CLI::App& root, const GlobalOptions&, Action& action) {
   cmd->add_option("--resolution", s->resolution, "Segments around curved parts")
       ->capture_default_str();
   cmd->add_option("-o,--output", s->out, "Output collection folder")->required();
+  cmd->add_flag("--messy", s->messy,
+                "Make the shapes look like repository models (split parts, bolts, unwelded seams, "
+                "flipped faces, slivers, …; labels kept; docs/SAMPLE.md)");
+  cmd->add_option("--messy-level", s->messy_level,
+                  "0 clean, 1 light, 2 typical repository model (the --messy default), 3 heavy");
+  cmd->add_option("--defects", s->defects,
+                  "Comma-separated defects to apply (default all): split, small-parts, seams, flip, "
+                  "internal, double-sided, non-manifold, slivers, dense, transform, extra-parts, "
+                  "missing-parts");
   cmd->add_flag("--force", s->force, "Replace the output folder if it exists");
   cmd->add_flag("--json", s->json, "Report as JSON");
   cmd->callback([s, &action] { action = [s] { return run_sample(*s); }; });

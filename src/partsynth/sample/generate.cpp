@@ -6,6 +6,7 @@
 #include "partsynth/sample/airplanes.h"
 #include "partsynth/sample/candelabra.h"
 #include "partsynth/sample/chairs.h"
+#include "partsynth/sample/make_messy.h"
 #include "partsynth/sample/rng.h"
 #include "partsynth/sample/vases.h"
 
@@ -111,8 +112,12 @@ Collection generate_collection(Family family, const SampleOptions& options) {
   c.family = family_name(family);
   c.labels = family_labels(family);
   c.shapes.reserve(count);
+  if (options.messy.level != 0) messy_intensity(options.messy.level);  // validates the level
   for (int i = 0; i < count; ++i)
-    c.shapes.push_back(generate_shape(family, options.seed, i, options.resolution, c.labels));
+    c.shapes.push_back(
+        options.messy.active()
+            ? generate_messy_shape(family, options.seed, i, options.resolution, c.labels, options.messy)
+            : generate_shape(family, options.seed, i, options.resolution, c.labels));
   return c;
 }
 
@@ -137,6 +142,14 @@ Shape generate_shape(Family family, uint64_t seed, int index, int resolution,
       return build_airplane(draw_airplane(rng), resolution, labels, name);
   }
   throw UsageError("sample: unknown family");
+}
+
+Shape generate_messy_shape(Family family, uint64_t seed, int index, int resolution,
+                           const LabelSet& labels, const MessyOptions& messy) {
+  const Shape clean = generate_shape(family, seed, index, resolution, labels);
+  // Its own stream: a different tag from the design stream of the same shape.
+  Rng rng = shape_rng(seed, family_tag(family) ^ 0x3E55D0000ull, static_cast<uint64_t>(index));
+  return make_messy(clean, messy, rng.next());
 }
 
 std::map<std::string, double> design_parameters(Family family, uint64_t seed, int index) {

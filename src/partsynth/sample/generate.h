@@ -13,6 +13,7 @@
 #include "partsynth/core/collection.h"
 #include "partsynth/core/label_set.h"
 #include "partsynth/core/shape.h"
+#include "partsynth/sample/messy_options.h"
 
 namespace partsynth::sample {
 
@@ -42,6 +43,8 @@ struct SampleOptions {
   int count = -1;       ///< number of shapes; -1 = default_count(family)
   uint64_t seed = 1;    ///< collection seed
   int resolution = 24;  ///< segments around curved parts (>= 6)
+  /// Repository-model defects applied to every shape (level 0 = clean; make_messy.h).
+  MessyOptions messy;
 };
 
 /// Generate `count` shapes named shape_name(family, i) for i = 0..count-1, with the family's
@@ -55,6 +58,11 @@ Collection generate_collection(Family family, const SampleOptions& options);
 /// all randomness comes from a per-shape SplitMix64 stream, never from <random> distributions.
 Shape generate_shape(Family family, uint64_t seed, int index, int resolution,
                      const LabelSet& labels);
+
+/// generate_shape followed by make_messy with the shape's own defect stream (independent of
+/// the design stream: the messy shape i is a messy version of the clean shape i).
+Shape generate_messy_shape(Family family, uint64_t seed, int index, int resolution,
+                           const LabelSet& labels, const MessyOptions& messy);
 
 /// The design parameters drawn for shape `index` (seat width, leg spread, handle count, …) as
 /// name -> value, independent of the resolution; docs/SAMPLE.md lists them per family.
