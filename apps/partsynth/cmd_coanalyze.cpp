@@ -10,6 +10,7 @@
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
+#include "partsynth/preparation_output.h"
 #include "partsynth/up_axis.h"
 #include "partsynth/weights_option.h"
 #include "partsynth/coanalysis/clustering/make_clustering_algorithm.h"
@@ -69,6 +70,7 @@ int run_coanalyze(CoanalyzeSettings s) {
                         {"warnings", d.warnings},
                         {"features_computed", r.features.computed},
                         {"features_cached", r.features.cached},
+                        {"preparation", preparation_json(r.features.shape_names, r.features.preparation)},
                         {"seconds", {{"features", r.seconds_features},
                                      {"segmentation", r.seconds_segmentation},
                                      {"clustering", r.seconds_clustering},
@@ -83,6 +85,7 @@ int run_coanalyze(CoanalyzeSettings s) {
               s.db.string().c_str(), r.shapes, r.num_labels, names.c_str(), r.features.computed,
               r.features.cached, r.seconds_features, r.seconds_segmentation, r.seconds_clustering,
               r.seconds_refinement);
+  std::printf("  %s\n", preparation_line(r.features.shape_names, r.features.preparation).c_str());
   for (const auto& l : d.labels)
     std::printf("  %-16s in %5.1f%% of the shapes (%d), %5.1f%% of the area\n", l.name.c_str(),
                 100.0 * l.shape_share, l.shapes, 100.0 * l.area_share);
