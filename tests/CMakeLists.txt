@@ -88,3 +88,12 @@ add_test(NAME e2e_viewer_edit
          COMMAND node ${PROJECT_SOURCE_DIR}/tests/e2e/viewer_edit.test.mjs $<TARGET_FILE:partsynth>
                  ${PROJECT_BINARY_DIR}/e2e-edit-artifacts)
 set_tests_properties(e2e_viewer_edit PROPERTIES TIMEOUT 900 RESOURCE_LOCK browser)
+# The documentation's ```sh command blocks, run in order in a fresh folder laid out like a fresh
+# clone (tests/docs/run_doc_commands.py): README.md and the docs/*.md that have runnable blocks
+# (docs/API.md describes HTTP requests, not command lines).
+add_test(NAME doc_commands
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/run_doc_commands.py
+                 --binary $<TARGET_FILE:partsynth> --source ${PROJECT_SOURCE_DIR}
+                 --datasets ${PARTSYNTH_DATASETS} --work ${PROJECT_BINARY_DIR}/doc-commands
+                 README.md docs/SCRIPT.md docs/FORMATS.md docs/SAMPLE.md docs/BENCHMARKS.md)
+set_tests_properties(doc_commands PROPERTIES TIMEOUT 900)
