@@ -267,6 +267,9 @@ TEST(CoanalysisApi, CoanalyzeJobWritesTheLabelsTheCliWrites) {
   EXPECT_EQ(status["kind"], "coanalyze");
   EXPECT_EQ(status["progress"], 1.0);
   EXPECT_NE(status["message"].get<std::string>().find("3 labels"), std::string::npos) << status;
+  // The panel's summary: every label's share of the shapes and of the area.
+  EXPECT_NE(status["message"].get<std::string>().find("label0 in "), std::string::npos) << status;
+  EXPECT_NE(status["message"].get<std::string>().find("of the area"), std::string::npos) << status;
 
   // The database holds label0..label2 on every face of every shape ...
   const auto after = stored_labels(file);

@@ -71,7 +71,8 @@ void run_coanalysis_job(ServerState& state, const CoanalysisOptions& options,
   forward.reset();
   state.collection.shapes_changed();
   progress.report(1.0, std::to_string(r.num_labels) + " labels written to " +
-                           std::to_string(r.shapes) + " shapes");
+                           std::to_string(r.shapes) + " shapes: " +
+                           describe_label_diagnostics(r.diagnostics));
 }
 
 }  // namespace partsynth::server

@@ -55,4 +55,19 @@ int PointKdTree::nearest(const Eigen::Vector3d& p, double* distance2) const {
   return i;
 }
 
+void PointKdTree::within(const Eigen::Vector3d& p, double radius, std::vector<int>& out) const {
+  out.clear();
+  if (size() == 0 || !(radius >= 0)) return;
+  const double r2 = radius * radius;  // the L2 adaptors compare squared distances
+#if defined(NANOFLANN_VERSION) && NANOFLANN_VERSION >= 0x150
+  std::vector<nanoflann::ResultItem<size_t, double>> found;
+  impl_->tree.radiusSearch(p.data(), r2, found, nanoflann::SearchParameters(0, false));
+  for (const auto& hit : found) out.push_back(static_cast<int>(hit.first));
+#else
+  std::vector<std::pair<size_t, double>> found;
+  impl_->tree.radiusSearch(p.data(), r2, found, nanoflann::SearchParams(32, 0, false));
+  for (const auto& hit : found) out.push_back(static_cast<int>(hit.first));
+#endif
+}
+
 }  // namespace partsynth

@@ -5,6 +5,7 @@
 /// (Debian 13), where SearchParams became SearchParameters and the Eigen adaptor's `index`
 /// member became `index_`.
 #include <memory>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -33,6 +34,9 @@ class PointKdTree {
   /// The row index of the point nearest to `p` (-1 for an empty tree); its squared distance in
   /// `distance2` when non-null.
   int nearest(const Eigen::Vector3d& p, double* distance2 = nullptr) const;
+
+  /// The row indices of every point within `radius` of `p` (distance <= radius), in no order.
+  void within(const Eigen::Vector3d& p, double radius, std::vector<int>& out) const;
 
  private:
   struct Impl;

@@ -44,7 +44,7 @@ struct SampleOptions {
   uint64_t seed = 1;    ///< collection seed
   int resolution = 24;  ///< segments around curved parts (>= 6)
   /// Repository-model defects applied to every shape (level 0 = clean; make_messy.h).
-  MessyOptions messy;
+  MessyOptions messy{};
 };
 
 /// Generate `count` shapes named shape_name(family, i) for i = 0..count-1, with the family's

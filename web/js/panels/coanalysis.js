@@ -363,7 +363,9 @@ export class CoanalysisPanel {
   async _jobDone(j) {
     this._progress(j);
     this._endJob();
-    this._state(`done: ${j.message}`);
+    // The job's message carries per label its share of the shapes and of the area, and says
+    // "degenerate result" when the labeling collapsed: shown as a warning then.
+    this._state(`done: ${j.message}`, { error: /degenerate result/.test(j.message || '') });
     this.el.progress.value = 1;
     await this.onCollectionChanged?.();
     await this.setActive(true);

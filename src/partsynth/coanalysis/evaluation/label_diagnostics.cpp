@@ -83,6 +83,18 @@ LabelDiagnostics diagnose_labels(const std::vector<Shape>& shapes,
   return d;
 }
 
+std::string describe_label_diagnostics(const LabelDiagnostics& d) {
+  std::string out;
+  for (const auto& l : d.labels)
+    out += (out.empty() ? "" : "; ") + l.name + " in " + percent(l.shape_share) + " of the shapes, " +
+           percent(l.area_share) + " of the area";
+  if (d.degenerate()) {
+    out += " — degenerate result: ";
+    for (size_t i = 0; i < d.warnings.size(); ++i) out += (i ? "; " : "") + d.warnings[i];
+  }
+  return out;
+}
+
 bool became_degenerate(const LabelDiagnostics& before, const LabelDiagnostics& after, int num_shapes) {
   return after.dominant_labels > before.dominant_labels || after.rare_labels > before.rare_labels ||
          after.single_label_shapes > before.single_label_shapes + 0.05 * num_shapes;

@@ -45,6 +45,10 @@ LabelDiagnostics diagnose_labels(const std::vector<Shape>& shapes,
                                  const std::vector<std::string>& names,
                                  const LabelDiagnosticsOptions& options = {});
 
+/// One line for people: "NAME in S% of the shapes, A% of the area; …", then, when degenerate,
+/// " — degenerate result: WARNING; WARNING" (the viewer's co-analysis panel shows it).
+std::string describe_label_diagnostics(const LabelDiagnostics& d);
+
 /// True when `after` is degenerate in a way `before` was not: a dominant label or more rare
 /// labels appeared, or the shapes with a single label grew by more than 5 % of the collection.
 /// (The refinement undoes a round for which this holds.)

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include <Eigen/Geometry>
-#include <nanoflann.hpp>
+#include "partsynth/geometry/point_kd_tree.h"
 
 namespace partsynth {
 
@@ -45,19 +45,15 @@ AbsorbResult absorb_small_components(const Eigen::MatrixXd& V, const Eigen::Matr
     }
     Eigen::MatrixXd P(static_cast<Eigen::Index>(pts.size()), 3);
     for (size_t i = 0; i < pts.size(); ++i) P.row(static_cast<Eigen::Index>(i)) = pts[i];
-    using KdTree = nanoflann::KDTreeEigenMatrixAdaptor<Eigen::MatrixXd, 3>;
-    const KdTree tree(3, std::cref(P), 10);
+    const PointKdTree tree(P);
     std::vector<double> best(static_cast<size_t>(count), std::numeric_limits<double>::infinity());
     for (int f = 0; f < nf; ++f) {
       const int c = component[f];
       if (!small[static_cast<size_t>(c)]) continue;
       for (int k = 0; k < 3; ++k) {
-        size_t idx = 0;
         double d2 = 0;
-        nanoflann::KNNResultSet<double> res(1);
-        res.init(&idx, &d2);
         const Eigen::Vector3d q = V.row(F(f, k));
-        tree.index->findNeighbors(res, q.data(), nanoflann::SearchParams());
+        const size_t idx = static_cast<size_t>(tree.nearest(q, &d2));
         if (d2 < best[static_cast<size_t>(c)]) best[static_cast<size_t>(c)] = d2, host[static_cast<size_t>(c)] = owner[idx];
       }
     }

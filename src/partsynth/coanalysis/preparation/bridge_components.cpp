@@ -7,14 +7,12 @@
 #include <numeric>
 #include <tuple>
 
-#include <nanoflann.hpp>
+#include "partsynth/geometry/point_kd_tree.h"
 
 #include "partsynth/geometry/mesh_measures.h"
 
 namespace partsynth {
 namespace {
-
-using KdTree = nanoflann::KDTreeEigenMatrixAdaptor<Eigen::MatrixXd, 3>;
 
 struct UnionFind {
   std::vector<int> p;
@@ -61,17 +59,15 @@ std::vector<GraphEdge> bridge_components(const Mesh& mesh, BridgeStats* stats) {
 
   UnionFind uf(ncomp);
   {
-    const KdTree tree(3, std::cref(P), 10);
+    const PointKdTree tree(P);
     const int k = std::min(16, n);
     std::vector<std::tuple<double, int, int>> cand;  // (length, i, j) over ids indices
-    std::vector<size_t> idx(static_cast<size_t>(k));
+    std::vector<int> idx(static_cast<size_t>(k));
     std::vector<double> d2(static_cast<size_t>(k));
     for (int i = 0; i < n; ++i) {
-      nanoflann::KNNResultSet<double> res(static_cast<size_t>(k));
-      res.init(idx.data(), d2.data());
       const Eigen::Vector3d q = P.row(i);
-      tree.index->findNeighbors(res, q.data(), nanoflann::SearchParams());
-      for (size_t r = 0; r < res.size(); ++r) {
+      const int found = tree.nearest(q, k, idx.data(), d2.data());
+      for (size_t r = 0; r < static_cast<size_t>(found); ++r) {
         const int j = static_cast<int>(idx[r]);
         if (j <= i || comp[ids[i]] == comp[ids[j]]) continue;
         const double len = std::sqrt(std::max(0.0, d2[r]));
@@ -98,17 +94,14 @@ std::vector<GraphEdge> bridge_components(const Mesh& mesh, BridgeStats* stats) {
       if (group[i] == main) in_main.push_back(i);
     Eigen::MatrixXd M(static_cast<Eigen::Index>(in_main.size()), 3);
     for (size_t r = 0; r < in_main.size(); ++r) M.row(static_cast<Eigen::Index>(r)) = P.row(in_main[r]);
-    const KdTree tree(3, std::cref(M), 10);
+    const PointKdTree tree(M);
     std::vector<std::tuple<double, int, int>> best(static_cast<size_t>(ncomp),
                                                    {std::numeric_limits<double>::infinity(), -1, -1});
     for (int i = 0; i < n; ++i) {
       if (group[i] == main) continue;
-      size_t idx = 0;
       double d2 = 0;
-      nanoflann::KNNResultSet<double> res(1);
-      res.init(&idx, &d2);
       const Eigen::Vector3d q = P.row(i);
-      tree.index->findNeighbors(res, q.data(), nanoflann::SearchParams());
+      const int idx = tree.nearest(q, &d2);
       const double len = std::sqrt(std::max(0.0, d2));
       if (len < std::get<0>(best[group[i]])) best[group[i]] = {len, i, in_main[idx]};
     }

@@ -6,7 +6,7 @@
 #include <functional>
 #include <limits>
 
-#include <nanoflann.hpp>
+#include "partsynth/geometry/point_kd_tree.h"
 
 #include "partsynth/coanalysis/preparation/absorb_small_components.h"
 #include "partsynth/coanalysis/preparation/bridge_components.h"
@@ -110,17 +110,11 @@ PreparedShape prepare_shape(const Mesh& stored, const PreparationOptions& option
       }
       if (!orphans.empty()) {
         const Eigen::MatrixXd C = face_centroids(p.mesh.V, p.mesh.F);
-        using KdTree = nanoflann::KDTreeEigenMatrixAdaptor<Eigen::MatrixXd, 3>;
-        const KdTree tree(3, std::cref(C), 10);
+        const PointKdTree tree(C);
         for (int f : orphans) {
           const Eigen::Vector3d q = (stored.V.row(stored.F(f, 0)) + stored.V.row(stored.F(f, 1)) +
                                      stored.V.row(stored.F(f, 2))) / 3.0;
-          size_t idx = 0;
-          double d2 = 0;
-          nanoflann::KNNResultSet<double> res(1);
-          res.init(&idx, &d2);
-          tree.index->findNeighbors(res, q.data(), nanoflann::SearchParams());
-          p.working_face[f] = static_cast<int>(idx);
+          p.working_face[f] = tree.nearest(q);
         }
       }
       if (options.orient) {

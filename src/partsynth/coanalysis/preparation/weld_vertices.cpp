@@ -8,12 +8,10 @@
 #include <numeric>
 #include <vector>
 
-#include <nanoflann.hpp>
+#include "partsynth/geometry/point_kd_tree.h"
 
 namespace partsynth {
 namespace {
-
-using KdTree = nanoflann::KDTreeEigenMatrixAdaptor<Eigen::MatrixXd, 3>;
 
 int find_root(std::vector<int>& p, int x) {
   while (p[static_cast<size_t>(x)] != x) {
@@ -98,16 +96,12 @@ WeldResult weld_vertices(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, dou
   std::vector<int> parent(static_cast<size_t>(m));
   std::iota(parent.begin(), parent.end(), 0);
   if (tolerance > 0 && m > 1) {
-    const KdTree tree(3, std::cref(Q), 10);
-    const double r2 = tolerance * tolerance;  // nanoflann's L2 adaptor compares squared distances
-    std::vector<std::pair<Eigen::Index, double>> found;
-    const nanoflann::SearchParams params(32, 0, false);
+    const PointKdTree tree(Q);
+    std::vector<int> found;
     for (int k = 0; k < m; ++k) {
       const Eigen::Vector3d q = Q.row(k);
-      found.clear();
-      tree.index->radiusSearch(q.data(), r2, found, params);
-      for (const auto& hit : found) {
-        const int j = static_cast<int>(hit.first);
+      tree.within(q, tolerance, found);
+      for (const int j : found) {
         if (j == k) continue;
         const int a = find_root(parent, k), b = find_root(parent, j);
         if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
