@@ -10,6 +10,7 @@
 #include "partsynth/coanalysis/clustering/collection_segments.h"
 #include "partsynth/coanalysis/clustering/make_clustering_algorithm.h"
 #include "partsynth/coanalysis/evaluation/hungarian.h"
+#include "partsynth/coanalysis/preparation/set_aside_labels.h"
 #include "partsynth/coanalysis/segmentation/segmentation_registry.h"
 #include "partsynth/coanalysis/segmentation/segmentation_store.h"
 #include "partsynth/core/error.h"
@@ -186,6 +187,13 @@ CoanalyzeReport coanalyze_database(Database& db, const CoanalysisOptions& option
                                refinement_options(r.features.front(), options), &p);
       r.num_labels = densify(r.labels);
     });
+  // Faces the preparation set aside take the label of the face they got their features from.
+  for (size_t s = 0; s < c.shapes.size() && s < report.features.preparation.size(); ++s) {
+    const PreparationReport& pr = report.features.preparation[s];
+    if (pr.degenerate_faces + pr.duplicate_faces == 0) continue;
+    copy_labels_to_set_aside_faces(prepare_shape(c.shapes[s].mesh, options.features.preparation),
+                                   r.labels[s]);
+  }
   report.num_labels = r.num_labels;
   report.label_names = label_names(c, r.labels, r.num_labels, options.keep_names);
   step("write", 0, [&](Progress&) {

@@ -11,6 +11,7 @@
 #include "partsynth/coanalysis/preparation/degenerate_faces.h"
 #include "partsynth/coanalysis/preparation/orient_faces.h"
 #include "partsynth/coanalysis/preparation/prepare_shape.h"
+#include "partsynth/coanalysis/preparation/set_aside_labels.h"
 #include "partsynth/coanalysis/preparation/weld_vertices.h"
 #include "partsynth/core/error.h"
 #include "partsynth/geometry/mesh_measures.h"
@@ -150,6 +151,10 @@ TEST(SetAsideFaces, DuplicateAndDoubleSidedFacesAreSetAsideWithTheirTwin) {
   ASSERT_EQ(f.num_faces(), 6);
   EXPECT_EQ(f.values.row(4), f.values.row(1));
   EXPECT_EQ(f.values.row(5), f.values.row(3));
+  // And their labels after the co-analysis.
+  std::vector<int> labels{0, 1, 2, 3, 7, 8};
+  EXPECT_EQ(copy_labels_to_set_aside_faces(p, labels), 2);
+  EXPECT_EQ(labels, (std::vector<int>{0, 1, 2, 3, 1, 3}));
 }
 
 TEST(OrientFaces, FlippedFaceInAStripIsReoriented) {
