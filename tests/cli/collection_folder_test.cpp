@@ -18,7 +18,7 @@ TEST(CliSample, TrailingSlashNamesTheSameFolder) {
   fs::create_directories(dir / "sub" / "dir");
   // (Paths under the scratch folder, spelled with the separators a user types.)
   const std::string d = dir.string() + "/";
-  for (const std::string out : {d + "chairs/", d + "more//", d + "sub/dir/../vases/"}) {
+  for (const std::string& out : {d + "chairs/", d + "more//", d + "sub/dir/../vases/"}) {
     auto r = run_cli("sample --family chairs --count 2 --quiet -o " + partsynth::testing::shell_quote(out), dir);
     EXPECT_EQ(r.exit_code, 0) << out << ": " << r.err;
   }
@@ -40,10 +40,11 @@ TEST(CliSample, PathsThatNameNoFolderAreUsageErrors) {
   // "." and "keep/.." name the current folder itself, not a new one (relative to the test's
   // working folder; without --force, so nothing could be replaced even if the check failed).
   const fs::path dir = scratch_dir();
-  for (const std::string out : {".", "./", "keep/..", ""}) {
+  for (const char* out : {".", "./", "keep/..", ""}) {
     auto r = run_cli("sample --family chairs --count 2 --quiet -o " + partsynth::testing::shell_quote(out), dir);
     EXPECT_EQ(r.exit_code, 2) << "'" << out << "': " << r.err;
-    if (!out.empty())
+    if (*out) {
       EXPECT_NE(r.err.find("names no new folder"), std::string::npos) << out << ": " << r.err;
+    }
   }
 }
