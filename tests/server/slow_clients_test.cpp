@@ -1,6 +1,7 @@
 // Slow and greedy clients (docs/API.md "Trust model"): header-trickling connections are cut at
 // the header deadline and never hold the worker pool; one client's connections and request
-// rate are limited (429); a body that stalls is cut at its deadline.
+// rate are limited (429); a body that stalls is cut at its deadline; an upload's reader has a
+// time budget.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -158,6 +159,33 @@ TEST(SlowClients, RequestRateIsLimitedPerClient) {
   testing::RawConnection polite;
   ASSERT_TRUE(polite.connect(port, "127.0.0.5"));
   EXPECT_EQ(polite.request("GET", "/api/collection", port, auth, "", 5s).status, 200);
+}
+
+TEST(SlowClients, AnUploadIsReadWithinItsTimeBudget) {
+  TestServer srv(testing::db_copy(false), [](server::ServerOptions& o) {
+    o.upload_read_time = std::chrono::milliseconds(1);  // the default is 20 s
+  });
+  // A valid OFF grid of 120,000 triangles: far more than a millisecond to read.
+  std::string off = "OFF\n";
+  const int n = 250;
+  off += std::to_string(n * n) + " " + std::to_string(2 * (n - 1) * (n - 1)) + " 0\n";
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) off += std::to_string(i) + " " + std::to_string(j) + " 0\n";
+  for (int i = 0; i + 1 < n; ++i)
+    for (int j = 0; j + 1 < n; ++j) {
+      const int v = i * n + j;
+      off += "3 " + std::to_string(v) + " " + std::to_string(v + 1) + " " +
+             std::to_string(v + n) + "\n3 " + std::to_string(v + 1) + " " +
+             std::to_string(v + n + 1) + " " + std::to_string(v + n) + "\n";
+    }
+  const auto r = srv.client().Post("/api/shapes?name=grid&format=off", off,
+                                   "application/octet-stream");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 400) << r->body;
+  EXPECT_NE(r->body.find("grid.off: reading the file takes longer than"), std::string::npos)
+      << r->body;
+  // Nothing was added, and the server answers everything else meanwhile.
+  EXPECT_EQ(body_json(srv.client().Get("/api/collection"))["shapes"].size(), 30u);
 }
 
 }  // namespace

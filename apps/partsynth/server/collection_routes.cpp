@@ -24,10 +24,9 @@ Database::ShapeRow shape_row(const Database& db, int index) {
   return rows[static_cast<size_t>(index)];
 }
 
-/// Shape writes wait for the running job (it reads the shapes).
-void require_no_job(const ServerState& state) {
-  if (state.jobs.running()) throw HttpError(409, "a job is running; try again when it is done");
-}
+/// Shape and label writes never overlap a job (it reads the shapes and writes its results for
+/// them in one transaction): 409 while one runs, and no job starts while the write lasts.
+using NoJob = JobRunner::Write;
 
 /// The labels of an uploaded file as a label set to import with: the file's own label names
 /// (files written by partsynth), else the collection's labels (raw numbers are label indices).
@@ -41,7 +40,7 @@ LabelSet upload_labels(const MeshFile& file, const Database& db) {
 }
 
 void upload_shape(ServerState& state, const httplib::Request& req, httplib::Response& res) {
-  require_no_job(state);
+  const NoJob no_job(state.jobs);
   const std::string name = req.get_param_value("name");
   const std::string format = req.get_param_value("format");
   if (name.empty() || name.size() > 200 || name.find('/') != std::string::npos ||
@@ -75,7 +74,7 @@ void upload_shape(ServerState& state, const httplib::Request& req, httplib::Resp
 
 /// PUT /api/shapes/{index}/labels: a painted labeling, validated before anything is written.
 void paint_labels(ServerState& state, const httplib::Request& req, httplib::Response& res) {
-  require_no_job(state);
+  const NoJob no_job(state.jobs);
   const json body = parse_json_body(req);
   if (!body.is_object() || !body.contains("labels") || !body["labels"].is_array())
     throw HttpError(400, "the body must be {\"labels\": [label per face]}");
@@ -104,7 +103,7 @@ void paint_labels(ServerState& state, const httplib::Request& req, httplib::Resp
 
 /// POST /api/labels {"name"}: a new label, with the next palette color.
 void add_label(ServerState& state, const httplib::Request& req, httplib::Response& res) {
-  require_no_job(state);  // a job's writes are one transaction that holds the write lock
+  const NoJob no_job(state.jobs);
   const json body = parse_json_body(req);
   if (!body.is_object() || !body.contains("name") || !body["name"].is_string() ||
       body["name"].get<std::string>().empty() || body.size() != 1)
@@ -148,7 +147,7 @@ void add_collection_routes(Router& router, ServerState& state) {
       k_mesh_body_limit, BodyType::octets);
   router.add("DELETE", R"(/api/shapes/(\d+))",
              [&state](const httplib::Request& req, httplib::Response& res) {
-               require_no_job(state);
+               const NoJob no_job(state.jobs);
                Database db = state.collection.open();
                const Database::ShapeRow row = shape_row(db, index_in_path(req));
                db.transaction([&] { db.remove_shape(row.name); });

@@ -40,10 +40,11 @@ void analyze_job(ServerState& state, JobProgress& progress) {
     report = analyze_database(db, options, &counter);
     watch.stop();
     progress.check_cancelled();  // a cancel while the relations were fitted: the last chance
+    progress.report(0.95, "loading the analysis (" + std::to_string(report.computed) +
+                              " computed, " + std::to_string(report.reused) + " reused)");
+    // Before the commit, on this connection: the analysis loaded is exactly the one written.
+    state.collection.reload_context(db);
   });
-  progress.report(0.95, "loading the analysis (" + std::to_string(report.computed) +
-                            " computed, " + std::to_string(report.reused) + " reused)");
-  state.collection.reload_context(db);
 }
 
 }  // namespace

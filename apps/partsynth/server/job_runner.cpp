@@ -56,6 +56,7 @@ std::string JobRunner::start(const std::string& kind, Work work) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!running_.empty())
     throw HttpError(409, "job " + running_ + " (" + jobs_[running_].kind + ") is still running");
+  if (writes_ > 0) throw HttpError(409, "a shape is being written; try again");
   if (thread_.joinable()) thread_.join();  // the previous job has finished
   const std::string id = random_hex_id();
   JobStatus& s = jobs_[id];
@@ -113,6 +114,18 @@ std::optional<JobStatus> JobRunner::cancel(const std::string& id) {
       for (const Progress* counter : counters_) counter->request_stop();
   }
   return it->second;
+}
+
+JobRunner::Write::Write(JobRunner& runner) : runner_(runner) {
+  std::lock_guard<std::mutex> lock(runner_.mutex_);
+  if (!runner_.running_.empty())
+    throw HttpError(409, "a job is running; try again when it is done");
+  ++runner_.writes_;
+}
+
+JobRunner::Write::~Write() {
+  std::lock_guard<std::mutex> lock(runner_.mutex_);
+  --runner_.writes_;
 }
 
 bool JobRunner::running() const {

@@ -86,7 +86,8 @@ class JobRunner {
   /// Start `work` as a job of `kind` on its own thread; returns the job id. An exception thrown
   /// by `work` fails the job with its message (Cancelled: state "cancelled"). A job that
   /// ends normally is "done" at progress 1 with message "done", or with its last message when
-  /// it reported progress 1 itself (a summary). @throws HttpError 409 while another job runs.
+  /// it reported progress 1 itself (a summary). @throws HttpError 409 while another job runs
+  /// or a request writes shapes (Write).
   std::string start(const std::string& kind, Work work);
   /// The status of job `id`, or nullopt.
   std::optional<JobStatus> status(const std::string& id) const;
@@ -96,6 +97,20 @@ class JobRunner {
   /// job). A finished job is left as it is.
   std::optional<JobStatus> cancel(const std::string& id);
 
+  /// A shape or label write of a request (upload, delete, painting, a new label), counted while
+  /// the object lives: no job starts meanwhile (start() answers 409), so a write and a job never
+  /// overlap — a job's view of the shapes is the one it writes its results for.
+  class Write {
+   public:
+    explicit Write(JobRunner& runner);  ///< @throws HttpError 409 while a job runs
+    ~Write();
+    Write(const Write&) = delete;
+    Write& operator=(const Write&) = delete;
+
+   private:
+    JobRunner& runner_;
+  };
+
  private:
   class Reporter;
   void finish(const std::string& id, const std::string& error, bool cancelled);
@@ -104,6 +119,7 @@ class JobRunner {
   std::map<std::string, JobStatus> jobs_;  ///< every job of this server (a few per session)
   std::string running_;                    ///< id of the running job, "" when idle
   std::vector<const Progress*> counters_;  ///< the running job's counters a cancel reaches
+  int writes_ = 0;                         ///< Write objects alive
   std::thread thread_;
 };
 
