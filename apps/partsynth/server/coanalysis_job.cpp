@@ -35,7 +35,6 @@ void run_coanalysis_job(ServerState& state, const CoanalysisOptions& options,
   Database db = state.collection.open();
   progress.report(0.0, "loading the shapes");
   std::unique_ptr<ProgressWatch> watch;
-  std::unique_ptr<ForwardCancel> forward;
   CoanalysisSteps steps;
   steps.begin = [&](const std::string& name, const Progress& counter) {
     progress.check_cancelled();  // between steps; "write" is the last chance
@@ -43,9 +42,9 @@ void run_coanalysis_job(ServerState& state, const CoanalysisOptions& options,
     progress.report(range.from, range.what);
     if (counter.total() <= 0) return;
     // Per shape counted: "features: 12/30 shapes" while the engine loops.
-    // A cancel reaches the step's counter at once: the engine loop stops at its next tick
-    // (Cancelled), not only between the steps.
-    forward = std::make_unique<ForwardCancel>(progress, counter);
+    // A cancel is not passed on to the step's counter (ForwardCancel): the feature loop's
+    // bodies run nested TBB loops (agd_feature), which TBB cancels silently when a sibling body
+    // throws, so they would go on with half-computed data. The job stops at the next step.
     watch = std::make_unique<ProgressWatch>(counter, [&progress, range](long count, long total) {
       const double f =
           total > 0 ? std::min(1.0, static_cast<double>(count) / static_cast<double>(total)) : 1.0;
@@ -54,21 +53,16 @@ void run_coanalysis_job(ServerState& state, const CoanalysisOptions& options,
                           "/" + std::to_string(total));
     });
   };
-  steps.end = [&](const std::string&) {
-    watch.reset();
-    forward.reset();
-  };
+  steps.end = [&](const std::string&) { watch.reset(); };
   CoanalyzeReport r;
   // One transaction for the whole job: the feature and segmentation caches the steps store are
   // rolled back with the labels on a cancel or a failure, so the database is left as it was.
   db.transaction([&] {
     r = coanalyze_database(db, options, /*show_progress=*/false, steps);
     watch.reset();
-    forward.reset();
     progress.check_cancelled();
   });
   watch.reset();
-  forward.reset();
   state.collection.shapes_changed();
   progress.report(1.0, std::to_string(r.num_labels) + " labels written to " +
                            std::to_string(r.shapes) + " shapes");

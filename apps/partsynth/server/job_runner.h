@@ -23,9 +23,9 @@ class JobProgress {
   /// Progress in [0, 1] and a readable message ("analyzing 400 shapes").
   virtual void report(double fraction, const std::string& message) = 0;
   /// True once the job was asked to stop (DELETE /api/jobs/{id}); a job checks it between its
-  /// steps and throws JobCancelled, and inside a step the cancel reaches the engine's Progress
-  /// counter (ForwardCancel), whose next tick throws Cancelled. A job's writes are one
-  /// transaction, so a cancelled job leaves the database as it was.
+  /// steps and throws JobCancelled, and inside a step whose loop allows it the cancel reaches the
+  /// engine's Progress counter (ForwardCancel), whose next tick throws Cancelled. A job's writes
+  /// are one transaction, so a cancelled job leaves the database as it was.
   virtual bool cancel_requested() const = 0;
   /// Throw JobCancelled when cancel_requested().
   void check_cancelled() const;
@@ -38,7 +38,8 @@ class JobProgress {
 };
 
 /// While alive, a cancel of the job is forwarded to `counter` the moment it is asked for
-/// (Progress::request_stop): the engine loop that ticks the counter stops at its next tick.
+/// (Progress::request_stop): the engine loop that ticks the counter stops at its next tick. Only
+/// for loops that allow it (see Progress::request_stop: no nested TBB algorithms in the body).
 class ForwardCancel {
  public:
   ForwardCancel(JobProgress& job, const Progress& counter) : job_(job), counter_(counter) {
