@@ -22,11 +22,8 @@ class Progress {
   /// Advance by n steps (thread-safe). @throws Cancelled once request_stop() was called, so the
   /// loop that ticks stops at its next step (its transactions roll back as on any error).
   void tick(long n = 1);
-  /// Ask the loop ticking this counter to stop at its next tick() (thread-safe). Const: an
-  /// observer that only watches the counter (a job's progress watcher) may ask. Only for loops
-  /// whose bodies run no nested TBB algorithm: a body that throws cancels its task group, and
-  /// TBB then cancels the nested algorithms of sibling bodies still running, which return early
-  /// without an error (their results half-computed).
+  /// Ask the loop ticking this counter to stop at its next tick() (thread-safe, const: a watcher
+  /// may ask). Not for loops whose bodies nest TBB algorithms (TBB cancels those silently).
   void request_stop() const { stop_.store(true, std::memory_order_relaxed); }
   /// True once request_stop() was called.
   bool stop_requested() const { return stop_.load(std::memory_order_relaxed); }
