@@ -16,7 +16,7 @@ namespace {
 
 struct SegmentSettings {
   std::filesystem::path db;
-  std::string method = "ncuts";
+  std::string method = "auto";
   std::string segments = "auto";
   bool json = false;
   bool verbose = false;

@@ -38,12 +38,18 @@ struct CoanalysisOptions {
   /// the clustering weights of eq. 4.2. Default: every feature at 1 except Gaussian curvature
   /// and conformal factor at 0 (coanalysis_feature_weights()).
   FeatureOptions features = coanalysis_feature_options();
-  std::string segmentation = "ncuts";  ///< make_segmentation_algorithm name
-  int segments = 8;                    ///< segments per shape (ignored by data-driven methods)
+  /// make_segmentation_algorithm name. Default "auto": on the prepared working copy, pieces of
+  /// many-component shapes as segments, ncuts inside large pieces (auto_segmentation.h); on a
+  /// clean single-shell mesh it is exactly "ncuts".
+  std::string segmentation = "auto";
+  int segments = 8;                    ///< segments per shape (a budget for "auto"; ignored by
+                                       ///< data-driven methods)
   std::string clustering = "histogram";  ///< make_clustering_algorithm name
   int clusters = 3;                    ///< k (ignored with auto_clusters or passthrough)
   bool auto_clusters = false;          ///< estimate k from the eigengap
-  bool refine = false;                 ///< run the label refinement after clustering
+  /// Run the label refinement after clustering (default on: on the 23 COSEG chairs 88.4 % → 95.9 %;
+  /// `--no-refine` on the command line).
+  bool refine = true;
   RefinementOptions refinement;
   /// Per feature name the exponent of the refinement's label model (missing = 1), used when
   /// refinement.model.feature_weights is empty. Default: Sidi et al. 2011's statistical model —

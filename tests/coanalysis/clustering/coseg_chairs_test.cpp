@@ -15,7 +15,8 @@
 namespace partsynth {
 namespace {
 
-// The pipeline's defaults throughout (CoanalysisOptions{}: ncuts, 8 segments, histogram with
+// The pipeline's defaults throughout (CoanalysisOptions{}: auto segmentation — exactly ncuts
+// on these single-shell meshes —, 8 segments, histogram with
 // local-scaling affinity, 3 clusters, gc/cf off; refinement λ = 10, 2 rounds, pseudo-count
 // 0.05, label histograms smoothed over 2 bins, SDF 1 / normal 2 / base 1 — tuned on these
 // chairs, docs/BENCHMARKS.md "Co-analysis"; up is +Y, the default).
@@ -52,9 +53,8 @@ TEST(CosegChairs, CoSegmentationAccuracyWithRefinement) {
               sec(t0, t1), sec(t1, t2), sec(t2, t3));
   for (size_t i = 0; i < raw.size(); ++i)
     std::printf("  %-4s %.3f -> %.3f\n", raw[i].name.c_str(), a0.per_shape[i], a1.per_shape[i]);
-  // Issue 6's goal: >= 0.90 with refinement (0.946 measured; 0.961 with the SDF before
-  // session 5). The bar sits at the goal; a regression below it fails.
-  EXPECT_GE(a1.overall, 0.90);
+  // Issue 13's target: the defaults (refinement on) keep >= 0.95 here (0.959 measured).
+  EXPECT_GE(a1.overall, 0.95);
   EXPECT_GE(a1.overall, a0.overall);  // refinement must not lose accuracy overall
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 #include <unordered_map>
+#include <utility>
 
 #include "partsynth/coanalysis/segmentation/spectral_embedding.h"
 #include "partsynth/core/error.h"
@@ -28,10 +29,16 @@ std::vector<int> segments_per_component(const AffinityGraph& g, int n_segments) 
   std::vector<double> area(c, 0.0);
   std::vector<int> faces(c, 0);
   for (int f = 0; f < g.n; ++f) area[g.component[f]] += g.area[f], ++faces[g.component[f]];
+  return allocate_segments(std::move(area), faces, n_segments);
+}
+
+std::vector<int> allocate_segments(std::vector<double> area, const std::vector<int>& faces,
+                                   int n_segments) {
+  const int c = static_cast<int>(area.size());
   double total = std::accumulate(area.begin(), area.end(), 0.0);
   if (!(total > 0)) {
-    for (int i = 0; i < c; ++i) area[i] = faces[i];
-    total = g.n;
+    total = 0;
+    for (int i = 0; i < c; ++i) area[i] = faces[i], total += faces[i];
   }
   std::vector<int> k(c, 1);
   int extra = std::max(0, n_segments - c);

@@ -19,6 +19,12 @@ void check_segment_request(const std::string& algorithm, const Shape& shape, int
 /// The total is max(n, #components) (each component is at least one segment).
 std::vector<int> segments_per_component(const AffinityGraph& g, int n_segments);
 
+/// The same allocation over any pieces given their areas and face counts (same length): one
+/// segment each, the remaining max(0, n − #pieces) by largest remainder on n·area/total − k,
+/// capped at the face count; by face count when every area is 0.
+std::vector<int> allocate_segments(std::vector<double> area, const std::vector<int>& faces,
+                                   int n_segments);
+
 /// Renumber labels to 0..k-1 in order of first face; returns k.
 int compact_labels(std::vector<int>& labels);
 

@@ -3,6 +3,7 @@
 #include <functional>
 #include <utility>
 
+#include "partsynth/coanalysis/segmentation/auto_segmentation.h"
 #include "partsynth/coanalysis/segmentation/label_segmentation.h"
 #include "partsynth/coanalysis/segmentation/ncuts_segmentation.h"
 #include "partsynth/core/error.h"
@@ -14,6 +15,7 @@ using Factory = std::function<std::unique_ptr<SegmentationAlgorithm>()>;
 
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> r = {
+      {"auto", [] { return make_auto_segmentation(); }},
       {"ncuts", [] { return make_ncuts_segmentation(); }},
       {"ncuts-recursive", [] { return make_ncuts_recursive_segmentation(); }},
       {"labels", [] { return make_label_segmentation(); }},
