@@ -115,7 +115,8 @@ void add_coanalyze_command(CLI::App& root, const GlobalOptions&, Action& action)
   cmd->add_flag("--auto-clusters", s->options.auto_clusters,
                 "Estimate the number of labels from the eigengap");
   cmd->add_flag("--refine,!--no-refine", s->options.refine,
-                "Refine the labels with a per-label feature model and graph cuts (default on; "
+                "Refine the labels with a per-label feature model and graph cuts (default on, never "
+                "with --cluster passthrough; "
                 "--no-refine: the clustering's labels as they are)");
   cmd->add_option("--smoothness", s->options.refinement.smoothness.smoothness,
                   "Refinement: weight of the boundary term")->capture_default_str();

@@ -74,22 +74,22 @@ TEST(CoanalysisApi, OptionsListFeaturesAlgorithmsAndDefaults) {
   for (const json& s : j["segmentation"]) {
     seg.insert(s["name"].get<std::string>());
     const bool counted = s["parameters"] == json::array({"segments"});
-    EXPECT_EQ(counted, s["name"] == "ncuts" || s["name"] == "ncuts-recursive") << s;
+    EXPECT_EQ(counted, s["name"] == "auto" || s["name"] == "ncuts" || s["name"] == "ncuts-recursive") << s;
   }
   for (const json& s : j["clustering"]) {
     cl.insert(s["name"].get<std::string>());
     EXPECT_EQ(s["requires_features"], s["name"] != "passthrough") << s;
     EXPECT_EQ(s["parameters"].empty(), s["name"] == "passthrough") << s;
   }
-  EXPECT_EQ(seg, (std::set<std::string>{"ncuts", "ncuts-recursive", "labels", "labels-split",
+  EXPECT_EQ(seg, (std::set<std::string>{"auto", "ncuts", "ncuts-recursive", "labels", "labels-split",
                                         "components"}));
   EXPECT_EQ(cl, (std::set<std::string>{"histogram", "structural", "passthrough"}));
   const json& d = j["defaults"];
-  EXPECT_EQ(d["segment"], "ncuts");
+  EXPECT_EQ(d["segment"], "auto");
   EXPECT_EQ(d["segments"], 8);
   EXPECT_EQ(d["cluster"], "histogram");
   EXPECT_EQ(d["clusters"], 3);
-  EXPECT_EQ(d["refine"], false);
+  EXPECT_EQ(d["refine"], true);
   EXPECT_EQ(d["weights"].size(), feature_names().size());
   EXPECT_EQ(srv.client().Post("/api/coanalysis/options", "{}", "application/json")->status, 405);
 }

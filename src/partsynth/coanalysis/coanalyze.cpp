@@ -123,7 +123,7 @@ CoanalysisResult cluster_and_refine(const std::vector<Shape>& shapes,
   r.clusters = clustering->cluster(in);
   r.num_labels = densify(r.clusters);
   r.labels = r.clusters;
-  if (options.refine) {
+  if (options.refines()) {
     if (r.features.empty()) throw UsageError("refinement: features are required");
     r.labels = refine_labels(shapes, r.features, r.clusters, r.num_labels,
                              refinement_options(r.features.front(), options), progress);
@@ -164,7 +164,7 @@ CoanalyzeReport coanalyze_database(Database& db, const CoanalysisOptions& option
     return seconds_since(t0);
   };
   std::vector<FaceFeatures> features;
-  if (clustering->requires_features() || options.refine)
+  if (clustering->requires_features() || options.refines())
     report.seconds_features = step("features", n, [&](Progress& p) {
       features = load_or_compute_features(db, options.features, &p, &report.features);
     });
@@ -181,7 +181,7 @@ CoanalyzeReport coanalyze_database(Database& db, const CoanalysisOptions& option
     cluster_only.refine = false;
     r = cluster_and_refine(c.shapes, std::move(features), std::move(segments), cluster_only);
   });
-  if (options.refine)
+  if (options.refines())
     report.seconds_refinement = step("refine", n * options.refinement.iterations, [&](Progress& p) {
       r.labels = refine_labels(c.shapes, r.features, r.clusters, r.num_labels,
                                refinement_options(r.features.front(), options), &p);

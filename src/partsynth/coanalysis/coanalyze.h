@@ -48,8 +48,10 @@ struct CoanalysisOptions {
   int clusters = 3;                    ///< k (ignored with auto_clusters or passthrough)
   bool auto_clusters = false;          ///< estimate k from the eigengap
   /// Run the label refinement after clustering (default on: on the 23 COSEG chairs 88.4 % → 95.9 %;
-  /// `--no-refine` on the command line).
+  /// `--no-refine` on the command line). Never with the passthrough clustering: an imported
+  /// segmentation passed through is kept exactly (thesis §4.2.3).
   bool refine = true;
+  bool refines() const { return refine && clustering != "passthrough"; }
   RefinementOptions refinement;
   /// Per feature name the exponent of the refinement's label model (missing = 1), used when
   /// refinement.model.feature_weights is empty. Default: Sidi et al. 2011's statistical model —

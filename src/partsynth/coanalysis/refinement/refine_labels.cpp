@@ -5,6 +5,7 @@
 #include <string>
 
 #include "partsynth/coanalysis/clustering/collection_segments.h"
+#include "partsynth/coanalysis/clustering/supported_clusters.h"
 #include "partsynth/coanalysis/evaluation/label_diagnostics.h"
 #include "partsynth/core/error.h"
 #include "partsynth/geometry/dual_graph.h"
@@ -76,12 +77,19 @@ std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
     if (!any) break;
     // A round that takes a label off the whole collection, or makes the labeling degenerate
     // (one label over most of the area, a label left to one or two shapes, many shapes with a
-    // single label), is undone, and the refinement ends.
+    // single label), or takes a label off most of the shapes that had it (below the support the
+    // clustering requires, or to fewer than half as many shapes) is undone, and the refinement
+    // ends: refinement moves part boundaries, it must not remove a part from the collection.
     const std::vector<char> had = labels_present(before, num_labels);
     const std::vector<char> has = labels_present(labels, num_labels);
     bool lost = false;
     for (size_t l = 0; l < had.size(); ++l) lost = lost || (had[l] && !has[l]);
     const LabelDiagnostics now = diagnose_labels(shapes, labels, names);
+    const int support = required_support(static_cast<int>(shapes.size()), SupportOptions{}.min_shape_share);
+    for (size_t l = 0; l < now.labels.size() && l < diagnostics.labels.size(); ++l) {
+      const int was = diagnostics.labels[l].shapes, is = now.labels[l].shapes;
+      lost = lost || (was >= support && is < support) || 2 * is < was;
+    }
     if (lost || became_degenerate(diagnostics, now, static_cast<int>(shapes.size()))) {
       labels = before;
       break;

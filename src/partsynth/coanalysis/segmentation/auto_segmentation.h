@@ -21,12 +21,14 @@ struct AutoSegmentationOptions {
   int max_pieces = 32;
 };
 
-/// "auto": prepare_shape → pieces (group_pieces, at most max_pieces) → the requested count n is a
-/// budget shared over the pieces by area (allocate_segments: each piece at least one segment, so
-/// a shape of P pieces gets max(n, P) segments); a piece given k > 1 segments is cut by ncuts on
-/// its largest component, and its other faces (absorbed and grouped components) take the segment
-/// of the nearest face of that component. Segments are mapped back to the stored faces (a
-/// set-aside face takes its working face's segment) and numbered 0..m−1. Reads the geometry only.
+/// "auto": prepare_shape → pieces (group_pieces, at most max_pieces) → ncuts with the requested
+/// count n over the pieces' hosts (each piece's largest component), one mesh component per piece:
+/// n is a budget shared over the pieces by area (segments_per_component: each piece at least one
+/// segment, so a shape of P pieces gets max(n, P) segments), a piece given k > 1 segments is cut
+/// by normalized cuts. A piece's other faces (absorbed and grouped components) take the segment of
+/// the nearest face of its host. Segments are mapped back to the stored faces (a set-aside face
+/// takes its working face's segment) and numbered 0..m−1. On a clean mesh — nothing welded, set
+/// aside, absorbed or grouped — the result is exactly ncuts's. Reads the geometry only.
 std::unique_ptr<SegmentationAlgorithm> make_auto_segmentation(const AutoSegmentationOptions& options = {});
 
 }  // namespace partsynth

@@ -23,6 +23,9 @@ class SegmentationAlgorithm {
   /// result stays valid when the shape is relabeled (segmentation_store.h keys it by the
   /// geometry hash then). Default false: keyed by the whole shape.
   virtual bool reads_geometry_only() const { return false; }
+  /// Text that changes whenever the algorithm's results would for the same input and count (its
+  /// version and fixed settings); part of a stored segmentation's key. Default empty.
+  virtual std::string settings() const { return {}; }
 };
 
 }  // namespace partsynth

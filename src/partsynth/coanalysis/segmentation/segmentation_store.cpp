@@ -14,8 +14,13 @@ namespace {
 
 constexpr int k_batch = 32;
 
-std::string settings_hash(const SegmentationKey& key) {
-  return Hasher().str("segmentation-v1").str(key.text()).hex();
+/// The stored result's settings key: the method and count, and the algorithm's own settings
+/// text when it has one (a new version of the algorithm makes old results stale).
+std::string settings_hash(const SegmentationKey& key, const SegmentationAlgorithm& algorithm) {
+  Hasher h;
+  h.str("segmentation-v1").str(key.text());
+  if (const std::string extra = algorithm.settings(); !extra.empty()) h.str(extra);
+  return h.hex();
 }
 
 std::string encode(const std::vector<int>& seg) {
@@ -72,7 +77,7 @@ SegmentDatabaseReport segment_database(Database& db, const SegmentationKey& key,
   const auto algorithm = make_segmentation_algorithm(key.method);  // validates the name
   SegmentDatabaseReport report;
   const auto rows = db.list_shapes();
-  const std::string shash = settings_hash(key);
+  const std::string shash = settings_hash(key, *algorithm);
   const int n = static_cast<int>(rows.size());
   for (int start = 0; start < n; start += k_batch) {
     const int end = std::min(n, start + k_batch);
@@ -122,7 +127,7 @@ std::optional<std::vector<int>> load_segmentation(const Database& db,
                                                   const Database::ShapeRow& row,
                                                   const SegmentationKey& key) {
   const auto algorithm = make_segmentation_algorithm(key.method);
-  const auto blob = db.get_result(k_segmentation_stage, row.name, settings_hash(key),
+  const auto blob = db.get_result(k_segmentation_stage, row.name, settings_hash(key, *algorithm),
                                   input_hash(db, row, key, *algorithm));
   if (!blob) return std::nullopt;
   if (blob->size() != static_cast<size_t>(row.num_faces) * 4)
