@@ -36,7 +36,7 @@ TEST(MeshFile, DispatchesByExtensionCaseInsensitive) {
 TEST(MeshFile, UnknownExtension) {
   auto p = write_file(scratch_dir(), "mesh.xyz", "whatever");
   expect_input_error([&] { read_mesh_file(p); }, "mesh.xyz", "",
-                     "unknown mesh format '.xyz' (expected .off, .obj, .ply, .glb, .gltf)");
+                     "unknown mesh format '.xyz' (expected .off, .obj, .ply, .stl, .glb, .gltf)");
 }
 
 TEST(MeshFile, MissingFileForEveryFormat) {

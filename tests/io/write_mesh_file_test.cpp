@@ -20,19 +20,19 @@ TEST(WriteMeshFile, DispatchesByExtension) {
   EXPECT_EQ(testing::slurp(dir / "b.ply").rfind("ply\nformat binary_little_endian", 0), 0u);
   EXPECT_EQ(testing::slurp(dir / "c.Glb").rfind("glTF", 0), 0u);
   EXPECT_EQ(testing::list_dir(dir),
-            (std::vector<std::string>{"a.OBJ", "b.ply", "c.Glb"}));  // no temp files left
+            (std::vector<std::string>{"a.OBJ", "a.mtl", "b.ply", "c.Glb"}));  // no temp files left
 }
 
 TEST(WriteMeshFile, UnsupportedExtensionIsUsageError) {
   auto dir = scratch_dir();
-  for (const char* name : {"x.off", "x.stl", "x"}) {
+  for (const char* name : {"x.stl", "x"}) {
     try {
       write_mesh_file(dir / name, testing::two_tets(), testing::three_labels());
       ADD_FAILURE() << "expected UsageError for " << name;
     } catch (const UsageError& e) {
       EXPECT_NE(std::string(e.what()).find("unsupported output format"), std::string::npos)
           << e.what();
-      EXPECT_NE(std::string(e.what()).find("(expected .obj, .ply, .glb)"), std::string::npos)
+      EXPECT_NE(std::string(e.what()).find("(expected .obj, .ply, .glb, .off)"), std::string::npos)
           << e.what();
     }
   }

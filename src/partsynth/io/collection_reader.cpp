@@ -91,7 +91,9 @@ CollectionSource scan_folder(const fs::path& dir) {
     src.entries.push_back(std::move(e));
   }
   if (src.entries.empty())
-    throw InputError(mesh_dir.string(), "", "no mesh files (.off, .obj, .ply, .glb, .gltf) found");
+    throw InputError(mesh_dir.string(), "",
+                     "no mesh files (.off, .obj, .ply, .stl, .glb, .gltf) found (for ShapeNetCore "
+                     "or PartNet folders use --format shapenet or --format partnet)");
   std::sort(src.entries.begin(), src.entries.end(), entry_less);
   check_unique_names(mesh_dir.string(), src.entries, false);
   return src;
@@ -109,11 +111,28 @@ Color parse_color(const std::string& file, const std::string& el, const json& c)
   return out;
 }
 
+/// Per-face component ids from a .seg-style file (one integer >= 0 per face).
+void read_component_file(Shape& shape, const fs::path& path) {
+  const Eigen::VectorXi c = read_seg(path, shape.num_faces());
+  for (Eigen::Index f = 0; f < c.size(); ++f)
+    if (c[f] < 0)
+      throw InputError(path.string(), "line " + std::to_string(f + 1),
+                       "component " + std::to_string(c[f]) + " is negative");
+  for (Eigen::Index f = 0; f < c.size(); ++f)
+    if (c[f] >= c.size())
+      throw InputError(path.string(), "line " + std::to_string(f + 1),
+                       "component " + std::to_string(c[f]) + " is not below the face count " +
+                           std::to_string(c.size()));
+  shape.components = c;
+}
+
 CollectionSource read_manifest(const fs::path& manifest) {
   return parse_manifest(read_file_bytes(manifest), manifest);
 }
 
-CollectionSource open_source(const fs::path& p) {
+}  // namespace
+
+CollectionSource open_collection_source(const fs::path& p) {
   std::error_code ec;
   if (fs::is_directory(p, ec)) {
     if (fs::is_regular_file(p / "manifest.json", ec)) return read_manifest(p / "manifest.json");
@@ -123,8 +142,6 @@ CollectionSource open_source(const fs::path& p) {
     throw InputError(p.string(), "", std::string("cannot open file: ") + std::strerror(ENOENT));
   return read_manifest(p);
 }
-
-}  // namespace
 
 CollectionSource parse_manifest(std::string_view text, const std::filesystem::path& manifest) {
   const std::string file = manifest.string();
@@ -197,6 +214,22 @@ CollectionSource parse_manifest(std::string_view text, const std::filesystem::pa
         throw InputError(file, el, "\"labels\" must be the path of a .seg file");
       e.labels = resolve(s["labels"]);
     }
+    if (s.contains("components")) {
+      if (!s["components"].is_string())
+        throw InputError(file, el, "\"components\" must be the path of a per-face component file");
+      e.components = resolve(s["components"]);
+    }
+    if (s.contains("component_names")) {
+      const json& names = s["component_names"];
+      if (!names.is_array())
+        throw InputError(file, el, "\"component_names\" must be an array of strings");
+      for (size_t k = 0; k < names.size(); ++k) {
+        if (!names[k].is_string())
+          throw InputError(file, el, "component_names[" + std::to_string(k) + "] must be a string");
+        e.component_names.push_back(names[k]);
+        check_name(e.component_names.back(), file, el, "component name");
+      }
+    }
     src.entries.push_back(std::move(e));
   }
   check_unique_names(file, src.entries, true);
@@ -204,12 +237,16 @@ CollectionSource parse_manifest(std::string_view text, const std::filesystem::pa
 }
 
 std::vector<CollectionEntry> list_collection(const std::filesystem::path& dir_or_manifest) {
-  return open_source(dir_or_manifest).entries;
+  return open_collection_source(dir_or_manifest).entries;
 }
 
 Collection read_collection(const std::filesystem::path& dir_or_manifest,
                            const ImportOptions& options, Progress* progress) {
-  CollectionSource src = open_source(dir_or_manifest);
+  return read_collection_source(open_collection_source(dir_or_manifest), options, progress);
+}
+
+Collection read_collection_source(const CollectionSource& src, const ImportOptions& options,
+                                  Progress* progress) {
   std::optional<LabelNameTable> csv;
   const fs::path csv_path = options.label_names_csv.empty() ? src.csv : options.label_names_csv;
   if (!csv_path.empty()) csv = read_label_csv(csv_path);
@@ -219,11 +256,14 @@ Collection read_collection(const std::filesystem::path& dir_or_manifest,
   c.labels = src.manifest_labels;
   for (const CollectionEntry& e : src.entries) {
     MeshFile mf = read_mesh_file(e.mesh);
+    take_labels_from(mf, options.labels_from, e.mesh);
     Shape& shape = mf.shape;
     shape.name = e.name;
     const int nf = shape.num_faces();
+    if (!e.components.empty()) read_component_file(shape, e.components);
+    if (!e.component_names.empty()) shape.component_names = e.component_names;
     Eigen::VectorXi raw = shape.labels;
-    const bool from_seg = !e.labels.empty();
+    const bool from_seg = !e.labels.empty() && options.labels_from == LabelSource::file;
     if (from_seg) raw = read_seg(e.labels, nf);
     const std::string label_file = from_seg ? e.labels.string() : e.mesh.string();
 

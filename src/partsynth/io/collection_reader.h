@@ -11,8 +11,11 @@
 ///   {"family": "chairs",                                   // optional, default: folder name
 ///    "labels": [{"name": "seat", "color": [r, g, b]}, ...], // optional; colors in [0,1] optional
 ///    "label_names_csv": "labels.csv",                       // optional, like ImportOptions
-///    "shapes": [{"name": "1", "mesh": "shapes/1.obj", "labels": "gt/1.seg"}, ...]}
-///   "name" defaults to the mesh file's stem, "labels" (a .seg file) is optional.
+///    "shapes": [{"name": "1", "mesh": "shapes/1.obj", "labels": "gt/1.seg",
+///                "components": "components/1.seg", "component_names": ["seat", ...]}, ...]}
+///   "name" defaults to the mesh file's stem, "labels" (a .seg file) is optional, so are
+///   "components" (a .seg-style file of per-face component ids, for formats without groups such
+///   as OFF) and "component_names".
 ///
 /// Raw label r of a shape gets its name from, in this order: the CSV row (shape, r) when a CSV
 /// is given (a missing row is an error); for labels stored in the mesh file, the name the file
@@ -27,6 +30,7 @@
 
 #include "partsynth/core/collection.h"
 #include "partsynth/core/progress.h"
+#include "partsynth/io/labels_from.h"
 
 namespace partsynth {
 
@@ -34,6 +38,9 @@ struct ImportOptions {
   /// Optional CSV "shape,label,name" (header line required) naming every raw label of every
   /// shape; overrides the manifest's "label_names_csv".
   std::filesystem::path label_names_csv;
+  /// Take the labels from the meshes' colours or materials instead of their .seg files or the
+  /// labels the files store (take_labels_from).
+  LabelSource labels_from = LabelSource::file;
 };
 
 /// One shape of a collection folder or manifest.
@@ -41,6 +48,8 @@ struct CollectionEntry {
   std::filesystem::path mesh;
   std::filesystem::path labels;  ///< .seg file, empty when none
   std::string name;              ///< unique shape name (file stem, or the manifest's "name")
+  std::filesystem::path components;  ///< per-face component ids (.seg layout), empty when none
+  std::vector<std::string> component_names;  ///< replaces the file's names when non-empty
 };
 
 /// What a collection folder or manifest describes, before any mesh is read.
@@ -73,5 +82,14 @@ std::vector<CollectionEntry> list_collection(const std::filesystem::path& dir_or
 /// read_mesh_file, read_seg, read_label_csv), and for raw labels the CSV or manifest cannot name.
 Collection read_collection(const std::filesystem::path& dir_or_manifest,
                            const ImportOptions& options = {}, Progress* progress = nullptr);
+
+/// read_collection of a source already listed (by open_collection_source or another layout's
+/// scanner, such as list_shapenet).
+Collection read_collection_source(const CollectionSource& source, const ImportOptions& options = {},
+                                  Progress* progress = nullptr);
+
+/// What a collection folder or manifest describes (list_collection with the family and the
+/// manifest's labels).
+CollectionSource open_collection_source(const std::filesystem::path& dir_or_manifest);
 
 }  // namespace partsynth

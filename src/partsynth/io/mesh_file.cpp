@@ -12,6 +12,7 @@
 #include "partsynth/io/obj_reader.h"
 #include "partsynth/io/off_reader.h"
 #include "partsynth/io/ply_reader.h"
+#include "partsynth/io/stl_reader.h"
 #include "partsynth/io/text_scan.h"
 
 namespace partsynth {
@@ -43,7 +44,8 @@ std::string lower_extension(const std::filesystem::path& path) {
 
 bool is_mesh_file(const std::filesystem::path& path) {
   const std::string ext = lower_extension(path);
-  return ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".glb" || ext == ".gltf";
+  return ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".glb" ||
+         ext == ".gltf";
 }
 
 MeshFile read_mesh_file(const std::filesystem::path& path) {
@@ -51,10 +53,11 @@ MeshFile read_mesh_file(const std::filesystem::path& path) {
   if (ext == ".off") return read_off(path);
   if (ext == ".obj") return read_obj(path);
   if (ext == ".ply") return read_ply(path);
+  if (ext == ".stl") return read_stl(path);
   if (ext == ".glb" || ext == ".gltf") return read_gltf(path);
   throw InputError(path.string(), "",
                    "unknown mesh format '" + path.extension().string() +
-                       "' (expected .off, .obj, .ply, .glb, .gltf)");
+                       "' (expected .off, .obj, .ply, .stl, .glb, .gltf)");
 }
 
 void finish_mesh_file(MeshFile& file, const std::filesystem::path& path) {
@@ -106,6 +109,19 @@ void finish_mesh_file(MeshFile& file, const std::filesystem::path& path) {
       throw InputError(fname, "face " + std::to_string(f),
                        "component " + std::to_string(s.components[f]) + " is negative");
   if (s.components.maxCoeff() >= nf) compact_components(s);
+  if (!file.face_colors.empty() && file.face_colors.size() != static_cast<size_t>(nf))
+    throw InputError(fname, "", "internal error: face colours not one per face");
+  if (!file.face_materials.empty()) {
+    if (file.face_materials.size() != static_cast<size_t>(nf))
+      throw InputError(fname, "", "internal error: face materials not one per face");
+    for (int f = 0; f < nf; ++f)
+      if (file.face_materials[static_cast<size_t>(f)] < -1 ||
+          file.face_materials[static_cast<size_t>(f)] >=
+              static_cast<int>(file.material_names.size()))
+        throw InputError(fname, "face " + std::to_string(f), "internal error: bad material index");
+  }
+  for (size_t i = 0; i < file.material_names.size(); ++i)
+    check_name(file.material_names[i], fname, "material " + std::to_string(i), "material name");
   for (size_t i = 0; i < file.raw_label_names.size(); ++i)
     check_name(file.raw_label_names[i], fname, "label " + std::to_string(i), "label name");
   for (size_t i = 0; i < s.component_names.size(); ++i)

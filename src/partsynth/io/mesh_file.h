@@ -1,6 +1,6 @@
 #pragma once
-/// Reading one mesh file of any supported format (OFF, OBJ, PLY, glTF/GLB) into a Shape whose
-/// labels are still the file's own raw numbers.
+/// Reading one mesh file of any supported format (OFF, OBJ, PLY, STL, glTF/GLB) into a Shape
+/// whose labels are still the file's own raw numbers.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,12 +18,19 @@ struct MeshFile {
   /// For files written by partsynth (OBJ/PLY/GLB conventions, see docs/FORMATS.md): the name of
   /// raw label i; may be shorter than the largest raw label + 1, entries may be empty.
   std::vector<std::string> raw_label_names;
+  /// Per-face colour 0xRRGGBB (PLY face or vertex colours, STL attribute colours), -1 = none;
+  /// empty when the file has no colours. Used by `--labels-from color` (labels_from.h).
+  std::vector<int> face_colors;
+  /// Per-face material index into material_names (OBJ `usemtl`), -1 = none; empty when the
+  /// file names no materials. Used by `--labels-from material`.
+  std::vector<int> face_materials;
+  std::vector<std::string> material_names;
 };
 
-/// Read an .off, .obj, .ply, .glb or .gltf file, chosen by extension (case-insensitive).
+/// Read an .off, .obj, .ply, .stl, .glb or .gltf file, chosen by extension (case-insensitive).
 /// shape.name = file stem, shape.source_path = path. Triangulates polygons; fills components.
 /// Throws InputError(path, element, problem) on any bad input, including
-/// "unknown mesh format '.xyz' (expected .off, .obj, .ply, .glb, .gltf)" and
+/// "unknown mesh format '.xyz' (expected .off, .obj, .ply, .stl, .glb, .gltf)" and
 /// "cannot open file: <strerror>".
 MeshFile read_mesh_file(const std::filesystem::path& path);
 
@@ -40,8 +47,9 @@ inline constexpr double k_max_abs_coordinate = 1e12;
 /// Final checks and defaults shared by all readers: sets shape.name (stem) and source_path,
 /// fills missing labels with -1 and missing components with 0, and verifies that the mesh has
 /// faces, that face indices are in range, coordinates finite and within ±k_max_abs_coordinate,
-/// labels >= -1, components >= 0, and that every label and component name the file records
-/// passes check_name. Component ids are renumbered 0..k-1 (in increasing id order, names
+/// labels >= -1, components >= 0, face_colors / face_materials empty or one per face (material
+/// indices below material_names.size()), and that every label, component and material name the
+/// file records passes check_name. Component ids are renumbered 0..k-1 (in increasing id order, names
 /// following their ids) when an id is not below the number of faces, so that a shape never has
 /// more component ids than faces.
 /// Throws InputError(path, "face K" / "vertex K" / "label K" / "component K" / "", problem)

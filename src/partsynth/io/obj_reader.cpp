@@ -29,6 +29,9 @@ struct ObjScan {
   std::map<int, std::pair<int, int>> parts;  ///< part index -> (component, label)
   std::vector<int> face_order;               ///< "# partsynth-face-order" values, in order
   long face_order_line = 0;
+  // `usemtl` names, and the material of every triangle in file order (-1 before any usemtl)
+  std::vector<std::string> material_names;
+  std::vector<int> triangle_material;
 };
 
 /// v[i] = s; indices beyond what the file could hold as comments (`limit`, its size) are ignored
@@ -47,6 +50,8 @@ ObjScan prescan(const std::string& fname, std::string_view data) {
   std::string_view line, tok;
   long long max_index = 0;
   long max_line = 0;
+  int material = -1;
+  std::map<std::string, int, std::less<>> material_index;
   auto fail = [&](const std::string& problem) {
     throw InputError(fname, "line " + std::to_string(lines.line_no()), problem);
   };
@@ -125,6 +130,17 @@ ObjScan prescan(const std::string& fname, std::string_view data) {
       }
       if (n < 3) fail("face has " + std::to_string(n) + " vertices (need at least 3)");
       scan.num_triangles += n - 2;
+      scan.triangle_material.insert(scan.triangle_material.end(), static_cast<size_t>(n - 2),
+                                    material);
+    } else if (tok == "usemtl") {
+      const std::string_view name = t.rest();
+      auto it = material_index.find(name);
+      if (it == material_index.end()) {
+        it = material_index.emplace(std::string(name), static_cast<int>(scan.material_names.size()))
+                 .first;
+        scan.material_names.emplace_back(name);
+      }
+      material = it->second;
     }
   }
   if (max_index > scan.num_vertices)
@@ -266,7 +282,7 @@ MeshFile parse_obj(const std::string& data, const std::filesystem::path& path) {
       all_part_names = false;
     }
   }
-  bool used_convention = false;
+  bool used_convention = false, restored_order = false;
   if (scan.partsynth && all_part_names) {
     bool complete = true;
     for (int p : group_part) complete = complete && scan.parts.count(p);
@@ -285,6 +301,7 @@ MeshFile parse_obj(const std::string& data, const std::filesystem::path& path) {
         throw InputError(fname, "line " + std::to_string(scan.face_order_line),
                          "'# partsynth-face-order' is not a permutation of the " +
                              std::to_string(nf) + " faces");
+      restored_order = !scan.face_order.empty();
     }
   }
   if (!used_convention && all_part_names) {
@@ -307,6 +324,20 @@ MeshFile parse_obj(const std::string& data, const std::filesystem::path& path) {
     out.has_labels = true;
     used_convention = true;
   }
+  bool any_material = false;
+  for (int m : scan.triangle_material) any_material = any_material || m >= 0;
+  if (any_material) {
+    if (static_cast<Eigen::Index>(scan.triangle_material.size()) != nf)
+      throw InputError(fname, "",
+                       "tinyobjloader read " + std::to_string(nf) + " triangles, the file has " +
+                           std::to_string(scan.triangle_material.size()) +
+                           " (cannot match 'usemtl' lines to faces)");
+    out.face_materials = scan.triangle_material;
+    out.material_names = scan.material_names;
+    if (restored_order)  // the faces moved back to their original order: their materials too
+      for (size_t i = 0; i < scan.face_order.size(); ++i)
+        out.face_materials[static_cast<size_t>(scan.face_order[i])] = scan.triangle_material[i];
+  }
   if (!used_convention) {
     bool any_named = false;
     for (const std::string& n : group_names) any_named = any_named || !n.empty();
@@ -314,6 +345,14 @@ MeshFile parse_obj(const std::string& data, const std::filesystem::path& path) {
       for (Eigen::Index f = 0; f < nf; ++f)
         shape.components[f] = group_of_face[static_cast<size_t>(f)];
       shape.component_names = group_names;
+    } else if (any_material) {
+      // No groups: one component per material (faces before any usemtl: one more).
+      const int unnamed = static_cast<int>(out.material_names.size());
+      for (Eigen::Index f = 0; f < nf; ++f) {
+        const int m = out.face_materials[static_cast<size_t>(f)];
+        shape.components[f] = m >= 0 ? m : unnamed;
+      }
+      shape.component_names = out.material_names;
     } else {
       shape.components = face_components(shape.mesh.F, static_cast<int>(nv));
     }

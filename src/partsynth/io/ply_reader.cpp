@@ -368,6 +368,7 @@ class BinaryBody {
 struct PlyData {
   std::vector<double> V;
   std::vector<int> F, labels, components;
+  std::vector<int> vertex_colors, face_colors;  ///< 0xRRGGBB, when the element has red/green/blue
   bool has_vertex = false, has_face = false, has_labels = false, has_components = false;
 };
 
@@ -375,6 +376,24 @@ int find_prop(const PlyElement& e, std::string_view name) {
   for (size_t i = 0; i < e.props.size(); ++i)
     if (e.props[i].name == name) return static_cast<int>(i);
   return -1;
+}
+
+/// Indices of the scalar properties red, green and blue of `e`, or false when one is missing.
+bool find_color(const PlyElement& e, int rgb[3]) {
+  const char* names[3] = {"red", "green", "blue"};
+  for (int k = 0; k < 3; ++k) {
+    rgb[k] = find_prop(e, names[k]);
+    if (rgb[k] < 0 || e.props[static_cast<size_t>(rgb[k])].is_list()) return false;
+  }
+  return true;
+}
+
+/// One colour channel as 0..255: integer types as they are (clamped), float types scaled from
+/// [0, 1].
+int channel_byte(double v, PlyType t) {
+  if (!is_integer_type(t)) v = std::round(v * 255.0);
+  if (!(v >= 0)) return 0;  // also NaN
+  return v > 255 ? 255 : static_cast<int>(v);
 }
 
 /// Fewest bytes one instance of `e` can take in the body, to cap reservations so that a lying
@@ -404,17 +423,24 @@ void read_body(Body& b, const std::string& fname, const PlyHeader& h, size_t bod
     current = &e;
     if (e.name == "vertex") {
       const int xi = find_prop(e, "x"), yi = find_prop(e, "y"), zi = find_prop(e, "z");
+      int rgb[3];
+      const bool colored = find_color(e, rgb);
       out.V.reserve(cap(n) * 3);
+      if (colored) out.vertex_colors.reserve(cap(n));
       for (long long i = 0; i < n; ++i) {
         b.set_context(&e.name, i);
         if (b.at_end()) b.fail_eof(n);
         double xyz[3] = {0, 0, 0};
+        int color = 0;
         for (int j = 0; j < static_cast<int>(e.props.size()); ++j) {
           const PlyProperty& p = e.props[static_cast<size_t>(j)];
           if (p.is_list()) {
             long long c = b.read_int(p.count_type);
             if (c < 0) b.fail("negative list count " + std::to_string(c));
             b.skip_n(p.type, c);
+          } else if (colored && (j == rgb[0] || j == rgb[1] || j == rgb[2])) {
+            const int shift = j == rgb[0] ? 16 : j == rgb[1] ? 8 : 0;
+            color |= channel_byte(b.read_real(p.type), p.type) << shift;
           } else if (j == xi || j == yi || j == zi) {
             double v = b.read_real(p.type);
             if (!std::isfinite(v))
@@ -425,18 +451,22 @@ void read_body(Body& b, const std::string& fname, const PlyHeader& h, size_t bod
           }
         }
         out.V.insert(out.V.end(), xyz, xyz + 3);
+        if (colored) out.vertex_colors.push_back(color);
       }
     } else if (e.name == "face") {
       int vi = find_prop(e, "vertex_indices");
       if (vi < 0) vi = find_prop(e, "vertex_index");
       const int li = find_prop(e, "label"), ci = find_prop(e, "component");
+      int rgb[3];
+      const bool colored = find_color(e, rgb);
       out.F.reserve(cap(n) * 3);
+      if (colored) out.face_colors.reserve(cap(n));
       if (li >= 0) out.labels.reserve(cap(n));
       if (ci >= 0) out.components.reserve(cap(n));
       for (long long i = 0; i < n; ++i) {
         b.set_context(&e.name, i);
         if (b.at_end()) b.fail_eof(n);
-        int label = -1, comp = 0;
+        int label = -1, comp = 0, color = 0;
         poly.clear();
         for (int j = 0; j < static_cast<int>(e.props.size()); ++j) {
           const PlyProperty& p = e.props[static_cast<size_t>(j)];
@@ -465,6 +495,9 @@ void read_body(Body& b, const std::string& fname, const PlyHeader& h, size_t bod
             if (v < 0 || v > INT_MAX)
               b.fail("component " + std::to_string(v) + " is invalid (must be >= 0)");
             comp = static_cast<int>(v);
+          } else if (colored && (j == rgb[0] || j == rgb[1] || j == rgb[2])) {
+            const int shift = j == rgb[0] ? 16 : j == rgb[1] ? 8 : 0;
+            color |= channel_byte(b.read_real(p.type), p.type) << shift;
           } else {
             b.skip(p.type);
           }
@@ -475,6 +508,7 @@ void read_body(Body& b, const std::string& fname, const PlyHeader& h, size_t bod
           out.F.push_back(poly[k + 1]);
           if (li >= 0) out.labels.push_back(label);
           if (ci >= 0) out.components.push_back(comp);
+          if (colored) out.face_colors.push_back(color);
         }
       }
     } else {
@@ -570,6 +604,18 @@ MeshFile parse_ply(std::string_view data, const std::filesystem::path& path) {
     s.components = face_components(s.mesh.F, static_cast<int>(nverts));
   }
   out.raw_label_names = h.label_names;
+  if (!d.face_colors.empty()) {
+    out.face_colors = std::move(d.face_colors);
+  } else if (!d.vertex_colors.empty()) {
+    // A face takes the colour two or three of its corners share, else its first corner's.
+    out.face_colors.resize(static_cast<size_t>(ntris));
+    for (Eigen::Index f = 0; f < ntris; ++f) {
+      const int a = d.vertex_colors[static_cast<size_t>(s.mesh.F(f, 0))],
+                b = d.vertex_colors[static_cast<size_t>(s.mesh.F(f, 1))],
+                c = d.vertex_colors[static_cast<size_t>(s.mesh.F(f, 2))];
+      out.face_colors[static_cast<size_t>(f)] = (b == c && a != b) ? b : a;
+    }
+  }
   finish_mesh_file(out, path);
   return out;
 }

@@ -105,9 +105,29 @@ std::string label_display_name(const LabelSet& labels, int label) {
   return labels.names[static_cast<size_t>(label)];
 }
 
+Color label_color(const LabelSet& labels, int label) {
+  if (label < 0) return palette_color(-1);
+  return label < static_cast<int>(labels.colors.size()) ? labels.colors[static_cast<size_t>(label)]
+                                                        : palette_color(label);
+}
+
+std::array<int, 3> color_bytes(const Color& c) {
+  std::array<int, 3> out{};
+  for (size_t k = 0; k < 3; ++k) {
+    const double v = std::round(static_cast<double>(c[k]) * 255.0);
+    out[k] = v < 0 ? 0 : v > 255 ? 255 : static_cast<int>(v);
+  }
+  return out;
+}
+
+std::string token_name(std::string_view name) {
+  std::string s;
+  for (char c : name) s += (text::is_blank(c) || c == '\n') ? '_' : c;
+  return s;
+}
+
 std::string part_name(int index, std::string_view label_name) {
-  std::string s = "part_" + std::to_string(index) + "_";
-  for (char c : label_name) s += (text::is_blank(c) || c == '\n') ? '_' : c;
+  std::string s = "part_" + std::to_string(index) + "_" + token_name(label_name);
   if (label_name.empty()) s += "_";
   return s;
 }

@@ -1,6 +1,7 @@
 #pragma once
 /// Splitting a shape into parts for the writers, and the part-naming convention the writers and
 /// readers share (see docs/FORMATS.md).
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,6 +43,16 @@ int face_component(const Shape& shape, int f);
 
 /// Name of label `label` in `labels`, "unlabeled" for -1.
 std::string label_display_name(const LabelSet& labels, int label);
+
+/// Colour of label `label` in `labels`: its stored colour, the palette's when the set has none
+/// for it, grey (palette_color(-1)) for -1.
+Color label_color(const LabelSet& labels, int label);
+
+/// A colour in [0,1] as the byte triple 0..255 (rounded, clamped) written to PLY, OFF and MTL.
+std::array<int, 3> color_bytes(const Color& c);
+
+/// `name` with blanks and line breaks replaced by '_' (one token, for OBJ/MTL material names).
+std::string token_name(std::string_view name);
 
 /// The writers' part name "part_<index>_<label name>" (blanks in the label name become '_').
 std::string part_name(int index, std::string_view label_name);

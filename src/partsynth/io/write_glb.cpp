@@ -136,9 +136,7 @@ void write_glb(const std::filesystem::path& path, const Shape& shape, const Labe
   // Materials: one per label, then "unlabeled" if any part needs it.
   json materials = json::array();
   for (int i = 0; i < labels.size(); ++i) {
-    const Color c = i < static_cast<int>(labels.colors.size())
-                        ? labels.colors[static_cast<size_t>(i)]
-                        : palette_color(i);
+    const Color c = label_color(labels, i);
     materials.push_back(
         {{"name", labels.names[static_cast<size_t>(i)]},
          {"pbrMetallicRoughness",
@@ -187,9 +185,7 @@ void write_glb(const std::filesystem::path& path, const Shape& shape, const Labe
 
   json label_list = json::array();
   for (int i = 0; i < labels.size(); ++i) {
-    const Color c = i < static_cast<int>(labels.colors.size())
-                        ? labels.colors[static_cast<size_t>(i)]
-                        : palette_color(i);
+    const Color c = label_color(labels, i);
     label_list.push_back(
         {{"name", labels.names[static_cast<size_t>(i)]}, {"color", {c[0], c[1], c[2]}}});
   }

@@ -10,9 +10,37 @@
 
 namespace partsynth {
 
-void write_obj(const std::filesystem::path& path, const Shape& shape, const LabelSet& labels) {
+namespace {
+
+/// The .mtl text: one material per label used by `parts` (all labels of the set, and
+/// "unlabeled" when a part needs it).
+std::string mtl_text(const LabelSet& labels, const std::vector<ShapePart>& parts) {
+  std::string out = "# partsynth MTL 1: one material per label (see partsynth docs/FORMATS.md)\n";
+  bool unlabeled = false;
+  for (const ShapePart& p : parts) unlabeled = unlabeled || p.label < 0;
+  for (int l = unlabeled ? -1 : 0; l < labels.size(); ++l) {
+    const Color c = label_color(labels, l);
+    out += "\nnewmtl " + token_name(label_display_name(labels, l)) + "\nKd";
+    for (float x : c) {
+      out += ' ';
+      text::append_double(out, static_cast<double>(x));
+    }
+    out += "\nKa 0 0 0\nKs 0 0 0\nd 1\nillum 1\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_obj(const std::filesystem::path& path, const Shape& shape, const LabelSet& labels,
+               const std::filesystem::path& mtl_path) {
   check_writable(shape, labels);
   const std::vector<ShapePart> parts = shape_parts(shape);
+  std::filesystem::path mtl = mtl_path;
+  if (mtl.empty()) {
+    mtl = path;
+    mtl.replace_extension(".mtl");
+  }
   const Mesh& m = shape.mesh;
   std::string out;
   out.reserve(static_cast<size_t>(m.num_vertices()) * 60 + static_cast<size_t>(m.num_faces()) * 24 +
@@ -42,6 +70,7 @@ void write_obj(const std::filesystem::path& path, const Shape& shape, const Labe
       out += '\n';
     }
   }
+  out += "mtllib " + mtl.filename().string() + "\n";
   for (int v = 0; v < m.num_vertices(); ++v) {
     out += "v ";
     text::append_double(out, m.V(v, 0));
@@ -53,6 +82,7 @@ void write_obj(const std::filesystem::path& path, const Shape& shape, const Labe
   }
   for (size_t p = 0; p < parts.size(); ++p) {
     out += "g " + part_name(static_cast<int>(p), label_display_name(labels, parts[p].label)) + "\n";
+    out += "usemtl " + token_name(label_display_name(labels, parts[p].label)) + "\n";
     for (int f : parts[p].faces) {
       out += "f ";
       text::append_int(out, m.F(f, 0) + 1);
@@ -63,6 +93,7 @@ void write_obj(const std::filesystem::path& path, const Shape& shape, const Labe
       out += '\n';
     }
   }
+  write_file_atomically(mtl, mtl_text(labels, parts));
   write_file_atomically(path, out);
 }
 

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <vector>
+#include <array>
 
 #include "partsynth/io/atomic_write.h"
 #include "partsynth/io/little_endian.h"
@@ -17,6 +19,9 @@ void write_ply(const std::filesystem::path& path, const Shape& shape, const Labe
   check_writable(shape, labels);
   const Mesh& m = shape.mesh;
   const int nv = m.num_vertices(), nf = m.num_faces();
+  // Face colours: the label's colour, so that viewers (MeshLab, Blender) show the labels.
+  std::vector<std::array<int, 3>> rgb(static_cast<size_t>(labels.size()) + 1);
+  for (int l = -1; l < labels.size(); ++l) rgb[static_cast<size_t>(l + 1)] = color_bytes(label_color(labels, l));
   std::string out;
   out += "ply\n";
   out += ascii ? "format ascii 1.0\n" : "format binary_little_endian 1.0\n";
@@ -33,9 +38,10 @@ void write_ply(const std::filesystem::path& path, const Shape& shape, const Labe
   out += "property double x\nproperty double y\nproperty double z\n";
   out += "element face " + std::to_string(nf) + "\n";
   out += "property list uchar int vertex_indices\nproperty int label\nproperty int component\n";
+  out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   out += "end_header\n";
   if (ascii) {
-    out.reserve(out.size() + static_cast<size_t>(nv) * 60 + static_cast<size_t>(nf) * 28);
+    out.reserve(out.size() + static_cast<size_t>(nv) * 60 + static_cast<size_t>(nf) * 40);
     for (int v = 0; v < nv; ++v) {
       for (int k = 0; k < 3; ++k) {
         if (k) out += ' ';
@@ -53,10 +59,14 @@ void write_ply(const std::filesystem::path& path, const Shape& shape, const Labe
       text::append_int(out, face_label(shape, f));
       out += ' ';
       text::append_int(out, face_component(shape, f));
+      for (int c : rgb[static_cast<size_t>(face_label(shape, f) + 1)]) {
+        out += ' ';
+        text::append_int(out, c);
+      }
       out += '\n';
     }
   } else {
-    out.reserve(out.size() + static_cast<size_t>(nv) * 24 + static_cast<size_t>(nf) * 21);
+    out.reserve(out.size() + static_cast<size_t>(nv) * 24 + static_cast<size_t>(nf) * 24);
     for (int v = 0; v < nv; ++v)
       for (int k = 0; k < 3; ++k) put_le<double>(out, m.V(v, k));
     for (int f = 0; f < nf; ++f) {
@@ -64,6 +74,8 @@ void write_ply(const std::filesystem::path& path, const Shape& shape, const Labe
       for (int k = 0; k < 3; ++k) put_le<int32_t>(out, m.F(f, k));
       put_le<int32_t>(out, face_label(shape, f));
       put_le<int32_t>(out, face_component(shape, f));
+      for (int c : rgb[static_cast<size_t>(face_label(shape, f) + 1)])
+        out += static_cast<char>(static_cast<unsigned char>(c));
     }
   }
   write_file_atomically(path, out);

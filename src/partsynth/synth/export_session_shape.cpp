@@ -187,7 +187,7 @@ void export_session_shape(const std::filesystem::path& path, const SessionShape&
     lines += '\n';
   }
   if (ext == ".obj") {
-    write_obj(tmp.path, shape, ctx.labels);
+    write_obj(tmp.path, shape, ctx.labels, std::filesystem::path(path).replace_extension(".mtl"));
     write_file_atomically(path, lines + read_bytes(tmp.path));
     return;
   }
