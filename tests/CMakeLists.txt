@@ -43,6 +43,8 @@ partsynth_test_suite(geometry DEPS partsynth_geometry)
 partsynth_test_suite(io       DEPS partsynth_io)
 partsynth_test_suite(store    DEPS partsynth_store partsynth_io)
 partsynth_test_suite(sample   DEPS partsynth_sample partsynth_io)
+# The dataset importers (PartNet, ShapeNetCore, ShapeNet-Part) on layouts built from the samples.
+partsynth_test_suite(datasets DEPS partsynth_io partsynth_sample)
 partsynth_test_suite(graph    DEPS partsynth_graph partsynth_io partsynth_sample)
 partsynth_test_suite(param    DEPS partsynth_param partsynth_io partsynth_sample)
 partsynth_test_suite(explore  DEPS partsynth_explore partsynth_io partsynth_sample)

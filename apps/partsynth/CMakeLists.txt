@@ -15,3 +15,14 @@ target_compile_definitions(partsynth_cli PRIVATE
   PARTSYNTH_NODE_MODULES_DIR="${PROJECT_SOURCE_DIR}/node_modules")
 add_executable(partsynth main.cpp)
 target_link_libraries(partsynth PRIVATE partsynth_cli partsynth_warnings)
+# The version and source commit that `export` writes into GLB provenance extras, regenerated at
+# every build (cmake/source_commit.cmake rewrites the header only when the commit changes).
+set(PARTSYNTH_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_target(partsynth_source_commit
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION}
+          -DOUT=${PARTSYNTH_GENERATED_DIR}/partsynth_source_commit.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/source_commit.cmake
+  BYPRODUCTS ${PARTSYNTH_GENERATED_DIR}/partsynth_source_commit.h
+  COMMENT "" VERBATIM)
+add_dependencies(partsynth_cli partsynth_source_commit)
+target_include_directories(partsynth_cli PRIVATE ${PARTSYNTH_GENERATED_DIR})

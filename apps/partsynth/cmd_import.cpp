@@ -1,13 +1,19 @@
-// `partsynth import DIR -o DB`: read a collection folder or manifest into a collection database.
+// `partsynth import DIR -o DB`: read a collection folder or manifest, or a PartNet, ShapeNetCore
+// or ShapeNet-Part folder (--format), into a collection database.
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
 #include "partsynth/core/error.h"
 #include "partsynth/core/progress.h"
 #include "partsynth/io/collection_reader.h"
+#include "partsynth/io/partnet_reader.h"
+#include "partsynth/io/shapenet_part_reader.h"
+#include "partsynth/io/shapenet_reader.h"
 #include "partsynth/store/database.h"
 #include "partsynth/store/import_collection.h"
 
@@ -18,6 +24,13 @@ struct ImportSettings {
   std::filesystem::path input;
   std::filesystem::path db;
   std::filesystem::path label_names;
+  std::string format = "folder";
+  int level = -1;  ///< -1: not given (PartNet default 1)
+  std::filesystem::path labels;
+  std::string taxonomy;
+  std::filesystem::path meshes;
+  bool align_bbox = false;
+  std::string labels_from = "file";
   bool no_labels = false;
   bool json = false;
 };
@@ -28,24 +41,85 @@ void drop_labels(Collection& c) {
   for (Shape& sh : c.shapes) sh.labels = Eigen::VectorXi::Constant(sh.num_faces(), -1);
 }
 
-int run_import(const ImportSettings& s) {
+std::set<std::string> split_ids(const std::string& list) {
+  std::set<std::string> out;
+  std::stringstream in(list);
+  std::string id;
+  while (std::getline(in, id, ','))
+    if (!id.empty()) out.insert(id);
+  return out;
+}
+
+/// Options that only some formats take.
+void check_options(const ImportSettings& s) {
+  const auto only = [&](bool given, const char* option, std::initializer_list<const char*> formats) {
+    if (!given) return;
+    for (const char* f : formats)
+      if (s.format == f) return;
+    std::string list;
+    for (const char* f : formats) list += (list.empty() ? "" : " or ") + std::string(f);
+    throw UsageError(std::string(option) + " applies to --format " + list + ", not " + s.format);
+  };
+  if (s.format != "folder" && s.format != "partnet" && s.format != "shapenet" &&
+      s.format != "shapenet-part")
+    throw UsageError("--format must be folder, partnet, shapenet or shapenet-part, not '" +
+                     s.format + "'");
   if (s.no_labels && !s.label_names.empty())
     throw UsageError("--no-labels and --label-names exclude each other");
+  if (s.level >= 0 && !s.labels.empty())
+    throw UsageError("--level and --labels exclude each other (a mapping names every label)");
+  only(s.level >= 0, "--level", {"partnet"});
+  only(!s.labels.empty(), "--labels", {"partnet", "shapenet-part"});
+  only(!s.taxonomy.empty(), "--taxonomy", {"shapenet"});
+  only(!s.meshes.empty(), "--meshes", {"shapenet-part"});
+  only(s.align_bbox, "--align-bbox", {"shapenet-part"});
+  only(s.labels_from != "file", "--labels-from", {"folder", "shapenet"});
+  only(!s.label_names.empty(), "--label-names", {"folder"});
+}
+
+/// Read the input in its format; everything is validated before the database is touched.
+DatasetCollection read_input(const ImportSettings& s) {
   ImportOptions opt;
   opt.label_names_csv = s.label_names;
-  // Read and validate everything first: a bad file stops the import before the database exists.
-  Collection c;
-  {
-    Progress progress("read", static_cast<long>(list_collection(s.input).size()));
-    c = read_collection(s.input, opt, &progress);
+  opt.labels_from = parse_label_source(s.labels_from);
+  if (s.format == "partnet") {
+    PartNetOptions o;
+    o.level = s.level >= 0 ? s.level : 1;
+    o.mapping = s.labels;
+    Progress progress("read", static_cast<long>(list_partnet(s.input).size()));
+    return read_partnet(s.input, o, &progress);
   }
+  if (s.format == "shapenet") {
+    const std::set<std::string> taxonomy = split_ids(s.taxonomy);
+    Progress progress("read", static_cast<long>(list_shapenet(s.input, taxonomy).size()));
+    return read_shapenet(s.input, taxonomy, opt, &progress);
+  }
+  if (s.format == "shapenet-part") {
+    ShapeNetPartOptions o;
+    o.meshes = s.meshes;
+    o.names = s.labels;
+    o.align_bounding_box = s.align_bbox;
+    Progress progress("read", count_shapenet_part(s.input));
+    return read_shapenet_part(s.input, o, &progress);
+  }
+  DatasetCollection d;
+  Progress progress("read", static_cast<long>(list_collection(s.input).size()));
+  d.collection = read_collection(s.input, opt, &progress);
+  return d;
+}
+
+int run_import(const ImportSettings& s) {
+  check_options(s);
+  // Read and validate everything first: a bad file stops the import before the database exists.
+  DatasetCollection d = read_input(s);
+  Collection& c = d.collection;
   if (s.no_labels) drop_labels(c);
   // All or nothing: a new database appears only when complete, an existing one changes in one
   // transaction (import_collection_file).
   ImportReport report;
   {
     Progress progress("import", static_cast<long>(c.shapes.size()));
-    report = import_collection_file(s.db, c, &progress);
+    report = import_collection_file(s.db, c, &progress, d.meta);
   }
   const Database db = Database::open(s.db);
   long faces = 0;
@@ -54,10 +128,18 @@ int run_import(const ImportSettings& s) {
     nlohmann::json j = {{"database", s.db.string()}, {"shapes", c.shapes.size()},
                         {"faces", faces},            {"written", report.written},
                         {"skipped", report.skipped}, {"labels", db.labels().names}};
+    if (!d.report.empty()) j["dataset"] = d.report;
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("%s: %zu shapes (%ld faces): %d written, %d unchanged\n", s.db.string().c_str(),
                 c.shapes.size(), faces, report.written, report.skipped);
+    if (d.report.contains("ambiguous_fraction"))
+      std::printf("label transfer: %ld of %ld faces ambiguous (%.2f%%), %ld far from every point "
+                  "(%.2f%%)\n",
+                  d.report["ambiguous_faces"].get<long>(), d.report["faces"].get<long>(),
+                  100.0 * d.report["ambiguous_fraction"].get<double>(),
+                  d.report["far_faces"].get<long>(),
+                  100.0 * d.report["far_fraction"].get<double>());
   }
   return k_ok;
 }
@@ -67,11 +149,30 @@ int run_import(const ImportSettings& s) {
 void add_import_command(CLI::App& root, const GlobalOptions&, Action& action) {
   auto s = std::make_shared<ImportSettings>();
   CLI::App* cmd = root.add_subcommand(
-      "import", "Import a collection folder (shapes/ + gt/, or meshes with .seg beside them) or a "
-                "JSON manifest into a collection database");
-  cmd->add_option("input", s->input, "Collection folder or manifest.json")->required();
+      "import", "Import a collection folder (shapes/ + gt/, or meshes with .seg beside them), a "
+                "JSON manifest, or a PartNet / ShapeNetCore / ShapeNet-Part folder into a "
+                "collection database");
+  cmd->add_option("input", s->input, "Collection folder, manifest.json or dataset folder")
+      ->required();
   cmd->add_option("-o,--output", s->db, "Collection database (.psdb), created if missing")
       ->required();
+  cmd->add_option("--format", s->format,
+                  "folder (default: meshes + .seg, or a manifest), partnet, shapenet "
+                  "(ShapeNetCore v1/v2) or shapenet-part (point labels onto ShapeNetCore meshes)");
+  cmd->add_option("--level", s->level,
+                  "partnet: depth of the hierarchy the labels come from (default 1: "
+                  "chair_back, chair_seat, chair_base, chair_arm for chairs)");
+  cmd->add_option("--labels", s->labels,
+                  "partnet: CSV path,label mapping hierarchy paths (chair/chair_base/...) to "
+                  "labels; shapenet-part: CSV label,name naming the point labels");
+  cmd->add_option("--taxonomy", s->taxonomy,
+                  "shapenet: comma-separated synset ids to import (e.g. 03001627,04379243)");
+  cmd->add_option("--meshes", s->meshes, "shapenet-part: the ShapeNetCore folder of the meshes");
+  cmd->add_flag("--align-bbox", s->align_bbox,
+                "shapenet-part: map each point cloud's bounding box onto its mesh's first");
+  cmd->add_option("--labels-from", s->labels_from,
+                  "color: labels from PLY face/vertex colours (or STL colours); material: from "
+                  "OBJ materials (usemtl)");
   cmd->add_option("--label-names", s->label_names,
                   "CSV shape,label,name mapping each shape's label numbers to names");
   cmd->add_flag("--no-labels", s->no_labels,

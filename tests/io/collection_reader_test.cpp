@@ -228,7 +228,7 @@ TEST(CollectionReader, FolderErrors) {
   fs::create_directories(dir / "empty");
   write_file(dir / "empty", "readme.txt", "x");
   expect_input_error([&] { list_collection(dir / "empty"); }, "empty", "",
-                     "no mesh files (.off, .obj, .ply, .glb, .gltf) found");
+                     "no mesh files (.off, .obj, .ply, .stl, .glb, .gltf) found");
   fs::create_directories(dir / "dup");
   write_file(dir / "dup", "1.off", tet_off());
   write_file(dir / "dup", "1.ply", "ply\n");

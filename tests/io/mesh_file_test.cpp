@@ -29,7 +29,8 @@ TEST(MeshFile, DispatchesByExtensionCaseInsensitive) {
     EXPECT_EQ(r.shape.labels, s.labels) << name;
   }
   EXPECT_TRUE(is_mesh_file("x/y.GlTf"));
-  EXPECT_FALSE(is_mesh_file("x/y.stl"));
+  EXPECT_TRUE(is_mesh_file("x/y.Stl"));
+  EXPECT_FALSE(is_mesh_file("x/y.3ds"));
   EXPECT_EQ(lower_extension("a/B.Ply"), ".ply");
 }
 

@@ -41,7 +41,7 @@ TEST(WritePly, BinarySize) {
   write_ply(dir / "out.ply", s, testing::three_labels());
   const std::string text = testing::slurp(dir / "out.ply");
   const size_t header = text.find("end_header\n") + 11;
-  EXPECT_EQ(text.size() - header, 8u * 24 + 8u * (1 + 12 + 4 + 4));
+  EXPECT_EQ(text.size() - header, 8u * 24 + 8u * (1 + 12 + 4 + 4 + 3));  // + red green blue
 }
 
 TEST(WritePly, InvalidShapeThrowsAndWritesNothing) {

@@ -27,20 +27,8 @@ bool all_digits(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-/// Numeric stems first (by value, compared as digit strings so any length works), then by name.
 bool entry_less(const CollectionEntry& a, const CollectionEntry& b) {
-  const bool na = all_digits(a.name), nb = all_digits(b.name);
-  if (na != nb) return na;
-  if (na) {
-    auto strip = [](const std::string& s) {
-      size_t i = s.find_first_not_of('0');
-      return i == std::string::npos ? std::string("0") : s.substr(i);
-    };
-    const std::string sa = strip(a.name), sb = strip(b.name);
-    if (sa.size() != sb.size()) return sa.size() < sb.size();
-    if (sa != sb) return sa < sb;
-  }
-  return a.name < b.name;
+  return shape_name_less(a.name, b.name);
 }
 
 void check_unique_names(const std::string& file, const std::vector<CollectionEntry>& entries,
@@ -131,6 +119,22 @@ CollectionSource read_manifest(const fs::path& manifest) {
 }
 
 }  // namespace
+
+// Numeric names first (by value, compared as digit strings so any length works), then by name.
+bool shape_name_less(const std::string& a, const std::string& b) {
+  const bool na = all_digits(a), nb = all_digits(b);
+  if (na != nb) return na;
+  if (na) {
+    auto strip = [](const std::string& s) {
+      size_t i = s.find_first_not_of('0');
+      return i == std::string::npos ? std::string("0") : s.substr(i);
+    };
+    const std::string sa = strip(a), sb = strip(b);
+    if (sa.size() != sb.size()) return sa.size() < sb.size();
+    if (sa != sb) return sa < sb;
+  }
+  return a < b;
+}
 
 CollectionSource open_collection_source(const fs::path& p) {
   std::error_code ec;

@@ -61,6 +61,10 @@ struct CollectionSource {
   std::filesystem::path csv;  ///< the manifest's "label_names_csv" (resolved), or empty
 };
 
+/// The order of folder entries: names made of digits first, by numeric value, then the others
+/// by name.
+bool shape_name_less(const std::string& a, const std::string& b);
+
 /// Parse manifest JSON text (nesting depth at most k_max_json_depth; names checked with
 /// check_name); `manifest` names it in messages and is the folder relative paths resolve from.
 /// Reads no file. Throws InputError as list_collection does for a manifest.

@@ -105,4 +105,52 @@ LabelNameTable parse_label_csv(std::string_view data, const std::string& file) {
   return table;
 }
 
+const std::string* NameMapTable::find(const std::string& key) const {
+  auto it = rows.find(key);
+  return it == rows.end() ? nullptr : &it->second.first;
+}
+
+NameMapTable read_name_map_csv(const std::filesystem::path& csv, std::string_view key_header,
+                               std::string_view value_header) {
+  return parse_name_map_csv(read_file_bytes(csv), csv.string(), key_header, value_header);
+}
+
+NameMapTable parse_name_map_csv(std::string_view data, const std::string& file,
+                                std::string_view key_header, std::string_view value_header) {
+  NameMapTable table;
+  table.file = file;
+  const std::string header = std::string(key_header) + "," + std::string(value_header);
+  text::LineReader lines(data);
+  std::string_view line;
+  std::vector<std::string> fields;
+  bool have_header = false;
+  while (lines.next(line)) {
+    if (lines.line_no() == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+    if (text::trim(line).empty()) continue;
+    const std::string element = "line " + std::to_string(lines.line_no());
+    auto fail = [&](const std::string& problem) { throw InputError(table.file, element, problem); };
+    if (!split_csv(line, fields)) fail("unterminated double quote");
+    if (!have_header) {
+      if (fields.size() != 2 || lower(fields[0]) != key_header || lower(fields[1]) != value_header)
+        fail("expected the header line '" + header + "', got " + text::quoted(text::trim(line)));
+      have_header = true;
+      continue;
+    }
+    if (fields.size() != 2)
+      fail("expected 2 fields '" + header + "', got " + std::to_string(fields.size()));
+    if (fields[0].empty()) fail("empty " + std::string(key_header));
+    if (fields[1].empty()) fail("empty " + std::string(value_header));
+    check_name(fields[0], table.file, element, std::string(key_header));
+    check_name(fields[1], table.file, element, "label name");
+    auto [it, inserted] =
+        table.rows.emplace(fields[0], std::make_pair(fields[1], lines.line_no()));
+    if (!inserted && it->second.first != fields[1])
+      fail("'" + fields[0] + "' is named '" + fields[1] + "' here but '" + it->second.first +
+           "' at line " + std::to_string(it->second.second));
+  }
+  if (!have_header)
+    throw InputError(table.file, "line 1", "empty file (expected the header line '" + header + "')");
+  return table;
+}
+
 }  // namespace partsynth

@@ -30,4 +30,22 @@ LabelNameTable read_label_csv(const std::filesystem::path& csv);
 /// read_label_csv on bytes already in memory; `file` names them in messages.
 LabelNameTable parse_label_csv(std::string_view data, const std::string& file);
 
+/// A two-column CSV mapping keys to label names (PartNet "path,label", ShapeNet-Part
+/// "label,name").
+struct NameMapTable {
+  std::string file;  ///< the CSV path, for messages
+  std::map<std::string, std::pair<std::string, long>> rows;  ///< key -> (name, line number)
+  /// The name for `key`, or nullptr.
+  const std::string* find(const std::string& key) const;
+};
+
+/// Read a CSV whose first non-blank line is the header "<key_header>,<value_header>"
+/// (case-insensitive) and whose other lines are "key,name" with both fields non-empty and names
+/// passing check_name; quoting as read_label_csv. The same key twice with different names is an
+/// error. Throws InputError(csv, "line N", problem).
+NameMapTable read_name_map_csv(const std::filesystem::path& csv, std::string_view key_header,
+                               std::string_view value_header);
+NameMapTable parse_name_map_csv(std::string_view data, const std::string& file,
+                                std::string_view key_header, std::string_view value_header);
+
 }  // namespace partsynth

@@ -19,6 +19,14 @@ namespace {
 using text::quoted;
 using Point = std::array<double, 3>;
 
+/// `word` in single quotes (appended, not "'" + ...: GCC 12 warns falsely, -Wrestrict).
+std::string in_quotes(std::string_view word) {
+  std::string s(1, '\'');
+  s += word;
+  s += '\'';
+  return s;
+}
+
 struct PointHash {
   size_t operator()(const Point& p) const {
     uint64_t h = 1469598103934665603ull;
@@ -206,14 +214,14 @@ class AsciiStl {
     if (tokens_.next(tok)) fail("unexpected " + quoted(tok) + " at the end of the line");
   }
   void expect_word(std::string_view word) {
-    std::string_view tok = same_line("'" + std::string(word) + "'");
-    if (tok != word) fail("expected '" + std::string(word) + "', got " + quoted(tok));
+    std::string_view tok = same_line(in_quotes(word));
+    if (tok != word) fail("expected " + in_quotes(word) + ", got " + quoted(tok));
   }
   /// A line "first [second]".
   void expect_line(std::string_view first, std::string_view second) {
     std::string_view tok;
-    if (!next(tok)) eof("'" + std::string(first) + "'");
-    if (tok != first) fail("expected '" + std::string(first) + "', got " + quoted(tok));
+    if (!next(tok)) eof(in_quotes(first));
+    if (tok != first) fail("expected " + in_quotes(first) + ", got " + quoted(tok));
     if (!second.empty()) expect_word(second);
     line_end();
   }

@@ -4,6 +4,7 @@
 #include "partsynth/io/mesh_file.h"
 #include "partsynth/io/write_glb.h"
 #include "partsynth/io/seg_file.h"
+#include "partsynth/io/shape_parts.h"
 #include "partsynth/io/write_obj.h"
 #include "partsynth/io/write_off.h"
 #include "partsynth/io/write_ply.h"

@@ -48,7 +48,8 @@ const Shape& reindexed(const Shape& s, const std::vector<int>& map, bool identit
 
 }  // namespace
 
-ImportReport import_collection(Database& db, const Collection& collection, Progress* progress) {
+ImportReport import_collection(Database& db, const Collection& collection, Progress* progress,
+                               const std::map<std::string, std::string>& meta) {
   {
     std::unordered_set<std::string> names;
     for (size_t i = 0; i < collection.shapes.size(); ++i) {
@@ -61,6 +62,10 @@ ImportReport import_collection(Database& db, const Collection& collection, Progr
     for (size_t i = 0; i < collection.labels.names.size(); ++i)
       check_name(collection.labels.names[i], "import", "label " + std::to_string(i), "label name");
     check_name(collection.family, "import", "family", "family name");
+    for (const auto& [key, value] : meta) {
+      check_name(key, "import", "meta " + key, "meta key");
+      check_name(value, "import", "meta " + key, "meta value");
+    }
   }
   ImportReport report;
   std::vector<int> map;
@@ -79,6 +84,7 @@ ImportReport import_collection(Database& db, const Collection& collection, Progr
         if (merged.size() != before) db.put_labels(merged);
         if (!collection.family.empty() && !db.meta("family"))
           db.set_meta("family", collection.family);
+        for (const auto& [key, value] : meta) db.set_meta(key, value);
       }
       const size_t end = std::min(n, next + k_import_batch_size);
       for (size_t i = next; i < end; ++i) {
@@ -97,13 +103,14 @@ ImportReport import_collection(Database& db, const Collection& collection, Progr
 }
 
 ImportReport import_collection_file(const std::filesystem::path& file, const Collection& collection,
-                                    Progress* progress) {
+                                    Progress* progress,
+                                    const std::map<std::string, std::string>& meta) {
   namespace fs = std::filesystem;
   std::error_code ec;
   ImportReport report;
   if (fs::exists(file, ec)) {
     Database db = Database::open(file);
-    db.transaction([&] { report = import_collection(db, collection, progress); });
+    db.transaction([&] { report = import_collection(db, collection, progress, meta); });
     return report;
   }
   const fs::path parent = file.parent_path();
@@ -123,7 +130,7 @@ ImportReport import_collection_file(const std::filesystem::path& file, const Col
   try {
     {
       Database db = Database::create_or_open(temp);
-      db.transaction([&] { report = import_collection(db, collection, progress); });
+      db.transaction([&] { report = import_collection(db, collection, progress, meta); });
     }  // closed: SQLite checkpoints the WAL into the file and removes it
     fs::rename(temp, file, ec);
     if (ec)

@@ -1,5 +1,8 @@
 #pragma once
 /// Writing a Collection (as read by io) into a collection database, resumably.
+#include <map>
+#include <string>
+
 #include "partsynth/core/collection.h"
 #include "partsynth/core/progress.h"
 #include "partsynth/store/database.h"
@@ -21,14 +24,17 @@ inline constexpr int k_import_batch_size = 16;
 ///
 /// Labels are merged by name in the first transaction: labels already in the database keep
 /// their ids (and colors), new ones are appended; each shape's labels are re-indexed to the
-/// merged ids before it is written. meta "family" is set from collection.family when absent.
+/// merged ids before it is written. meta "family" is set from collection.family when absent;
+/// every row of `meta` (e.g. "shape/<name>/shapenet_model_id" from a dataset importer) is set
+/// in the first transaction.
 /// Ticks `progress` (may be null) once per shape. Throws InputError, before writing anything, for
 /// a shape, label or family name that fails check_name, and for a shape whose label index is
 /// outside the collection's label set (or that put_shape rejects); UsageError when two shapes
 /// share a name; batches committed before the error stay written (import_collection_file is
 /// all or nothing).
 ImportReport import_collection(Database& db, const Collection& collection,
-                               Progress* progress = nullptr);
+                               Progress* progress = nullptr,
+                               const std::map<std::string, std::string>& meta = {});
 
 /// import_collection into the database file `file`, all or nothing:
 /// - `file` does not exist: the shapes go into a new temporary database
@@ -40,6 +46,7 @@ ImportReport import_collection(Database& db, const Collection& collection,
 /// Throws what Database::create_or_open and import_collection throw, StoreError when the
 /// temporary file cannot be renamed.
 ImportReport import_collection_file(const std::filesystem::path& file, const Collection& collection,
-                                    Progress* progress = nullptr);
+                                    Progress* progress = nullptr,
+                                    const std::map<std::string, std::string>& meta = {});
 
 }  // namespace partsynth
