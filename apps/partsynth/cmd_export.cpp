@@ -9,6 +9,7 @@
 #include "partsynth/commands.h"
 #include "partsynth/core/error.h"
 #include "partsynth/core/progress.h"
+#include "partsynth/io/dataset_collection.h"
 #include "partsynth/io/mesh_file.h"
 #include "partsynth/io/write_collection.h"
 #include "partsynth/io/write_glb.h"
@@ -28,17 +29,16 @@ struct ExportSettings {
   std::filesystem::path out;
 };
 
-/// The GLB scene extras of an exported shape: what wrote it, from which database and with
-/// which stored analysis settings (every meta row but the per-shape ones).
+/// The GLB scene extras of an exported shape: what wrote it (version, source commit), from
+/// which database, the stored analysis settings and what the import kept about the shape.
 nlohmann::json provenance(const Database& db, const Shape& shape) {
   nlohmann::json settings = nlohmann::json::object(), shape_meta = nlohmann::json::object();
-  const std::string prefix = "shape/" + shape.name + "/";
-  for (const auto& [key, value] : db.all_meta()) {
-    if (key.rfind("shape/", 0) != 0)
-      settings[key] = value;
-    else if (key.rfind(prefix, 0) == 0)
-      shape_meta[key.substr(prefix.size())] = value;
-  }
+  // "analysis_settings": the settings hash of the stored analysis (analyze); "segmentation":
+  // the stored segmentation's settings (segment / coanalyze).
+  for (const char* key : {"family", "analysis_settings", "segmentation"})
+    if (const auto v = db.meta(key)) settings[key] = *v;
+  for (const char* field : {"shapenet_model_id", "shapenet_synset", "partnet_category"})
+    if (const auto v = db.meta(shape_meta_key(shape.name, field))) shape_meta[field] = *v;
   nlohmann::json p = {{"partsynth_version", PARTSYNTH_VERSION},
                       {"source_commit", PARTSYNTH_SOURCE_COMMIT},
                       {"database", db.path().filename().string()},

@@ -28,6 +28,7 @@ struct ImportSettings {
   int level = -1;  ///< -1: not given (PartNet default 1)
   std::filesystem::path labels;
   std::string taxonomy;
+  std::string category;
   std::filesystem::path meshes;
   bool align_bbox = false;
   std::string labels_from = "file";
@@ -70,7 +71,8 @@ void check_options(const ImportSettings& s) {
     throw UsageError("--level and --labels exclude each other (a mapping names every label)");
   only(s.level >= 0, "--level", {"partnet"});
   only(!s.labels.empty(), "--labels", {"partnet", "shapenet-part"});
-  only(!s.taxonomy.empty(), "--taxonomy", {"shapenet"});
+  only(!s.taxonomy.empty(), "--taxonomy", {"shapenet", "shapenet-part"});
+  only(!s.category.empty(), "--category", {"partnet"});
   only(!s.meshes.empty(), "--meshes", {"shapenet-part"});
   only(s.align_bbox, "--align-bbox", {"shapenet-part"});
   only(s.labels_from != "file", "--labels-from", {"folder", "shapenet"});
@@ -86,6 +88,7 @@ DatasetCollection read_input(const ImportSettings& s) {
     PartNetOptions o;
     o.level = s.level >= 0 ? s.level : 1;
     o.mapping = s.labels;
+    o.category = s.category;
     Progress progress("read", static_cast<long>(list_partnet(s.input).size()));
     return read_partnet(s.input, o, &progress);
   }
@@ -99,6 +102,7 @@ DatasetCollection read_input(const ImportSettings& s) {
     o.meshes = s.meshes;
     o.names = s.labels;
     o.align_bounding_box = s.align_bbox;
+    o.taxonomy = split_ids(s.taxonomy);
     Progress progress("read", count_shapenet_part(s.input));
     return read_shapenet_part(s.input, o, &progress);
   }
@@ -163,10 +167,14 @@ void add_import_command(CLI::App& root, const GlobalOptions&, Action& action) {
                   "partnet: depth of the hierarchy the labels come from (default 1: "
                   "chair_back, chair_seat, chair_base, chair_arm for chairs)");
   cmd->add_option("--labels", s->labels,
-                  "partnet: CSV path,label mapping hierarchy paths (chair/chair_base/...) to "
-                  "labels; shapenet-part: CSV label,name naming the point labels");
+                  "partnet: CSV path,label mapping hierarchy paths (table/regular_table/tabletop) "
+                  "to labels, or a PartNet level file (Table-level-1.txt); shapenet-part: CSV "
+                  "label,name naming the point labels");
   cmd->add_option("--taxonomy", s->taxonomy,
-                  "shapenet: comma-separated synset ids to import (e.g. 03001627,04379243)");
+                  "shapenet, shapenet-part: comma-separated synset ids to import (e.g. "
+                  "03001627,04379243)");
+  cmd->add_option("--category", s->category,
+                  "partnet: only annotations of this category (meta.json model_cat, e.g. Chair)");
   cmd->add_option("--meshes", s->meshes, "shapenet-part: the ShapeNetCore folder of the meshes");
   cmd->add_flag("--align-bbox", s->align_bbox,
                 "shapenet-part: map each point cloud's bounding box onto its mesh's first");

@@ -69,7 +69,13 @@ TEST(PartNetImport, DeeperLevelAndMapping) {
   for (const Shape& s : mapped.shapes)
     for (int f = 0; f < s.num_faces(); ++f) unlabeled += s.labels[f] < 0;
   EXPECT_EQ(unlabeled, source["back"] + source["arm"]);  // no row covers them
-  // One annotation folder on its own is a collection of one.
+  // The category filter (case-insensitive) and one annotation folder on its own.
+  PartNetOptions chair_only;
+  chair_only.category = "chair";
+  EXPECT_EQ(read_partnet(dir / "data", chair_only).collection.shapes.size(), 2u);
+  chair_only.category = "Table";
+  testing::expect_input_error([&] { read_partnet(dir / "data", chair_only); }, "data", "",
+                              "no PartNet annotation of category 'Table'");
   EXPECT_EQ(read_partnet(dir / "data" / "101", {}).collection.shapes.at(0).name, "101");
 }
 
@@ -111,6 +117,32 @@ TEST(PartNetImport, MalformedCasesNameFileAndElement) {
                               "expected the header line 'path,label'");
   testing::expect_input_error([&] { read_partnet(dir / "100" / "objs", {}); }, "objs", "",
                               "no PartNet annotations found");
+}
+
+}  // namespace
+}  // namespace partsynth
+
+namespace partsynth {
+namespace {
+
+TEST(PartNetImport, PartNetLevelFilesAsMapping) {
+  const auto dir = testing::scratch_dir();
+  const Collection chairs = testing::small_chairs(2);
+  testing::write_partnet(dir / "data", chairs);
+  // The format of PartNet's stats/after_merging2_label_ids/<Category>-level-N.txt.
+  testing::write_text(dir / "Chair-level-2.txt",
+                      "3 chair/chair_legs/leg leaf\n4 chair/chair_legs/pedestal leaf\n"
+                      "7 chair/chair_seat subcomponents\n");
+  PartNetOptions o;
+  o.mapping = dir / "Chair-level-2.txt";
+  const Collection c = read_partnet(dir / "data", o).collection;
+  for (const std::string& name : c.labels.names)
+    EXPECT_TRUE(name == "leg" || name == "pedestal" || name == "chair_seat") << name;
+  EXPECT_TRUE(c.labels.find("chair_seat").has_value());
+  testing::write_text(dir / "bad.txt", "3 chair/chair_back leaf extra\n");
+  o.mapping = dir / "bad.txt";
+  testing::expect_input_error([&] { read_partnet(dir / "data", o); }, "bad.txt", "line 1",
+                              "expected '<id> <path> [<kind>]'");
 }
 
 }  // namespace

@@ -31,7 +31,9 @@ TEST(ShapeNetImport, V2AndV1TreesWithTaxonomyFilter) {
   for (size_t i = 0; i < 3; ++i) {
     const Shape &got = c.shapes[i], &src = chairs.shapes[i];
     EXPECT_EQ(got.name, testing::model_id(i));
-    EXPECT_EQ(got.mesh.V, src.mesh.V);
+    // tinyobjloader's number parser is not correctly rounded: equal up to the last bit.
+    ASSERT_EQ(got.mesh.V.rows(), src.mesh.V.rows());
+    EXPECT_LE((got.mesh.V - src.mesh.V).cwiseAbs().maxCoeff(), 1e-15);
     EXPECT_EQ(got.mesh.F, src.mesh.F);
     EXPECT_EQ(got.components, src.components);  // OBJ groups
     EXPECT_EQ(got.component_names, src.component_names);
@@ -93,6 +95,11 @@ TEST(ShapeNetPartImport, PointLabelsOntoFaces) {
     EXPECT_EQ(d.report["ambiguous_fraction"], 0.0);
     EXPECT_EQ(d.report["far_faces"], 0);
   }
+  o.taxonomy = {"02691156"};
+  testing::expect_input_error([&] { read_shapenet_part(dir / "part", o); }, "part",
+                              "taxonomy id 02691156", "no point files of this synset");
+  o.taxonomy = {"03001627"};
+  EXPECT_EQ(read_shapenet_part(dir / "part", o).collection.shapes.size(), chairs.shapes.size());
   write_text(dir / "names.csv", "label,name\n1,back\n2,seat\n3,legs\n4,arm\n");
   o.names = dir / "names.csv";
   const Collection named = read_shapenet_part(dir / "part", o).collection;

@@ -1,6 +1,7 @@
 #include "partsynth/io/label_csv.h"
 
 #include <cctype>
+#include <functional>
 #include <vector>
 
 #include "partsynth/core/error.h"
@@ -51,6 +52,46 @@ std::string lower(std::string s) {
   return s;
 }
 
+using Fail = std::function<void(const std::string&)>;
+
+/// The rows of a CSV with the header `header` (case-insensitive, first non-blank line; a UTF-8
+/// byte order mark is skipped): `row` gets each other non-blank line's fields (exactly
+/// header.size() of them), its line number and a function throwing InputError(file, "line N").
+void scan_csv(std::string_view data, const std::string& file,
+              const std::vector<std::string_view>& header,
+              const std::function<void(const std::vector<std::string>&, long, const Fail&)>& row) {
+  std::string names;
+  for (std::string_view h : header) {
+    if (!names.empty()) names += ',';
+    names += h;
+  }
+  text::LineReader lines(data);
+  std::string_view line;
+  std::vector<std::string> fields;
+  bool have_header = false;
+  while (lines.next(line)) {
+    if (lines.line_no() == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
+    if (text::trim(line).empty()) continue;
+    const Fail fail = [&](const std::string& problem) {
+      throw InputError(file, "line " + std::to_string(lines.line_no()), problem);
+    };
+    if (!split_csv(line, fields)) fail("unterminated double quote");
+    if (!have_header) {
+      bool ok = fields.size() == header.size();
+      for (size_t k = 0; ok && k < header.size(); ++k) ok = lower(fields[k]) == header[k];
+      if (!ok) fail("expected the header line '" + names + "', got " + text::quoted(text::trim(line)));
+      have_header = true;
+      continue;
+    }
+    if (fields.size() != header.size())
+      fail("expected " + std::to_string(header.size()) + " fields '" + names + "', got " +
+           std::to_string(fields.size()));
+    row(fields, lines.line_no(), fail);
+  }
+  if (!have_header)
+    throw InputError(file, "line 1", "empty file (expected the header line '" + names + "')");
+}
+
 }  // namespace
 
 const std::string* LabelNameTable::find(const std::string& shape, int label) const {
@@ -65,43 +106,23 @@ LabelNameTable read_label_csv(const std::filesystem::path& csv) {
 LabelNameTable parse_label_csv(std::string_view data, const std::string& file) {
   LabelNameTable table;
   table.file = file;
-  text::LineReader lines(data);
-  std::string_view line;
-  std::vector<std::string> fields;
-  bool have_header = false;
-  while (lines.next(line)) {
-    if (lines.line_no() == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
-    if (text::trim(line).empty()) continue;
-    auto fail = [&](const std::string& problem) {
-      throw InputError(table.file, "line " + std::to_string(lines.line_no()), problem);
-    };
-    if (!split_csv(line, fields)) fail("unterminated double quote");
-    if (!have_header) {
-      if (fields.size() != 3 || lower(fields[0]) != "shape" || lower(fields[1]) != "label" ||
-          lower(fields[2]) != "name")
-        fail("expected the header line 'shape,label,name', got " + text::quoted(text::trim(line)));
-      have_header = true;
-      continue;
-    }
-    if (fields.size() != 3)
-      fail("expected 3 fields 'shape,label,name', got " + std::to_string(fields.size()));
-    int label;
-    if (fields[0].empty()) fail("empty shape name");
-    const std::string element = "line " + std::to_string(lines.line_no());
-    check_name(fields[0], table.file, element, "shape name");
-    if (!text::parse_int(std::string_view(fields[1]), label) || label < 0)
-      fail("label " + text::quoted(fields[1]) + " is not a non-negative integer below 2^31");
-    if (fields[2].empty()) fail("empty label name");
-    check_name(fields[2], table.file, element, "label name");
-    auto [it, inserted] = table.rows.emplace(std::make_pair(fields[0], label),
-                                             std::make_pair(fields[2], lines.line_no()));
-    if (!inserted && it->second.first != fields[2])
-      fail("shape '" + fields[0] + "' label " + std::to_string(label) + " is named '" + fields[2] +
-           "' here but '" + it->second.first + "' at line " + std::to_string(it->second.second));
-  }
-  if (!have_header)
-    throw InputError(table.file, "line 1",
-                     "empty file (expected the header line 'shape,label,name')");
+  scan_csv(data, file, {"shape", "label", "name"},
+           [&](const std::vector<std::string>& fields, long line_no, const Fail& fail) {
+             const std::string element = "line " + std::to_string(line_no);
+             int label;
+             if (fields[0].empty()) fail("empty shape name");
+             check_name(fields[0], table.file, element, "shape name");
+             if (!text::parse_int(std::string_view(fields[1]), label) || label < 0)
+               fail("label " + text::quoted(fields[1]) + " is not a non-negative integer below 2^31");
+             if (fields[2].empty()) fail("empty label name");
+             check_name(fields[2], table.file, element, "label name");
+             auto [it, inserted] = table.rows.emplace(std::make_pair(fields[0], label),
+                                                      std::make_pair(fields[2], line_no));
+             if (!inserted && it->second.first != fields[2])
+               fail("shape '" + fields[0] + "' label " + std::to_string(label) + " is named '" +
+                    fields[2] + "' here but '" + it->second.first + "' at line " +
+                    std::to_string(it->second.second));
+           });
   return table;
 }
 
@@ -119,37 +140,18 @@ NameMapTable parse_name_map_csv(std::string_view data, const std::string& file,
                                 std::string_view key_header, std::string_view value_header) {
   NameMapTable table;
   table.file = file;
-  const std::string header = std::string(key_header) + "," + std::string(value_header);
-  text::LineReader lines(data);
-  std::string_view line;
-  std::vector<std::string> fields;
-  bool have_header = false;
-  while (lines.next(line)) {
-    if (lines.line_no() == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
-    if (text::trim(line).empty()) continue;
-    const std::string element = "line " + std::to_string(lines.line_no());
-    auto fail = [&](const std::string& problem) { throw InputError(table.file, element, problem); };
-    if (!split_csv(line, fields)) fail("unterminated double quote");
-    if (!have_header) {
-      if (fields.size() != 2 || lower(fields[0]) != key_header || lower(fields[1]) != value_header)
-        fail("expected the header line '" + header + "', got " + text::quoted(text::trim(line)));
-      have_header = true;
-      continue;
-    }
-    if (fields.size() != 2)
-      fail("expected 2 fields '" + header + "', got " + std::to_string(fields.size()));
-    if (fields[0].empty()) fail("empty " + std::string(key_header));
-    if (fields[1].empty()) fail("empty " + std::string(value_header));
-    check_name(fields[0], table.file, element, std::string(key_header));
-    check_name(fields[1], table.file, element, "label name");
-    auto [it, inserted] =
-        table.rows.emplace(fields[0], std::make_pair(fields[1], lines.line_no()));
-    if (!inserted && it->second.first != fields[1])
-      fail("'" + fields[0] + "' is named '" + fields[1] + "' here but '" + it->second.first +
-           "' at line " + std::to_string(it->second.second));
-  }
-  if (!have_header)
-    throw InputError(table.file, "line 1", "empty file (expected the header line '" + header + "')");
+  scan_csv(data, file, {key_header, value_header},
+           [&](const std::vector<std::string>& fields, long line_no, const Fail& fail) {
+             const std::string element = "line " + std::to_string(line_no);
+             if (fields[0].empty()) fail("empty " + std::string(key_header));
+             if (fields[1].empty()) fail("empty " + std::string(value_header));
+             check_name(fields[0], table.file, element, std::string(key_header));
+             check_name(fields[1], table.file, element, "label name");
+             auto [it, inserted] = table.rows.emplace(fields[0], std::make_pair(fields[1], line_no));
+             if (!inserted && it->second.first != fields[1])
+               fail("'" + fields[0] + "' is named '" + fields[1] + "' here but '" +
+                    it->second.first + "' at line " + std::to_string(it->second.second));
+           });
   return table;
 }
 

@@ -6,10 +6,12 @@
 
 namespace partsynth {
 
-/// Read an OBJ file with tinyobjloader (polygons triangulated; materials, normals and texture
-/// coordinates ignored). Every group/object (tinyobj shape) becomes a component named after it;
+/// Read an OBJ file with tinyobjloader (polygons triangulated; normals, texture coordinates and
+/// the .mtl file ignored). Every group/object (tinyobj shape) becomes a component named after it;
 /// groups with the same name are one component. When the file has no named groups or objects,
-/// components are the connected components over shared vertices.
+/// components are its materials (`usemtl` names; faces before any usemtl one more component),
+/// else the connected components over shared vertices. Every face's `usemtl` name goes to
+/// face_materials / material_names (for `--labels-from material`).
 /// Labels: a file written by write_obj ("# partsynth-part" / "# partsynth-label" /
 /// "# partsynth-face-order" comments) gets its labels, label names, components and face order
 /// back exactly; otherwise, when every group is

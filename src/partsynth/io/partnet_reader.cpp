@@ -1,6 +1,7 @@
 #include "partsynth/io/partnet_reader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <optional>
 #include <set>
@@ -13,6 +14,7 @@
 #include "partsynth/io/file_bytes.h"
 #include "partsynth/io/label_csv.h"
 #include "partsynth/io/obj_reader.h"
+#include "partsynth/io/text_scan.h"
 
 namespace partsynth {
 namespace {
@@ -135,6 +137,44 @@ const std::string* mapped_label(const NameMapTable& map, const std::vector<std::
 
 }  // namespace
 
+NameMapTable read_partnet_mapping(const fs::path& file) {
+  const std::string data = read_file_bytes(file);
+  const std::string fname = file.string();
+  text::LineReader lines(data);
+  std::string_view line;
+  while (lines.next(line)) {
+    std::string_view t = text::trim(line);
+    if (lines.line_no() == 1 && t.substr(0, 3) == "\xEF\xBB\xBF") t = text::trim(t.substr(3));
+    if (t.empty()) continue;
+    std::string head(t.substr(0, 5));
+    for (char& c : head) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (head == "path,") return parse_name_map_csv(data, fname, "path", "label");
+    break;
+  }
+  // PartNet's level files: "<id> <path> [<kind>]" per line; the label is the path's last name.
+  NameMapTable table;
+  table.file = fname;
+  text::LineReader level(data);
+  while (level.next(line)) {
+    if (text::trim(line).empty()) continue;
+    const std::string element = "line " + std::to_string(level.line_no());
+    text::Tokens t(line);
+    std::string_view id, path, kind, extra;
+    long long number;
+    if (!t.next(id) || !t.next(path) || !text::parse_int(id, number) || (t.next(kind) && t.next(extra)))
+      throw InputError(fname, element,
+                       "expected '<id> <path> [<kind>]' (a PartNet level file such as "
+                       "Chair-level-1.txt) or a CSV with the header 'path,label'");
+    const std::string p(path);
+    check_name(p, fname, element, "hierarchy path");
+    const std::string label = p.substr(p.rfind('/') + 1);
+    if (label.empty()) throw InputError(fname, element, "the path ends with '/'");
+    table.rows.emplace(p, std::make_pair(label, level.line_no()));
+  }
+  if (table.rows.empty()) throw InputError(fname, "", "no paths (empty mapping file)");
+  return table;
+}
+
 std::vector<PartNetLeaf> parse_partnet_hierarchy(std::string_view json_text,
                                                  const std::string& file) {
   const json j = parse_bounded_json(json_text, file);
@@ -179,13 +219,21 @@ DatasetCollection read_partnet(const fs::path& dir, const PartNetOptions& option
   if (options.level < 0) throw UsageError("--level must be >= 0");
   const std::vector<fs::path> annos = list_partnet(dir);
   std::optional<NameMapTable> mapping;
-  if (!options.mapping.empty()) mapping = read_name_map_csv(options.mapping, "path", "label");
+  if (!options.mapping.empty()) mapping = read_partnet_mapping(options.mapping);
 
   DatasetCollection out;
   Collection& c = out.collection;
   std::set<std::string> categories, names;
+  const auto lower = [](std::string t) {
+    for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return t;
+  };
   for (const fs::path& anno : annos) {
     const PartNetMeta meta = read_meta(anno);
+    if (!options.category.empty() && lower(meta.model_cat) != lower(options.category)) {
+      if (progress) progress->tick();
+      continue;
+    }
     fs::path hierarchy = anno / "result_after_merging.json";
     std::error_code ec;
     if (!fs::is_regular_file(hierarchy, ec)) hierarchy = anno / "result.json";
@@ -259,6 +307,9 @@ DatasetCollection read_partnet(const fs::path& dir, const PartNetOptions& option
     c.shapes.push_back(std::move(shape));
     if (progress) progress->tick();
   }
+  if (c.shapes.empty())
+    throw InputError(dir.string(), "", "no PartNet annotation of category '" + options.category +
+                                           "' (meta.json \"model_cat\")");
   const fs::path folder = dir.filename().empty() ? dir.parent_path() : dir;
   c.family = categories.size() == 1 ? *categories.begin() : folder.filename().string();
   out.report = {{"format", "partnet"},

@@ -8,6 +8,7 @@
 
 #include "partsynth/core/progress.h"
 #include "partsynth/io/dataset_collection.h"
+#include "partsynth/io/label_csv.h"
 
 namespace partsynth {
 
@@ -15,9 +16,14 @@ struct PartNetOptions {
   /// Depth of the hierarchy the labels are taken from: 0 = the object, 1 = its children
   /// (chair_back, chair_seat, chair_base, chair_arm for chairs), ...
   int level = 1;
-  /// Optional CSV "path,label": hierarchy paths (node names from the root joined by '/', e.g.
-  /// "chair/chair_base/regular_leg_base/leg") mapped to label names; replaces `level`.
+  /// Optional mapping of hierarchy paths (node names from the root joined by '/', e.g.
+  /// "table/regular_table/tabletop") to label names, replacing `level`: a CSV "path,label", or
+  /// one of PartNet's level files (stats/after_merging2_label_ids/Table-level-1.txt: lines
+  /// "<id> <path> <kind>", the label being the path's last name). See read_partnet_mapping.
   std::filesystem::path mapping;
+  /// Only annotations whose meta.json "model_cat" is this (case-insensitive, e.g. "Chair");
+  /// empty = all. PartNet's data_v0 holds every category in one folder.
+  std::string category;
 };
 
 /// One hierarchy node with the meshes of its leaf pieces.
@@ -44,13 +50,21 @@ std::vector<PartNetLeaf> parse_partnet_hierarchy(std::string_view json_text,
 /// leaf's path (leaves no row covers stay unlabeled). Shape names are the anno ids (meta.json,
 /// else the folder name), sorted as shape_name_less; meta rows "shape/<anno>/shapenet_model_id"
 /// and "shape/<anno>/partnet_category". Family: the category when all shapes share it, else the
-/// folder name. Ticks `progress` once per annotation.
+/// folder name. With options.category only that category's annotations are read (an error when
+/// none is). Ticks `progress` once per annotation folder.
 /// Throws InputError naming the file and element for a missing obj named in the hierarchy
 /// ("node chair/chair_back/back_surface: objs/new-3.obj: cannot open file ..."), a level deeper
 /// than every leaf of a shape ("no part at depth 4: the hierarchy is 3 levels deep"), a bad
 /// mapping CSV, bad meta.json, any bad obj, and a folder without annotations.
 DatasetCollection read_partnet(const std::filesystem::path& dir, const PartNetOptions& options,
                                Progress* progress = nullptr);
+
+/// Read a PartNet path mapping: a CSV whose header is "path,label" (read_name_map_csv), else a
+/// PartNet level file, each non-blank line "<id> <path> [<kind>]" mapping the path to its last
+/// name (several paths may give one label: table/regular_table/tabletop and
+/// table/game_table/pool_table/tabletop are both "tabletop").
+/// Throws InputError(file, "line N", problem) for a line of neither form.
+NameMapTable read_partnet_mapping(const std::filesystem::path& file);
 
 /// The annotation folders read_partnet would read, in its order (for progress counts).
 std::vector<std::filesystem::path> list_partnet(const std::filesystem::path& dir);

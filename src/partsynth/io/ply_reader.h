@@ -13,7 +13,10 @@ namespace partsynth {
 /// "component" (component id >= 0; written by write_ply). Without "component", components are
 /// the connected components over shared vertices. Header comments "partsynth-label <i> <name>"
 /// and "partsynth-component <i> <name>" give raw_label_names and component_names.
-/// Polygons are fan-triangulated; every triangle keeps its polygon's label and component.
+/// Colours: face properties "red", "green", "blue" (integer types as 0..255, float types scaled
+/// from [0, 1]) give face_colors; without them, vertex colours do (a face takes the colour two
+/// or three of its corners share, else its first corner's).
+/// Polygons are fan-triangulated; every triangle keeps its polygon's label, component and colour.
 /// Throws InputError(path, "header" / "line N" / "<element> K", problem) on a bad header,
 /// truncated data (ascii or binary), non-numeric tokens, non-finite coordinates, indices outside
 /// [0, #vertices), polygons with fewer than 3 vertices, or no faces.

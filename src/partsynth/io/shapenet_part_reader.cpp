@@ -179,7 +179,16 @@ DatasetCollection read_shapenet_part(const fs::path& dir, const ShapeNetPartOpti
   if (options.meshes.empty())
     throw UsageError("--format shapenet-part needs --meshes SHAPENETCORE_FOLDER (the meshes the "
                      "points were sampled from)");
-  const std::vector<PointSource> sources = list_points(dir);
+  std::vector<PointSource> sources = list_points(dir);
+  if (!options.taxonomy.empty()) {
+    for (const std::string& t : options.taxonomy)
+      if (std::none_of(sources.begin(), sources.end(),
+                       [&](const PointSource& s) { return s.synset == t; }))
+        throw InputError(dir.string(), "taxonomy id " + t, "no point files of this synset");
+    sources.erase(std::remove_if(sources.begin(), sources.end(),
+                                 [&](const PointSource& s) { return !options.taxonomy.count(s.synset); }),
+                  sources.end());
+  }
   std::set<std::string> synsets;
   for (const PointSource& s : sources) synsets.insert(s.synset);
   std::map<std::pair<std::string, std::string>, fs::path> mesh_of;

@@ -4,6 +4,7 @@
 /// the models' meshes (point_label_transfer.h). docs/DATASETS.md shows the layouts.
 #include <Eigen/Core>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,8 @@ struct ShapeNetPartOptions {
   /// A face whose centroid is farther than this fraction of the mesh's bounding-box diagonal
   /// from every point counts as "far" in the report (a sign of misaligned points).
   double far_fraction = 0.05;
+  /// Only these synsets (taxonomy ids); empty = every synset folder found.
+  std::set<std::string> taxonomy;
 };
 
 /// Read ShapeNet-Part labels under `dir` (the dataset root or one synset folder): either

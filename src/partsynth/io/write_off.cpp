@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "partsynth/io/atomic_write.h"
+#include "partsynth/io/mesh_text.h"
 #include "partsynth/io/shape_parts.h"
 #include "partsynth/io/text_scan.h"
 
@@ -19,19 +20,9 @@ void write_off(const std::filesystem::path& path, const Shape& shape, const Labe
     rgb[static_cast<size_t>(l + 1)] = color_bytes(label_color(labels, l));
   std::string out = "OFF\n" + std::to_string(nv) + " " + std::to_string(nf) + " 0\n";
   out.reserve(out.size() + static_cast<size_t>(nv) * 60 + static_cast<size_t>(nf) * 36);
-  for (int v = 0; v < nv; ++v) {
-    for (int k = 0; k < 3; ++k) {
-      if (k) out += ' ';
-      text::append_double(out, m.V(v, k));
-    }
-    out += '\n';
-  }
+  append_vertex_lines(out, m.V);
   for (int f = 0; f < nf; ++f) {
-    out += '3';
-    for (int k = 0; k < 3; ++k) {
-      out += ' ';
-      text::append_int(out, m.F(f, k));
-    }
+    append_triangle(out, m.F, f);
     for (int c : rgb[static_cast<size_t>(face_label(shape, f) + 1)]) {
       out += ' ';
       text::append_int(out, c);

@@ -9,6 +9,7 @@
 
 #include "partsynth/io/atomic_write.h"
 #include "partsynth/io/little_endian.h"
+#include "partsynth/io/mesh_text.h"
 #include "partsynth/io/shape_parts.h"
 #include "partsynth/io/text_scan.h"
 
@@ -42,19 +43,9 @@ void write_ply(const std::filesystem::path& path, const Shape& shape, const Labe
   out += "end_header\n";
   if (ascii) {
     out.reserve(out.size() + static_cast<size_t>(nv) * 60 + static_cast<size_t>(nf) * 40);
-    for (int v = 0; v < nv; ++v) {
-      for (int k = 0; k < 3; ++k) {
-        if (k) out += ' ';
-        text::append_double(out, m.V(v, k));
-      }
-      out += '\n';
-    }
+    append_vertex_lines(out, m.V);
     for (int f = 0; f < nf; ++f) {
-      out += '3';
-      for (int k = 0; k < 3; ++k) {
-        out += ' ';
-        text::append_int(out, m.F(f, k));
-      }
+      append_triangle(out, m.F, f);
       out += ' ';
       text::append_int(out, face_label(shape, f));
       out += ' ';

@@ -356,14 +356,6 @@ std::optional<std::string> Database::meta(const std::string& key) const {
   return q.column_text(0);
 }
 
-std::vector<std::pair<std::string, std::string>> Database::all_meta() const {
-  Statement& q = impl_->stmt("SELECT key, value FROM meta ORDER BY key");
-  ResetGuard g(q);
-  std::vector<std::pair<std::string, std::string>> out;
-  while (q.step()) out.emplace_back(q.column_text(0), q.column_text(1));
-  return out;
-}
-
 // --- labels ------------------------------------------------------------------------------------
 
 LabelSet Database::labels() const {

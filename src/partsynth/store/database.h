@@ -15,7 +15,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "partsynth/core/collection.h"
@@ -67,8 +66,6 @@ class Database {
   void set_meta(const std::string& key, const std::string& value);
   /// The metadata value for `key`, or nullopt.
   std::optional<std::string> meta(const std::string& key) const;
-  /// Every metadata row (key, value), ordered by key.
-  std::vector<std::pair<std::string, std::string>> all_meta() const;
 
   // --- labels -----------------------------------------------------------------------------
 
