@@ -69,7 +69,7 @@ int run_export(const ExportSettings& s) {
     return k_ok;
   }
   if (s.shape.empty()) throw UsageError("give --shape NAME (one shape) or --all (the collection)");
-  if (!s.format.empty() && "." + s.format != lower_extension(s.out))
+  if (!s.format.empty() && lower_extension(s.out) != std::string(".").append(s.format))
     throw UsageError("--format " + s.format + " does not match the output file " + s.out.string() +
                      " (one shape: the extension chooses the format)");
   Shape shape = db.load_shape(s.shape);

@@ -69,6 +69,9 @@ void check_options(const ImportSettings& s) {
     throw UsageError("--no-labels and --label-names exclude each other");
   if (s.level >= 0 && !s.labels.empty())
     throw UsageError("--level and --labels exclude each other (a mapping names every label)");
+  if (s.format == "shapenet-part" && s.meshes.empty())
+    throw UsageError("--format shapenet-part needs --meshes SHAPENETCORE_FOLDER (the meshes the "
+                     "points were sampled from)");
   only(s.level >= 0, "--level", {"partnet"});
   only(!s.labels.empty(), "--labels", {"partnet", "shapenet-part"});
   only(!s.taxonomy.empty(), "--taxonomy", {"shapenet", "shapenet-part"});

@@ -109,7 +109,7 @@ LabelNameTable parse_label_csv(std::string_view data, const std::string& file) {
   scan_csv(data, file, {"shape", "label", "name"},
            [&](const std::vector<std::string>& fields, long line_no, const Fail& fail) {
              const std::string element = "line " + std::to_string(line_no);
-             int label;
+             int label = 0;
              if (fields[0].empty()) fail("empty shape name");
              check_name(fields[0], table.file, element, "shape name");
              if (!text::parse_int(std::string_view(fields[1]), label) || label < 0)

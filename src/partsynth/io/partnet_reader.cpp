@@ -1,6 +1,8 @@
 #include "partsynth/io/partnet_reader.h"
 
 #include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <cctype>
 #include <map>
 #include <optional>
@@ -56,8 +58,11 @@ void collect_leaves(const json& root, const std::string& file, std::vector<PartN
     check_name(name, file, "node " + here, "part name");
     int id = -1;
     if (n.contains("id")) {
-      if (!n["id"].is_number_integer()) fail_here("\"id\" must be an integer");
-      id = n["id"].get<int>();
+      const json& v = n["id"];
+      if (!v.is_number_integer() || (v.is_number_unsigned() && v.get<uint64_t>() > INT32_MAX) ||
+          (!v.is_number_unsigned() && (v.get<int64_t>() < 0 || v.get<int64_t>() > INT32_MAX)))
+        fail_here("\"id\" must be an integer in [0, 2^31)");
+      id = static_cast<int>(v.get<int64_t>());
     }
     const bool has_children = n.contains("children") && !n["children"].empty();
     if (n.contains("children") && !n["children"].is_array())
@@ -116,8 +121,10 @@ PartNetMeta read_meta(const fs::path& dir) {
     const json& v = j[key];
     if (v.is_string())
       *out = v.get<std::string>();
+    else if (v.is_number_unsigned())
+      *out = std::to_string(v.get<uint64_t>());
     else if (v.is_number_integer())
-      *out = std::to_string(v.get<long long>());
+      *out = std::to_string(v.get<int64_t>());
     else
       throw InputError(file.string(), key, "must be a string");
     check_name(*out, file.string(), key, key);
