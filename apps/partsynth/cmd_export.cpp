@@ -33,9 +33,10 @@ struct ExportSettings {
 /// which database, the stored analysis settings and what the import kept about the shape.
 nlohmann::json provenance(const Database& db, const Shape& shape) {
   nlohmann::json settings = nlohmann::json::object(), shape_meta = nlohmann::json::object();
-  // "analysis_settings": the settings hash of the stored analysis (analyze); "segmentation":
-  // the stored segmentation's settings (segment / coanalyze).
-  for (const char* key : {"family", "analysis_settings", "segmentation"})
+  // "analysis_settings": the settings hash of the stored analysis, "analysis_options" the same
+  // settings as text (analyze); "segmentation": the stored segmentation's settings (segment /
+  // coanalyze).
+  for (const char* key : {"family", "analysis_settings", "analysis_options", "segmentation"})
     if (const auto v = db.meta(key)) settings[key] = *v;
   for (const char* field : {"shapenet_model_id", "shapenet_synset", "partnet_category"})
     if (const auto v = db.meta(shape_meta_key(shape.name, field))) shape_meta[field] = *v;

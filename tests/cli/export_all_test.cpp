@@ -92,6 +92,9 @@ TEST(CliExportAll, GlbProvenanceExtras) {
   ASSERT_TRUE(stored.has_value());
   EXPECT_EQ(p["database_meta"]["analysis_settings"], *stored);
   EXPECT_EQ(p["database_meta"]["family"], "chairs");
+  const std::string options = p["database_meta"]["analysis_options"];
+  EXPECT_NE(options.find("standardized="), std::string::npos) << options;
+  EXPECT_NE(options.find("min_variance="), std::string::npos) << options;
   // --all --format glb writes the same extras into every file.
   ASSERT_EQ(run_cli("--quiet export " + q(dir / "c.psdb") + " --all --format glb -o " + q(dir / "all"), dir).exit_code, 0);
   EXPECT_EQ(glb_json(dir / "all" / "shapes" / "chairs_0005.glb")["scenes"][0]["extras"]

@@ -151,6 +151,11 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
   db.transaction([&] {
     db.put_result(k_relations_stage, "", shash, collection_hash(rows), rel.dump());
     db.set_meta("analysis_settings", shash);
+    // The same settings as text, for provenance (export's GLB extras): the per-shape cache key
+    // and the relation fitting's options.
+    db.set_meta("analysis_options", options.shape_cache_key() + " standardized=" +
+                                        (options.relations.standardized ? "1" : "0") +
+                                        " min_variance=" + rel["min_variance"].dump());
   });
   return report;
 }
