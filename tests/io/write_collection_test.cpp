@@ -109,3 +109,25 @@ TEST(WriteCollection, ExistingFolderNeedsForceAndNothingPartialIsLeft) {
 
 }  // namespace
 }  // namespace partsynth
+
+namespace partsynth {
+namespace {
+
+TEST(WriteCollection, ManifestComponentFilesAreChecked) {
+  const auto dir = testing::scratch_dir() / "out";
+  CollectionWriteOptions o;
+  o.format = MeshFormat::off;
+  write_collection(dir, small_collection(), o);
+  testing::write_file(dir / "components", "a.seg", "0\n0\n0\n-1\n1\n1\n1\n1\n");
+  testing::expect_input_error([&] { read_collection(dir); }, "components/a.seg", "line 4",
+                              "component -1 is negative");
+  testing::write_file(dir / "components", "a.seg", "0\n0\n0\n0\n1\n1\n1\n8\n");
+  testing::expect_input_error([&] { read_collection(dir); }, "components/a.seg", "line 8",
+                              "component 8 is not below the face count 8");
+  testing::write_file(dir / "components", "a.seg", "0\n0\n");
+  testing::expect_input_error([&] { read_collection(dir); }, "components/a.seg", "",
+                              "has 2 labels but the mesh has 8 faces");
+}
+
+}  // namespace
+}  // namespace partsynth
