@@ -43,6 +43,8 @@ partsynth_test_suite(geometry DEPS partsynth_geometry)
 partsynth_test_suite(io       DEPS partsynth_io)
 partsynth_test_suite(store    DEPS partsynth_store partsynth_io)
 partsynth_test_suite(sample   DEPS partsynth_sample partsynth_io)
+# The dataset importers (PartNet, ShapeNetCore, ShapeNet-Part) on layouts built from the samples.
+partsynth_test_suite(datasets DEPS partsynth_io partsynth_sample)
 partsynth_test_suite(graph    DEPS partsynth_graph partsynth_io partsynth_sample)
 partsynth_test_suite(param    DEPS partsynth_param partsynth_io partsynth_sample)
 partsynth_test_suite(explore  DEPS partsynth_explore partsynth_io partsynth_sample)
@@ -51,7 +53,7 @@ partsynth_test_suite(features     DIR coanalysis/features     DEPS partsynth_coa
 partsynth_test_suite(segmentation DIR coanalysis/segmentation DEPS partsynth_coanalysis partsynth_io partsynth_sample)
 partsynth_test_suite(clustering   DIR coanalysis/clustering   DEPS partsynth_coanalysis partsynth_io partsynth_sample)
 partsynth_test_suite(preparation  DIR coanalysis/preparation  DEPS partsynth_coanalysis partsynth_io partsynth_sample)
-partsynth_test_suite(cli      DEPS partsynth_core partsynth_io nlohmann_json::nlohmann_json)
+partsynth_test_suite(cli      DEPS partsynth_core partsynth_io partsynth_store nlohmann_json::nlohmann_json)
 # Suites that run the built binary as a user would.
 if(TARGET test_clustering)
   add_dependencies(test_clustering partsynth)  # the co-analysis CLI tests run the binary

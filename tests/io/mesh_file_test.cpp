@@ -29,14 +29,15 @@ TEST(MeshFile, DispatchesByExtensionCaseInsensitive) {
     EXPECT_EQ(r.shape.labels, s.labels) << name;
   }
   EXPECT_TRUE(is_mesh_file("x/y.GlTf"));
-  EXPECT_FALSE(is_mesh_file("x/y.stl"));
+  EXPECT_TRUE(is_mesh_file("x/y.Stl"));
+  EXPECT_FALSE(is_mesh_file("x/y.3ds"));
   EXPECT_EQ(lower_extension("a/B.Ply"), ".ply");
 }
 
 TEST(MeshFile, UnknownExtension) {
   auto p = write_file(scratch_dir(), "mesh.xyz", "whatever");
   expect_input_error([&] { read_mesh_file(p); }, "mesh.xyz", "",
-                     "unknown mesh format '.xyz' (expected .off, .obj, .ply, .glb, .gltf)");
+                     "unknown mesh format '.xyz' (expected .off, .obj, .ply, .stl, .glb, .gltf)");
 }
 
 TEST(MeshFile, MissingFileForEveryFormat) {

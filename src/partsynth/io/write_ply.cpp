@@ -4,9 +4,12 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <vector>
+#include <array>
 
 #include "partsynth/io/atomic_write.h"
 #include "partsynth/io/little_endian.h"
+#include "partsynth/io/mesh_text.h"
 #include "partsynth/io/shape_parts.h"
 #include "partsynth/io/text_scan.h"
 
@@ -17,6 +20,9 @@ void write_ply(const std::filesystem::path& path, const Shape& shape, const Labe
   check_writable(shape, labels);
   const Mesh& m = shape.mesh;
   const int nv = m.num_vertices(), nf = m.num_faces();
+  // Face colours: the label's colour, so that viewers (MeshLab, Blender) show the labels.
+  std::vector<std::array<int, 3>> rgb(static_cast<size_t>(labels.size()) + 1);
+  for (int l = -1; l < labels.size(); ++l) rgb[static_cast<size_t>(l + 1)] = color_bytes(label_color(labels, l));
   std::string out;
   out += "ply\n";
   out += ascii ? "format ascii 1.0\n" : "format binary_little_endian 1.0\n";
@@ -33,30 +39,25 @@ void write_ply(const std::filesystem::path& path, const Shape& shape, const Labe
   out += "property double x\nproperty double y\nproperty double z\n";
   out += "element face " + std::to_string(nf) + "\n";
   out += "property list uchar int vertex_indices\nproperty int label\nproperty int component\n";
+  out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   out += "end_header\n";
   if (ascii) {
-    out.reserve(out.size() + static_cast<size_t>(nv) * 60 + static_cast<size_t>(nf) * 28);
-    for (int v = 0; v < nv; ++v) {
-      for (int k = 0; k < 3; ++k) {
-        if (k) out += ' ';
-        text::append_double(out, m.V(v, k));
-      }
-      out += '\n';
-    }
+    out.reserve(out.size() + static_cast<size_t>(nv) * 60 + static_cast<size_t>(nf) * 40);
+    append_vertex_lines(out, m.V);
     for (int f = 0; f < nf; ++f) {
-      out += '3';
-      for (int k = 0; k < 3; ++k) {
-        out += ' ';
-        text::append_int(out, m.F(f, k));
-      }
+      append_triangle(out, m.F, f);
       out += ' ';
       text::append_int(out, face_label(shape, f));
       out += ' ';
       text::append_int(out, face_component(shape, f));
+      for (int c : rgb[static_cast<size_t>(face_label(shape, f) + 1)]) {
+        out += ' ';
+        text::append_int(out, c);
+      }
       out += '\n';
     }
   } else {
-    out.reserve(out.size() + static_cast<size_t>(nv) * 24 + static_cast<size_t>(nf) * 21);
+    out.reserve(out.size() + static_cast<size_t>(nv) * 24 + static_cast<size_t>(nf) * 24);
     for (int v = 0; v < nv; ++v)
       for (int k = 0; k < 3; ++k) put_le<double>(out, m.V(v, k));
     for (int f = 0; f < nf; ++f) {
@@ -64,6 +65,8 @@ void write_ply(const std::filesystem::path& path, const Shape& shape, const Labe
       for (int k = 0; k < 3; ++k) put_le<int32_t>(out, m.F(f, k));
       put_le<int32_t>(out, face_label(shape, f));
       put_le<int32_t>(out, face_component(shape, f));
+      for (int c : rgb[static_cast<size_t>(face_label(shape, f) + 1)])
+        out += static_cast<char>(static_cast<unsigned char>(c));
     }
   }
   write_file_atomically(path, out);
