@@ -12,6 +12,7 @@ endif()
 option(PARTSYNTH_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(PARTSYNTH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(PARTSYNTH_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(PARTSYNTH_PYTHON "Build the Python module (python/; skipped when pybind11 or NumPy for /usr/bin/python3 is missing)" ON)
 option(PARTSYNTH_FUZZ "Instrument the libraries for libFuzzer and build fuzz/ (clang; docs/FUZZING.md)" OFF)
 
 # Sanitizers for every target (CI's second pass: `make sanitize`, address,undefined).
@@ -47,9 +48,16 @@ if(PARTSYNTH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(PARTSYNTH_PYTHON)
+  add_subdirectory(python)
+endif()
 if(PARTSYNTH_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 if(PARTSYNTH_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# `cmake --install build --prefix P`: executable, libraries, headers, CMake package, pkg-config
+# file, the viewer (docs/PYTHON.md "Installing").
+include(cmake/install.cmake)

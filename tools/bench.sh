@@ -14,3 +14,8 @@ if [ -x "$BUILD/tests/server_load" ]; then
   "$BUILD/tests/server_load" --binary "$BUILD/apps/partsynth/partsynth" --seconds 30 --clients 50 \
     --slow 12 --shapes 60 --bound-ms 1000 --scratch "$BUILD/bench-scratch/server-load"
 fi
+# The Python module's array round trip (python/bench/arrays_bench.py), when the module is built.
+if [ -d "$BUILD/python/partsynth" ]; then
+  echo "== python/bench/arrays_bench.py"
+  PYTHONPATH="$BUILD/python" /usr/bin/python3 python/bench/arrays_bench.py
+fi

@@ -4,7 +4,9 @@
 #   tools/install-deps.sh demo   what `make demo` needs: compiler, CMake and the libraries of the
 #                                partsynth binary, node/npm for the viewer's three.js
 #   tools/install-deps.sh [all]  also what the tests and benchmarks need: GoogleTest, Google
-#                                Benchmark, CGAL (the SDF's peer), Chromium (the browser tests)
+#                                Benchmark, CGAL (the SDF's peer), Chromium (the browser tests),
+#                                pybind11, NumPy and pytest for Debian's /usr/bin/python3 (the
+#                                Python module, python/)
 # The same package names serve Debian 12 and Debian 13 (libembree-dev is Embree 3 on 12, Embree 4
 # on 13; CMake picks either, cmake/dependencies.cmake).
 set -euo pipefail
@@ -16,7 +18,8 @@ packages=(cmake g++ make pkg-config libeigen3-dev libtbb-dev libsqlite3-dev nloh
   libcli11-dev libtinyobjloader-dev libtinygltf-dev libnanoflann-dev libcpp-httplib-dev
   libspectra-dev libembree-dev libboost-dev)
 if [ "$mode" = all ]; then
-  packages+=(libcgal-dev libsuitesparse-dev libgtest-dev libgmock-dev libbenchmark-dev chromium)
+  packages+=(libcgal-dev libsuitesparse-dev libgtest-dev libgmock-dev libbenchmark-dev chromium
+    python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest)
 fi
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)

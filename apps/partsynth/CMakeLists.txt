@@ -9,9 +9,12 @@ target_include_directories(partsynth_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(partsynth_cli PUBLIC partsynth_io partsynth_store partsynth_sample partsynth_coanalysis
   partsynth_graph partsynth_param partsynth_explore partsynth_synth CLI11::CLI11
   nlohmann_json::nlohmann_json PkgConfig::HTTPLIB PRIVATE partsynth_warnings)
-# Where `serve` finds the viewer and three.js unless --web / --node-modules say otherwise.
+# Where `serve` finds the viewer and three.js unless --web / --node-modules say otherwise: the
+# source tree's when the binary runs from this build folder, else PREFIX/share/partsynth
+# beside the installed PREFIX/bin/partsynth (server/server.h).
 target_compile_definitions(partsynth_cli PRIVATE
   PARTSYNTH_WEB_DIR="${PROJECT_SOURCE_DIR}/web"
-  PARTSYNTH_NODE_MODULES_DIR="${PROJECT_SOURCE_DIR}/node_modules")
+  PARTSYNTH_NODE_MODULES_DIR="${PROJECT_SOURCE_DIR}/node_modules"
+  PARTSYNTH_BUILD_DIR="${PROJECT_BINARY_DIR}")
 add_executable(partsynth main.cpp)
 target_link_libraries(partsynth PRIVATE partsynth_cli partsynth_warnings)

@@ -3,7 +3,6 @@
 // DIR/<id>/<id>_<k>.seg: Rand Index, cut discrepancy, Hamming distance, consistency error).
 #include <cstdio>
 #include <filesystem>
-#include <map>
 
 #include <nlohmann/json.hpp>
 
@@ -13,8 +12,7 @@
 #include "partsynth/coanalysis/evaluation/evaluate_segmentations.h"
 #include "partsynth/coanalysis/evaluation/labeling_accuracy.h"
 #include "partsynth/core/error.h"
-#include "partsynth/io/label_csv.h"
-#include "partsynth/io/seg_file.h"
+#include "partsynth/io/ground_truth_labels.h"
 #include "partsynth/store/database.h"
 
 namespace partsynth::cli {
@@ -29,50 +27,16 @@ struct EvalSettings {
   bool json = false;
 };
 
-/// True when DIR holds .seg files directly (COSEG layout); false for PSB gt_all folders.
-bool is_flat_seg_folder(const fs::path& dir) {
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.is_regular_file() && e.path().extension() == ".seg") return true;
-  return false;
-}
-
 int run_labeling_eval(const EvalSettings& s, const Database& db) {
   const Collection c = db.load_collection();
   if (c.shapes.empty()) throw UsageError(s.db.string() + ": the collection has no shapes");
-  std::optional<LabelNameTable> names;
-  if (!s.label_names.empty()) names = read_label_csv(s.label_names);
   // True labels: raw .seg numbers, mapped through the CSV's names to collection-wide ids.
-  std::map<std::string, int> true_ids;
-  std::vector<std::string> true_names;
-  std::vector<std::vector<int>> truth, predicted;
-  for (const Shape& shape : c.shapes) {
-    const fs::path file = s.gt / (shape.name + ".seg");
-    if (!fs::exists(file))
-      throw InputError(file.string(), "", "no ground truth for shape " + shape.name);
-    const Eigen::VectorXi raw = read_seg(file, shape.num_faces());
-    std::vector<int> t(static_cast<size_t>(raw.size()));
-    for (Eigen::Index f = 0; f < raw.size(); ++f) {
-      if (raw[f] < 0) {
-        t[static_cast<size_t>(f)] = -1;
-        continue;
-      }
-      std::string name = std::to_string(raw[f]);
-      if (names) {
-        const std::string* n = names->find(shape.name, raw[f]);
-        if (!n)
-          throw InputError(s.label_names.string(), "",
-                           "no name for label " + std::to_string(raw[f]) + " of shape " +
-                               shape.name + " (used by " + file.string() + ")");
-        name = *n;
-      }
-      const auto it = true_ids.emplace(name, static_cast<int>(true_names.size()));
-      if (it.second) true_names.push_back(name);
-      t[static_cast<size_t>(f)] = it.first->second;
-    }
-    truth.push_back(std::move(t));
+  const GroundTruthLabels gt = read_ground_truth_labels(c.shapes, s.gt, s.label_names);
+  const std::vector<std::string>& true_names = gt.names;
+  std::vector<std::vector<int>> predicted;
+  for (const Shape& shape : c.shapes)
     predicted.emplace_back(shape.labels.data(), shape.labels.data() + shape.labels.size());
-  }
-  const LabelingAccuracy acc = labeling_accuracy(collection_face_areas(c.shapes), predicted, truth);
+  const LabelingAccuracy acc = labeling_accuracy(collection_face_areas(c.shapes), predicted, gt.labels);
   const auto pred_name = [&](size_t p) {
     return p < c.labels.names.size() ? c.labels.names[p] : std::to_string(p);
   };
@@ -132,7 +96,7 @@ int run_segmentation_eval(const EvalSettings& s, const Database& db) {
 int run_eval(const EvalSettings& s) {
   if (!fs::is_directory(s.gt)) throw InputError(s.gt.string(), "", "not a folder");
   Database db = Database::open(s.db);
-  if (is_flat_seg_folder(s.gt)) return run_labeling_eval(s, db);
+  if (is_label_ground_truth_folder(s.gt)) return run_labeling_eval(s, db);
   return run_segmentation_eval(s, db);
 }
 

@@ -52,6 +52,17 @@ int run_serve(ServeSettings& s, const GlobalOptions& global) {
     if (!global.quiet)
       std::fprintf(stderr, "notice: created an empty database %s\n", s.options.db.c_str());
   }
+  {
+    const auto web = s.options.web_dir.empty() ? server::default_web_dir() : s.options.web_dir;
+    const auto three = s.options.node_modules_dir.empty() ? server::default_node_modules_dir()
+                                                          : s.options.node_modules_dir;
+    for (const std::string& f : server::missing_viewer_files(web, three))
+      std::fprintf(stderr,
+                   "warning: the viewer's file %s is missing: the browser viewer will not load "
+                   "(install with `cmake --install`, or pass --web DIR / --node-modules DIR); "
+                   "the API is served\n",
+                   f.c_str());
+  }
   const BlockStopSignals blocked;  // before any server thread starts
   server::ViewerServer srv(s.options);
   srv.bind();
@@ -101,9 +112,9 @@ void add_serve_command(CLI::App& root, const GlobalOptions& global, Action& acti
                   "Access token the API requires (default: a random one, printed in the URL; "
                   "required with a non-loopback --host)")
       ->envname("PARTSYNTH_TOKEN");
-  cmd->add_option("--web", s->options.web_dir, "Viewer folder (default: the source tree's web/)");
+  cmd->add_option("--web", s->options.web_dir, "Viewer folder (default: PREFIX/share/partsynth/web when installed, else the source tree's web/)");
   cmd->add_option("--node-modules", s->options.node_modules_dir,
-                  "node_modules with three.js (default: the source tree's)");
+                  "node_modules with three.js (default: PREFIX/share/partsynth/node_modules when installed, else the source tree's)");
   cmd->add_option("--up", s->up, "Up axis the database was analyzed with (as analyze --up)")
       ->capture_default_str();
   cmd->callback([s, &global, &action] { action = [s, &global] { return run_serve(*s, global); }; });

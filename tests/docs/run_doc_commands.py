@@ -4,8 +4,8 @@
 Extracts every fenced block marked ```sh from the given Markdown files (blocks marked ```text,
 ```json, ... are notation or data, not commands) and runs its command lines in order, with
 bash, in a fresh folder laid out like a fresh clone: build/apps/partsynth/partsynth is the built
-binary (so `B=build/apps/partsynth/partsynth` works as written), docs/ is the source tree's
-docs/, and ../shared/datasets is the real-data folder when there is one. Each Markdown file gets
+binary (so `B=build/apps/partsynth/partsynth` works as written), build/python the Python module
+built beside it (when it is), docs/, web/ and examples/ are the source tree's, and ../shared/datasets is the real-data folder when there is one. Each Markdown file gets
 its own fresh folder. A line continued with a trailing backslash, and a here-document, are one
 command; variable assignments (B=...) carry over to the following lines.
 
@@ -109,8 +109,12 @@ def lay_out(folder, binary, source, datasets):
     clone = os.path.join(folder, "clone")
     os.makedirs(os.path.join(clone, "build", "apps", "partsynth"))
     os.symlink(os.path.abspath(binary), os.path.join(clone, "build", "apps", "partsynth", "partsynth"))
-    for name in ("docs", "web"):
+    for name in ("docs", "web", "examples"):
         os.symlink(os.path.join(os.path.abspath(source), name), os.path.join(clone, name))
+    # The Python module of the same build (build/python/partsynth), for `PYTHONPATH=build/python`.
+    python = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(binary)))), "python")
+    if os.path.isdir(os.path.join(python, "partsynth")):
+        os.symlink(python, os.path.join(clone, "build", "python"))
     have_datasets = bool(datasets) and os.path.isdir(datasets)
     if have_datasets:
         os.makedirs(os.path.join(folder, "shared"))

@@ -1,13 +1,10 @@
 #pragma once
-/// The --up option shared by `analyze`, `explore` and `synth`.
-#include <string>
-
-#include <Eigen/Core>
+/// The --up option shared by `analyze`, `explore` and `synth`: the library's parse_up_axis
+/// (src/partsynth/core/up_axis.h), which the Python module uses too.
+#include "partsynth/core/up_axis.h"
 
 namespace partsynth::cli {
 
-/// "x", "y", "z" with an optional sign ("-y", "+z") as a unit vector.
-/// @throws UsageError naming --up for anything else.
-Eigen::Vector3d parse_up_axis(const std::string& s);
+using partsynth::parse_up_axis;
 
 }  // namespace partsynth::cli

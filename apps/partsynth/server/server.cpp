@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string>
+#include <vector>
 
 #include "partsynth/core/error.h"
 #include "partsynth/io/file_bytes.h"
@@ -12,8 +14,45 @@
 
 namespace partsynth::server {
 
-std::filesystem::path default_web_dir() { return PARTSYNTH_WEB_DIR; }
-std::filesystem::path default_node_modules_dir() { return PARTSYNTH_NODE_MODULES_DIR; }
+namespace {
+
+namespace fs = std::filesystem;
+
+/// True when the running executable lies inside the build folder it was built in.
+bool running_from_build_tree() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return true;
+  const fs::path build = fs::weakly_canonical(PARTSYNTH_BUILD_DIR, ec);
+  if (ec) return true;
+  const auto [b, e] = std::mismatch(build.begin(), build.end(), exe.begin(), exe.end());
+  return b == build.end();
+}
+
+/// PREFIX/share/partsynth for an executable installed as PREFIX/bin/partsynth.
+fs::path installed_data_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : exe.parent_path().parent_path() / "share" / "partsynth";
+}
+
+}  // namespace
+
+std::filesystem::path default_web_dir() {
+  return running_from_build_tree() ? fs::path(PARTSYNTH_WEB_DIR) : installed_data_dir() / "web";
+}
+std::filesystem::path default_node_modules_dir() {
+  return running_from_build_tree() ? fs::path(PARTSYNTH_NODE_MODULES_DIR)
+                                   : installed_data_dir() / "node_modules";
+}
+
+std::vector<std::string> missing_viewer_files(const std::filesystem::path& web_dir,
+                                              const std::filesystem::path& node_modules_dir) {
+  std::vector<std::string> missing;
+  for (const fs::path& f : {web_dir / "index.html", node_modules_dir / "three" / "build" / "three.module.js"})
+    if (!fs::is_regular_file(f)) missing.push_back(f.string());
+  return missing;
+}
 
 ServerState::ServerState(const ServerOptions& o)
     : collection(o.db, o.features),

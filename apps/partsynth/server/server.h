@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "server/http.h"
 
@@ -40,9 +41,17 @@ struct ServerOptions {
   std::chrono::milliseconds upload_read_time{20000};
 };
 
-/// The viewer folder and node_modules of the source tree this binary was built from.
+/// The viewer folder and the node_modules holding three.js: those of the source tree this binary
+/// was built from when it runs from its build folder, else those installed beside it
+/// (PREFIX/share/partsynth/web and PREFIX/share/partsynth/node_modules for PREFIX/bin/partsynth,
+/// the layout of `cmake --install`).
 std::filesystem::path default_web_dir();
 std::filesystem::path default_node_modules_dir();
+
+/// The files the viewer cannot work without (web/index.html, three.js's three.module.js) that do
+/// not exist under these folders; empty when the viewer is complete.
+std::vector<std::string> missing_viewer_files(const std::filesystem::path& web_dir,
+                                              const std::filesystem::path& node_modules_dir);
 
 /// Everything the routes share.
 struct ServerState {

@@ -1,8 +1,8 @@
-#include "partsynth/up_axis.h"
+#include "partsynth/core/up_axis.h"
 
 #include "partsynth/core/error.h"
 
-namespace partsynth::cli {
+namespace partsynth {
 
 Eigen::Vector3d parse_up_axis(const std::string& s) {
   const double sign = !s.empty() && s[0] == '-' ? -1.0 : 1.0;
@@ -13,4 +13,4 @@ Eigen::Vector3d parse_up_axis(const std::string& s) {
   throw UsageError("--up must be one of x, y, z, -x, -y, -z (got '" + s + "')");
 }
 
-}  // namespace partsynth::cli
+}  // namespace partsynth
