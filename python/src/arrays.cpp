@@ -1,7 +1,11 @@
 #include "arrays.h"
 
+#include <algorithm>
+#include <bit>
+#include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "partsynth/core/error.h"
 #include "partsynth/io/mesh_file.h"
@@ -71,6 +75,88 @@ py::array vector_copy(const Eigen::VectorXd& v) {
   return a;
 }
 
+namespace {
+
+/// Copy a C-ordered n×3 array of T into the column-major `out` in one pass, returning the
+/// largest key(value) (an unsigned integer) for the caller's range check. One fused loop: a
+/// separate check pass would read the input twice (docs/BENCHMARKS.md "Python arrays").
+template <class T, class Out, class Key>
+auto copy_rows(const T* p, py::ssize_t n, Out& out, Key key) {
+  using D = typename Out::Scalar;
+  out.resize(n, 3);
+  D* c0 = out.data();
+  D* c1 = c0 + n;
+  D* c2 = c1 + n;
+  decltype(key(p[0])) hi = 0;
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const T x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
+    c0[i] = static_cast<D>(x), c1[i] = static_cast<D>(y), c2[i] = static_cast<D>(z);
+    hi = std::max(hi, std::max(key(x), std::max(key(y), key(z))));
+  }
+  return hi;
+}
+
+/// True when `a` is a C-ordered n×3 array of exactly T.
+template <class T>
+bool c_ordered(const py::array& a) {
+  return py::isinstance<py::array_t<T>>(a) && a.strides(1) == sizeof(T) &&
+         a.strides(0) == 3 * static_cast<py::ssize_t>(sizeof(T));
+}
+
+/// Per-face labels of exactly dtype T, 1-D: copied into `out`; false unless every label is
+/// >= -1 (and fits an int).
+template <class T>
+bool copy_labels(const py::array& a, Eigen::VectorXi& out) {
+  const py::ssize_t n = a.shape(0), s = a.strides(0);
+  if (n == 0 || s != sizeof(T)) return false;  // the general path handles these
+  const Eigen::Map<const Eigen::Array<T, Eigen::Dynamic, 1>> in(static_cast<const T*>(a.data()), n);
+  if (!(in.minCoeff() >= -1 && in.maxCoeff() <= std::numeric_limits<int>::max())) return false;
+  out = in.template cast<int>().matrix();
+  return true;
+}
+
+/// The shape's arrays copied and checked in one pass each: true when they pass every check of
+/// finish_mesh_file (faces present, coordinates finite within ±k_max_abs_coordinate, indices in
+/// range, labels >= -1), so that it need not run again; false sends the caller to the general
+/// path, which leaves the message to finish_mesh_file. C-ordered float64 V, int32 / int64 F and
+/// contiguous labels only (what NumPy makes by default).
+bool fast_copy(const py::array& v, const py::array& f, py::handle labels, Shape& s) {
+  const py::ssize_t nv = v.shape(0), nf = f.shape(0);
+  if (nv == 0 || nf == 0 || !c_ordered<double>(v)) return false;
+  // |x| as the bits of a non-negative double: IEEE order equals integer order, and NaN and the
+  // infinities lie above every finite value, so one unsigned maximum checks them all.
+  const auto magnitude = [](double x) { return std::bit_cast<std::uint64_t>(x) & ~(std::uint64_t{1} << 63); };
+  if (copy_rows(static_cast<const double*>(v.data()), nv, s.mesh.V, magnitude) >
+      std::bit_cast<std::uint64_t>(k_max_abs_coordinate))
+    return false;
+  // 0 <= i < nv as one unsigned comparison (a negative i wraps to a huge value).
+  if (c_ordered<std::int32_t>(f)) {
+    const auto key = [](std::int32_t i) { return static_cast<std::uint32_t>(i); };
+    if (copy_rows(static_cast<const std::int32_t*>(f.data()), nf, s.mesh.F, key) >= static_cast<std::uint32_t>(nv))
+      return false;
+  } else if (c_ordered<std::int64_t>(f)) {
+    const auto key = [](std::int64_t i) { return static_cast<std::uint64_t>(i); };
+    if (copy_rows(static_cast<const std::int64_t*>(f.data()), nf, s.mesh.F, key) >= static_cast<std::uint64_t>(nv))
+      return false;
+  } else {
+    return false;
+  }
+  if (labels.is_none()) {
+    s.labels = Eigen::VectorXi::Constant(nf, -1);
+  } else {
+    const py::array l = py::array::ensure(labels);
+    if (!l || l.ndim() != 1 || l.shape(0) != nf) return false;
+    bool l_ok = false;
+    if (py::isinstance<py::array_t<std::int32_t>>(l)) l_ok = copy_labels<std::int32_t>(l, s.labels);
+    else if (py::isinstance<py::array_t<std::int64_t>>(l)) l_ok = copy_labels<std::int64_t>(l, s.labels);
+    if (!l_ok) return false;
+  }
+  s.components = Eigen::VectorXi::Zero(nf);
+  return true;
+}
+
+}  // namespace
+
 Shape shape_from_arrays(const std::string& name, py::handle V, py::handle F, py::handle labels,
                         py::handle components) {
   MeshFile file;
@@ -81,6 +167,12 @@ Shape shape_from_arrays(const std::string& name, py::handle V, py::handle F, py:
     throw UsageError("F must hold integers (int32 or int64), got dtype " + std::string(py::str(f.dtype())));
   if (v.dtype().kind() != 'f' && v.dtype().kind() != 'i' && v.dtype().kind() != 'u')
     throw UsageError("V must hold numbers, got dtype " + std::string(py::str(v.dtype())));
+  if (components.is_none() && fast_copy(v, f, labels, s)) {
+    s.name = name;
+    return std::move(s);
+  }
+  // The general path: any dtype, then the readers' final checks and their messages.
+  s = Shape();
   copy_2d(py::array_t<double, py::array::forcecast>::ensure(v), s.mesh.V);
   if (py::isinstance<py::array_t<std::int32_t>>(f)) {
     copy_2d(py::array_t<std::int32_t, py::array::forcecast>::ensure(f), s.mesh.F);

@@ -200,7 +200,7 @@ py::dict scores_dict(const SegmentationScores& x) {
   return d;
 }
 
-py::dict evaluate(DatabaseHandle& h, const fs::path& gt, const fs::path& label_names) {
+py::dict evaluate(DatabaseHandle& h, const fs::path& gt, const std::optional<fs::path>& label_names) {
   if (!fs::is_directory(gt)) throw InputError(gt.string(), "", "not a folder");
   py::dict d;
   d["ground_truth"] = gt.string();
@@ -229,7 +229,7 @@ py::dict evaluate(DatabaseHandle& h, const fs::path& gt, const fs::path& label_n
     std::lock_guard<std::mutex> lock(h.mutex);
     c = h.db.load_collection();
     if (c.shapes.empty()) throw UsageError(h.db.path().string() + ": the collection has no shapes");
-    truth = read_ground_truth_labels(c.shapes, gt, label_names);
+    truth = read_ground_truth_labels(c.shapes, gt, label_names.value_or(fs::path()));
     std::vector<std::vector<int>> predicted;
     for (const Shape& s : c.shapes) predicted.emplace_back(s.labels.data(), s.labels.data() + s.labels.size());
     acc = labeling_accuracy(collection_face_areas(c.shapes), predicted, truth.labels);
@@ -286,7 +286,7 @@ over the defaults (gc=0, cf=0, others 1), up axis, keep_names. Writes the labels
 in one transaction (run analyze() again afterwards). progress(step, done, total) for the steps
 "features", "segment", "cluster", "refine", "write"; a callback that raises (or Ctrl-C) stops the
 stage at the next step, leaving the labels unchanged. Returns the report of `coanalyze --json`.)doc");
-  db.def("evaluate", &evaluate, py::arg("gt"), py::arg("label_names") = fs::path(),
+  db.def("evaluate", &evaluate, py::arg("gt"), py::arg("label_names") = py::none(),
          R"doc(Evaluate against ground truth, as `partsynth eval`: a folder of <shape>.seg files
 (COSEG layout) gives the labeling accuracy of the stored labels {measure, overall, matching,
 shapes} (label_names: the CSV naming the ground-truth labels); a Princeton benchmark folder

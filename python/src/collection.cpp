@@ -37,9 +37,10 @@ void drop_labels(Collection& c) {
   for (Shape& sh : c.shapes) sh.labels = Eigen::VectorXi::Constant(sh.num_faces(), -1);
 }
 
-py::dict import_files(const fs::path& source, const fs::path& database, const fs::path& label_names,
-                      bool no_labels, const py::object& progress) {
-  if (no_labels && !label_names.empty())
+py::dict import_files(const fs::path& source, const fs::path& database,
+                      const std::optional<fs::path>& label_names, bool no_labels,
+                      const py::object& progress) {
+  if (no_labels && label_names)
     throw UsageError("no_labels and label_names exclude each other");
   ImportReport report;
   size_t shapes = 0;
@@ -47,7 +48,7 @@ py::dict import_files(const fs::path& source, const fs::path& database, const fs
   std::vector<std::string> labels;
   run_long_call(progress, [&](ProgressRelay& relay) {
     ImportOptions opt;
-    opt.label_names_csv = label_names;
+    if (label_names) opt.label_names_csv = *label_names;
     // Everything is read and checked before the database is touched (as `partsynth import`).
     Collection c;
     {
@@ -313,7 +314,7 @@ docs/SAMPLE.md) straight into the database file, labeled (as `partsynth sample` 
 without the mesh files in between: coordinates are not rounded to text). count = -1: the family's
 default. Returns {database, shapes, written, skipped}.)doc");
   m.def("import_collection", &import_files, py::arg("source"), py::arg("database"),
-        py::arg("label_names") = fs::path(), py::arg("no_labels") = false,
+        py::arg("label_names") = py::none(), py::arg("no_labels") = false,
         py::arg("progress") = py::none(),
         R"doc(Import a collection folder (shapes/ + gt/, or meshes with .seg beside them) or a
 JSON manifest into the database file, as `partsynth import SOURCE -o DATABASE`: every file is read
