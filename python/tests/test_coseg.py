@@ -15,8 +15,8 @@ def chairs(tmp_path_factory):
     src = coseg_chairs()
     d = tmp_path_factory.mktemp("coseg")
     py = d / "py.psdb"
-    report = partsynth.import_collection(src / "shapes", py, label_names=src / "labels.csv")
-    cli("import", src / "shapes", "-o", d / "cli.psdb", "--label-names", src / "labels.csv")
+    report = partsynth.import_collection(src, py, label_names=src / "labels.csv")
+    cli("import", src, "-o", d / "cli.psdb", "--label-names", src / "labels.csv")
     return src, d, py, report
 
 
@@ -37,7 +37,7 @@ def test_import_labels_equal_the_cli(chairs):
 def test_coanalysis_labels_and_evaluation_equal_the_cli(chairs, tmp_path):
     src, d, _, _ = chairs
     py, other = tmp_path / "py.psdb", tmp_path / "cli.psdb"
-    partsynth.import_collection(src / "shapes", py, no_labels=True)
+    partsynth.import_collection(src, py, no_labels=True)
     shutil.copy(py, other)
     stages = []
     r = partsynth.open(py).coanalyze(progress=lambda s, n, t: stages.append(s))

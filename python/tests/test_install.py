@@ -103,7 +103,8 @@ def test_cmake_package_from_a_consumer_project(prefix, tmp_path):
 def test_pkg_config_file_builds_the_consumer(prefix, tmp_path):
     env = dict(os.environ, PKG_CONFIG_PATH=str(prefix / "lib" / "pkgconfig"))
     flags = run("pkg-config", "--cflags", "--libs", "partsynth", env=env).stdout.split()
-    assert f"-I{prefix}/lib/../include" in flags or f"-I{prefix}/include" in flags
+    includes = [os.path.realpath(f[2:]) for f in flags if f.startswith("-I")]
+    assert os.path.realpath(prefix / "include") in includes, "the pkg-config file points into P"
     run("g++", "-O0", pathlib.Path(__file__).parent / "consumer" / "main.cpp", "-o",
         tmp_path / "consumer", *flags)
     assert run(tmp_path / "consumer", tmp_path / "c.psdb").stdout == "tet 4 body\n"
