@@ -16,8 +16,13 @@ import partsynth
 
 
 def progress(stage, done, total):
-    if total > 0:
+    """The module's progress callback: a counter on a terminal, one line per stage otherwise."""
+    if total <= 0:
+        return
+    if sys.stdout.isatty():
         print(f"\r  {stage:<8} {done}/{total}", end="\n" if done == total else "", flush=True)
+    elif done == total:
+        print(f"  {stage:<8} {done}/{total}")
 
 
 def main():

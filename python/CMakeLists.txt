@@ -2,6 +2,11 @@
 # /usr/bin/python3 and NumPy (docs/PYTHON.md). The build tree's python/ folder is importable
 # (PYTHONPATH=build/python); `cmake --install` puts the package into
 # PREFIX/${PARTSYNTH_PYTHON_INSTALL_DIR}.
+if(PARTSYNTH_SANITIZE OR PARTSYNTH_FUZZ)
+  # An extension built with sanitizers cannot load into Debian's uninstrumented python3.
+  message(STATUS "partsynth: Python module skipped in a sanitizer or fuzzing build")
+  return()
+endif()
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   # The python3 first on PATH may be another interpreter without Debian's packages.
   set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Interpreter the Python module is built for")

@@ -103,12 +103,12 @@ bool c_ordered(const py::array& a) {
          a.strides(0) == 3 * static_cast<py::ssize_t>(sizeof(T));
 }
 
-/// Per-face labels of exactly dtype T, 1-D: copied into `out`; false unless every label is
-/// >= -1 (and fits an int).
+/// Per-face labels of exactly dtype T, 1-D and contiguous: copied into `out`; false unless every
+/// label is >= -1 and fits an int (Eigen's vectorized min / max).
 template <class T>
 bool copy_labels(const py::array& a, Eigen::VectorXi& out) {
-  const py::ssize_t n = a.shape(0), s = a.strides(0);
-  if (n == 0 || s != sizeof(T)) return false;  // the general path handles these
+  const py::ssize_t n = a.shape(0);
+  if (n == 0 || a.strides(0) != sizeof(T)) return false;  // the general path handles these
   const Eigen::Map<const Eigen::Array<T, Eigen::Dynamic, 1>> in(static_cast<const T*>(a.data()), n);
   if (!(in.minCoeff() >= -1 && in.maxCoeff() <= std::numeric_limits<int>::max())) return false;
   out = in.template cast<int>().matrix();

@@ -275,8 +275,10 @@ label_names, source_shapes, part_labels and part_names.)doc")
            "(relation, parameters, range, features, contact), symmetry, the selection.")
       .def_property_readonly("has_shape", [](S& s) { std::lock_guard<std::mutex> l(s.mutex()); return s.session().has_shape(); },
                              "True once a shape is selected.")
-      .def_property_readonly("can_undo", [](S& s) { std::lock_guard<std::mutex> l(s.mutex()); return s.session().can_undo(); }, "")
-      .def_property_readonly("can_redo", [](S& s) { std::lock_guard<std::mutex> l(s.mutex()); return s.session().can_redo(); }, "")
+      .def_property_readonly("can_undo", [](S& s) { std::lock_guard<std::mutex> l(s.mutex()); return s.session().can_undo(); },
+                             "True when undo() has a state to go back to.")
+      .def_property_readonly("can_redo", [](S& s) { std::lock_guard<std::mutex> l(s.mutex()); return s.session().can_redo(); },
+                             "True when redo() has a state to go forward to.")
       .def_property_readonly("history_size", [](S& s) { std::lock_guard<std::mutex> l(s.mutex()); return s.session().history_size(); },
                              "States in the history.")
       .def_property_readonly("last_notices", &S::last_notices,
