@@ -142,6 +142,8 @@ def run_file(markdown_path, folder, binary, source, datasets, timeout):
                 reason = "a make line (installs and builds; this test runs the built binary)"
             elif "serve" in words:
                 reason = "a serve line (waits for a browser)"
+            elif "PYTHONPATH=build/python" in words and not os.path.isdir(os.path.join(clone, "build", "python")):
+                reason = "needs the Python module, which this build has not built"
             elif not have_datasets and any("../shared/datasets" in w for w in words):
                 reason = "reads ../shared/datasets, which is absent here"
             elif any(w.rstrip("/") in missing for w in words):
