@@ -77,23 +77,54 @@ py::array vector_copy(const Eigen::VectorXd& v) {
 
 namespace {
 
-/// Copy a C-ordered n×3 array of T into the column-major `out` in one pass, returning the
-/// largest key(value) (an unsigned integer) for the caller's range check. One fused loop: a
-/// separate check pass would read the input twice (docs/BENCHMARKS.md "Python arrays").
-template <class T, class Out, class Key>
-auto copy_rows(const T* p, py::ssize_t n, Out& out, Key key) {
-  using D = typename Out::Scalar;
-  out.resize(n, 3);
-  D* c0 = out.data();
-  D* c1 = c0 + n;
+/// Copy a C-ordered n×3 array of T into the column-major `out` (already n×3) in one pass, and
+/// return whether every value passes `ok`. One fused loop: a separate check pass would read the
+/// input twice (docs/BENCHMARKS.md "Python arrays"). Inlined into the entry points below, which
+/// are compiled twice, for AVX2 and for plain x86-64, and pick one at load time.
+template <class T, class D, class Ok>
+[[gnu::always_inline]] inline bool copy_rows(const T* p, std::ptrdiff_t n, D* out, Ok ok) {
+  D* c1 = out + n;
   D* c2 = c1 + n;
-  decltype(key(p[0])) hi = 0;
-  for (py::ssize_t i = 0; i < n; ++i) {
+  unsigned bad = 0;  // an integer, not a bool: the loop then vectorizes
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
     const T x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
-    c0[i] = static_cast<D>(x), c1[i] = static_cast<D>(y), c2[i] = static_cast<D>(z);
-    hi = std::max(hi, std::max(key(x), std::max(key(y), key(z))));
+    out[i] = static_cast<D>(x), c1[i] = static_cast<D>(y), c2[i] = static_cast<D>(z);
+    bad |= static_cast<unsigned>(!ok(x)) | static_cast<unsigned>(!ok(y)) | static_cast<unsigned>(!ok(z));
   }
-  return hi;
+  return bad == 0;
+}
+
+/// Coordinates: finite and within ±k_max_abs_coordinate (false for NaN and the infinities).
+[[gnu::target_clones("avx2", "default")]] bool copy_vertices(const double* p, std::ptrdiff_t n, double* out) {
+  return copy_rows(p, n, out, [](double x) { return std::fabs(x) <= k_max_abs_coordinate; });
+}
+
+/// Vertex indices in [0, nv), as one unsigned comparison (a negative index wraps to a huge value).
+[[gnu::target_clones("avx2", "default")]] bool copy_faces32(const std::int32_t* p, std::ptrdiff_t n,
+                                                             int* out, std::uint32_t nv) {
+  return copy_rows(p, n, out, [nv](std::int32_t i) { return static_cast<std::uint32_t>(i) < nv; });
+}
+[[gnu::target_clones("avx2", "default")]] bool copy_faces64(const std::int64_t* p, std::ptrdiff_t n,
+                                                             int* out, std::uint64_t nv) {
+  return copy_rows(p, n, out, [nv](std::int64_t i) { return static_cast<std::uint64_t>(i) < nv; });
+}
+
+/// Labels >= -1 that fit an int: label + 1 in [0, 2^31] as an unsigned number.
+template <class T>
+[[gnu::always_inline]] inline bool copy_face_labels(const T* p, std::ptrdiff_t n, int* out) {
+  using U = std::make_unsigned_t<T>;
+  unsigned bad = 0;
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    out[i] = static_cast<int>(p[i]);
+    bad |= static_cast<unsigned>(static_cast<U>(static_cast<U>(p[i]) + U{1}) > (U{1} << 31));
+  }
+  return bad == 0;
+}
+[[gnu::target_clones("avx2", "default")]] bool copy_labels32(const std::int32_t* p, std::ptrdiff_t n, int* out) {
+  return copy_face_labels(p, n, out);
+}
+[[gnu::target_clones("avx2", "default")]] bool copy_labels64(const std::int64_t* p, std::ptrdiff_t n, int* out) {
+  return copy_face_labels(p, n, out);
 }
 
 /// True when `a` is a C-ordered n×3 array of exactly T.
@@ -101,18 +132,6 @@ template <class T>
 bool c_ordered(const py::array& a) {
   return py::isinstance<py::array_t<T>>(a) && a.strides(1) == sizeof(T) &&
          a.strides(0) == 3 * static_cast<py::ssize_t>(sizeof(T));
-}
-
-/// Per-face labels of exactly dtype T, 1-D and contiguous: copied into `out`; false unless every
-/// label is >= -1 and fits an int (Eigen's vectorized min / max).
-template <class T>
-bool copy_labels(const py::array& a, Eigen::VectorXi& out) {
-  const py::ssize_t n = a.shape(0);
-  if (n == 0 || a.strides(0) != sizeof(T)) return false;  // the general path handles these
-  const Eigen::Map<const Eigen::Array<T, Eigen::Dynamic, 1>> in(static_cast<const T*>(a.data()), n);
-  if (!(in.minCoeff() >= -1 && in.maxCoeff() <= std::numeric_limits<int>::max())) return false;
-  out = in.template cast<int>().matrix();
-  return true;
 }
 
 /// The shape's arrays copied and checked in one pass each: true when they pass every check of
@@ -123,20 +142,16 @@ bool copy_labels(const py::array& a, Eigen::VectorXi& out) {
 bool fast_copy(const py::array& v, const py::array& f, py::handle labels, Shape& s) {
   const py::ssize_t nv = v.shape(0), nf = f.shape(0);
   if (nv == 0 || nf == 0 || !c_ordered<double>(v)) return false;
-  // |x| as the bits of a non-negative double: IEEE order equals integer order, and NaN and the
-  // infinities lie above every finite value, so one unsigned maximum checks them all.
-  const auto magnitude = [](double x) { return std::bit_cast<std::uint64_t>(x) & ~(std::uint64_t{1} << 63); };
-  if (copy_rows(static_cast<const double*>(v.data()), nv, s.mesh.V, magnitude) >
-      std::bit_cast<std::uint64_t>(k_max_abs_coordinate))
-    return false;
-  // 0 <= i < nv as one unsigned comparison (a negative i wraps to a huge value).
+  s.mesh.V.resize(nv, 3);
+  if (!copy_vertices(static_cast<const double*>(v.data()), nv, s.mesh.V.data())) return false;
+  s.mesh.F.resize(nf, 3);
   if (c_ordered<std::int32_t>(f)) {
-    const auto key = [](std::int32_t i) { return static_cast<std::uint32_t>(i); };
-    if (copy_rows(static_cast<const std::int32_t*>(f.data()), nf, s.mesh.F, key) >= static_cast<std::uint32_t>(nv))
+    if (!copy_faces32(static_cast<const std::int32_t*>(f.data()), nf, s.mesh.F.data(),
+                      static_cast<std::uint32_t>(nv)))
       return false;
   } else if (c_ordered<std::int64_t>(f)) {
-    const auto key = [](std::int64_t i) { return static_cast<std::uint64_t>(i); };
-    if (copy_rows(static_cast<const std::int64_t*>(f.data()), nf, s.mesh.F, key) >= static_cast<std::uint64_t>(nv))
+    if (!copy_faces64(static_cast<const std::int64_t*>(f.data()), nf, s.mesh.F.data(),
+                      static_cast<std::uint64_t>(nv)))
       return false;
   } else {
     return false;
@@ -146,10 +161,14 @@ bool fast_copy(const py::array& v, const py::array& f, py::handle labels, Shape&
   } else {
     const py::array l = py::array::ensure(labels);
     if (!l || l.ndim() != 1 || l.shape(0) != nf) return false;
-    bool l_ok = false;
-    if (py::isinstance<py::array_t<std::int32_t>>(l)) l_ok = copy_labels<std::int32_t>(l, s.labels);
-    else if (py::isinstance<py::array_t<std::int64_t>>(l)) l_ok = copy_labels<std::int64_t>(l, s.labels);
-    if (!l_ok) return false;
+    s.labels.resize(nf);
+    if (py::isinstance<py::array_t<std::int32_t>>(l) && l.strides(0) == sizeof(std::int32_t)) {
+      if (!copy_labels32(static_cast<const std::int32_t*>(l.data()), nf, s.labels.data())) return false;
+    } else if (py::isinstance<py::array_t<std::int64_t>>(l) && l.strides(0) == sizeof(std::int64_t)) {
+      if (!copy_labels64(static_cast<const std::int64_t*>(l.data()), nf, s.labels.data())) return false;
+    } else {
+      return false;
+    }
   }
   s.components = Eigen::VectorXi::Zero(nf);
   return true;
