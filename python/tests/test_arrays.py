@@ -98,3 +98,18 @@ def test_label_out_of_the_databases_range_is_refused(tmp_path):
     with pytest.raises(partsynth.InputError, match="out of range"):
         db.add_shape("tet", V, F, np.array([0, 0, 3, 0]))
     assert db.shape_names() == [], "nothing half-written"
+
+
+@pytest.mark.parametrize("dtype", [np.int32, np.int64])
+def test_bad_label_and_huge_coordinate_refused_with_the_readers_messages(dtype):
+    with pytest.raises(partsynth.InputError) as e:
+        partsynth.Shape(V, F, np.array([0, 0, -2, 0], dtype=dtype), name="tet")
+    assert str(e.value) == "tet: face 2: label -2 is invalid (labels are >= 0, or -1 for unlabeled)"
+    far = V.copy()
+    far[3, 0] = -1e13
+    with pytest.raises(partsynth.InputError, match=r"^tet: vertex 3: coordinate -1e\+?13 is outside the accepted range"):
+        partsynth.Shape(far, F.astype(dtype), name="tet")
+    inf = V.copy()
+    inf[0, 1] = np.inf
+    with pytest.raises(partsynth.InputError, match=r"^tet: vertex 0: non-finite coordinate \(inf\)$"):
+        partsynth.Shape(inf, F.astype(dtype), name="tet")
