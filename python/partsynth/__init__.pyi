@@ -134,12 +134,12 @@ class Database:
     def features(self, weights: Optional[Mapping[str, float]] = None, up: str = "y",
                  sdf_rays: int = 25, samples: int = 64, sc_clusters: int = 10,
                  progress: Progress = None) -> dict[str, dict[str, npt.NDArray[np.float64]]]: ...
-    def segment(self, method: str = "ncuts", segments: Union[int, Literal["auto"]] = "auto",
+    def segment(self, method: str = "auto", segments: Union[int, Literal["auto"]] = "auto",
                 progress: Progress = None) -> dict[str, Any]: ...
     def segmentation(self, key: Optional[str] = None) -> dict[str, npt.NDArray[np.int32]]: ...
-    def coanalyze(self, segment: str = "ncuts", segments: int = 8, cluster: str = "histogram",
+    def coanalyze(self, segment: str = "auto", segments: int = 8, cluster: str = "histogram",
                   clusters: Union[int, Literal["auto"]] = 3, auto_clusters: bool = False,
-                  refine: bool = False, smoothness: Optional[float] = None,
+                  refine: bool = True, smoothness: Optional[float] = None,
                   iterations: Optional[int] = None, weights: Optional[Mapping[str, float]] = None,
                   up: str = "y", keep_names: bool = False,
                   progress: Progress = None) -> dict[str, Any]: ...

@@ -264,7 +264,7 @@ void bind_coanalysis(py::module_& m) {
 cache, as `partsynth features`: {shape name: {feature name: #F float64 array}} (read-only views,
 no copy). weights: {name: w} over feature_names (missing = 1, 0 = skip the feature); "sc" holds
 the Shape Context cluster index. progress(stage, done, total) per shape.)doc");
-  db.def("segment", &segment, py::arg("method") = "ncuts", py::arg("segments") = "auto",
+  db.def("segment", &segment, py::arg("method") = CoanalysisOptions().segmentation, py::arg("segments") = "auto",
          py::arg("progress") = py::none(),
          R"doc(Individual segmentation (thesis §4.2.2) of every shape, stored in the database, as
 `partsynth segment`: method one of segmentation_methods, segments a count or 'auto'. Returns
@@ -276,7 +276,7 @@ the Shape Context cluster index. progress(stage, done, total) per shape.)doc");
          py::arg("segments") = CoanalysisOptions().segments,
          py::arg("cluster") = CoanalysisOptions().clustering,
          py::arg("clusters") = Count(CoanalysisOptions().clusters), py::arg("auto_clusters") = false,
-         py::arg("refine") = false, py::arg("smoothness") = py::none(),
+         py::arg("refine") = CoanalysisOptions().refine, py::arg("smoothness") = py::none(),
          py::arg("iterations") = py::none(), py::arg("weights") = py::none(), py::arg("up") = "y",
          py::arg("keep_names") = false, py::arg("progress") = py::none(),
          R"doc(The co-analysis (thesis §4.2) with the options of `partsynth coanalyze`: features,

@@ -44,7 +44,7 @@ def test_coanalysis_labels_and_evaluation_equal_the_cli(chairs, tmp_path):
     c = cli_json("coanalyze", other)
     assert r["labels"] == c["labels"] and r["num_labels"] == 3
     assert r["label_statistics"] == c["label_statistics"]
-    assert [s for s in dict.fromkeys(stages)] == ["features", "segment", "cluster", "write"]
+    assert [s for s in dict.fromkeys(stages)] == ["features", "segment", "cluster", "refine", "write"]
     a, b = partsynth.open(py), partsynth.open(other)
     for name in a.shape_names():
         assert np.array_equal(a.load_shape(name).labels, b.load_shape(name).labels), name
@@ -52,7 +52,7 @@ def test_coanalysis_labels_and_evaluation_equal_the_cli(chairs, tmp_path):
     ce = cli_json("eval", other, "--gt", src / "gt", "--label-names", src / "labels.csv")
     assert ev["overall"] == ce["overall"] and ev["matching"] == ce["matching"]
     assert ev["shapes"] == {s["shape"]: s["accuracy"] for s in ce["shapes"]}
-    assert ev["overall"] > 0.8  # docs/BENCHMARKS.md: 0.886 without refinement
+    assert ev["overall"] >= 0.95  # the defaults (refinement on): 0.959, docs/BENCHMARKS.md
 
 
 def test_relations_equal_the_cli(chairs):
