@@ -39,7 +39,7 @@ target_compile_definitions(partsynth_coanalysis PRIVATE PARTSYNTH_EMBREE_MAJOR=$
 partsynth_stage(graph    DEPS partsynth_core partsynth_geometry TBB::tbb nanoflann::nanoflann nlohmann_json::nlohmann_json)
 partsynth_stage(param    DEPS partsynth_graph partsynth_store TBB::tbb)
 partsynth_stage(explore  DEPS partsynth_param nanoflann::nanoflann)
-partsynth_stage(synth    DEPS partsynth_explore partsynth_io)
+partsynth_stage(synth    DEPS partsynth_explore partsynth_io partsynth_sample)
 
 add_subdirectory(apps/partsynth)
 

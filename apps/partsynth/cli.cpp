@@ -35,6 +35,7 @@ int run(int argc, char** argv) {
   add_serve_command(app, global, action);
   add_features_command(app, global, action);
   add_segment_command(app, global, action);
+  add_remix_command(app, global, action);
 
   try {
     app.parse(argc, argv);

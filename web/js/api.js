@@ -84,5 +84,8 @@ export const api = {
   /** `headers`: e.g. {'X-Preview-Mesh': '3,17'} (docs/API.md: the answer may carry the preview's mesh). */
   steps: (id, steps, headers = {}) =>
     request('POST', `/api/sessions/${id}/steps`, { json: Array.isArray(steps) ? { steps } : steps, headers }),
+  remix: (job) => request('GET', `/api/remix/${encodeURIComponent(job)}`),
+  remixThumbnail: async (job, name) =>
+    new Blob([await request('GET', `/api/remix/${encodeURIComponent(job)}/thumbs/${encodeURIComponent(name)}.png`, { binary: true })], { type: 'image/png' }),
   exportUrl: (id, format) => `/api/sessions/${id}/export?format=${encodeURIComponent(format)}`,
 };

@@ -14,6 +14,7 @@ import { CollectionPanel } from './panels/collection.js';
 import { ExplorePanel, adjacentParts, findEdge } from './panels/explore.js';
 import { JobRunner } from './jobs.js';
 import { CoanalysisPanel } from './panels/coanalysis.js';
+import { RemixPanel } from './panels/remix.js';
 
 const t_start = performance.now();
 performance.mark('partsynth:main'); // the modules are loaded and evaluated
@@ -146,6 +147,17 @@ hook.coanalysis = coanalysis;
 coanalysis.init();
 
 viewer.addEventListener('pick', (e) => { if (!coanalysis.handlePick(e.detail)) onPick(e.detail); });
+
+// Remix panel: a kept shape opens by replaying its script in this session (then explore, export).
+hook.remix = new RemixPanel({
+  onOpen: async (steps, name) => {
+    ui.p = null; ui.q = null; ui.fits = []; ui.chosenFit = 0;
+    await act(steps, `remixed shape ${name}`, { refit: true, fits: false });
+    renderState();
+  },
+  onError: (e) => showError(e, 'remix'),
+  onProgress: (j) => hook.jobProgress.push({ state: j.state, progress: j.progress, message: j.message }),
+});
 
 window.addEventListener('keydown', (e) => {
   if (e.target instanceof HTMLInputElement || e.target instanceof HTMLSelectElement) return;

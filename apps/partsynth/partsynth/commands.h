@@ -28,5 +28,6 @@ void add_eval_command(CLI::App& root, const GlobalOptions& global, Action& actio
 void add_serve_command(CLI::App& root, const GlobalOptions& global, Action& action);
 void add_features_command(CLI::App& root, const GlobalOptions& global, Action& action);
 void add_segment_command(CLI::App& root, const GlobalOptions& global, Action& action);
+void add_remix_command(CLI::App& root, const GlobalOptions& global, Action& action);
 
 }  // namespace partsynth::cli

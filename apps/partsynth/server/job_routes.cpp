@@ -7,6 +7,7 @@
 #include "partsynth/core/progress.h"
 #include "partsynth/param/analyze_database.h"
 #include "server/progress_watch.h"
+#include "server/remix_job.h"
 #include "server/routes.h"
 
 namespace partsynth::server {
@@ -60,8 +61,12 @@ void add_job_routes(Router& router, ServerState& state) {
       send_json(res, {{"job", start_coanalysis_job(state, body)}}, 202);
       return;
     }
+    if (kind == "remix") {
+      send_json(res, {{"job", start_remix_job(state, body)}}, 202);
+      return;
+    }
     if (kind != "analyze")
-      throw HttpError(400, "'kind': unknown job kind '" + kind + "' (analyze, coanalyze)");
+      throw HttpError(400, "'kind': unknown job kind '" + kind + "' (analyze, coanalyze, remix)");
     for (auto it = body.begin(); it != body.end(); ++it)
       if (it.key() != "kind") throw HttpError(400, "unknown field '" + it.key() + "'");
     const std::string id =

@@ -79,6 +79,7 @@ ViewerServer::ViewerServer(ServerOptions options)
   add_session_routes(router, *state_);
   add_job_routes(router, *state_);
   add_coanalysis_routes(router, *state_);
+  add_remix_routes(router, *state_);
   router.finish([this](const httplib::Request& req, httplib::Response& res) {
     return serve_static(state_->files, req, res);
   });

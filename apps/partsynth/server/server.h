@@ -15,6 +15,7 @@
 #include "server/encoded_mesh_cache.h"
 #include "server/http_server.h"
 #include "server/job_runner.h"
+#include "server/remix_job.h"
 #include "server/request_guard.h"
 #include "server/session_store.h"
 #include "server/static_files.h"
@@ -52,6 +53,7 @@ struct ServerState {
   SessionStore sessions;
   StaticFiles files;
   UploadReader uploads;
+  RemixStore remixes;  ///< the remix jobs' outputs (GLBs, thumbnails, remix.json)
   JobRunner jobs;  ///< last: its destructor waits for a job that still uses the others
 };
 

@@ -1,0 +1,65 @@
+#include "partsynth/synth/remix/check_novelty.h"
+
+#include <limits>
+#include <set>
+
+namespace partsynth {
+namespace {
+
+/// The smallest shape_distance from `x` to one of `others`, and its index (−1 when none).
+std::pair<double, int> nearest(const SampledShape& x, const std::vector<SampledShape>& others) {
+  double best = std::numeric_limits<double>::infinity();
+  int at = -1;
+  for (size_t i = 0; i < others.size(); ++i) {
+    const double d = shape_distance(x, others[i]);
+    if (d < best) best = d, at = static_cast<int>(i);
+  }
+  return {best, at};
+}
+
+}  // namespace
+
+CheckResult check_sources(const SessionShape& shape, const CollectionContext& ctx, int min_sources) {
+  CheckResult c;
+  c.name = "sources";
+  c.threshold = min_sources;
+  c.at_most = false;
+  std::set<int> sources;
+  for (int p = 0; p < shape.num_parts(); ++p)
+    if (!shape.graph.parts[static_cast<size_t>(p)].faces.empty() &&
+        shape.part_origin[static_cast<size_t>(p)].shape >= 0)
+      sources.insert(shape.part_origin[static_cast<size_t>(p)].shape);
+  c.value = static_cast<double>(sources.size());
+  c.detail = nlohmann::json::array();
+  for (int s : sources) c.detail.push_back(ctx.shapes[static_cast<size_t>(s)].name);
+  decide(c);
+  return c;
+}
+
+CheckResult check_novelty(const SampledShape& candidate, const std::vector<SampledShape>& collection,
+                          const CollectionContext& ctx, double min_distance) {
+  CheckResult c;
+  c.name = "novelty";
+  c.threshold = min_distance;
+  c.at_most = false;
+  const auto [d, at] = nearest(candidate, collection);
+  c.value = d;
+  c.detail = {{"nearest", at >= 0 ? nlohmann::json(ctx.shapes[static_cast<size_t>(at)].name) : nullptr}};
+  decide(c);
+  return c;
+}
+
+CheckResult check_diversity(const SampledShape& candidate, const std::vector<SampledShape>& kept,
+                            const std::vector<std::string>& kept_names, double min_distance) {
+  CheckResult c;
+  c.name = "diversity";
+  c.threshold = min_distance;
+  c.at_most = false;
+  const auto [d, at] = nearest(candidate, kept);
+  c.value = d;
+  c.detail = {{"nearest", at >= 0 ? nlohmann::json(kept_names[static_cast<size_t>(at)]) : nullptr}};
+  decide(c);
+  return c;
+}
+
+}  // namespace partsynth
