@@ -264,7 +264,8 @@ TEST(RemixGlb, EveryKeptShapePassesEachCriterionRecomputedFromItsFile) {
     for (const json& e : s["symmetry"]) EXPECT_EQ(root(e[0].get<int>()), root(e[1].get<int>())) << e.dump();
     // sources: the GLB's provenance names at least two collection shapes.
     std::set<std::string> sources;
-    for (const json& node : glb_json(slurp(file))["nodes"])
+    const json gltf = glb_json(slurp(file));
+    for (const json& node : gltf["nodes"])
       if (node.contains("extras") && node["extras"].contains("partsynth_provenance"))
         for (const json& run : node["extras"]["partsynth_provenance"]) sources.insert(run[0].get<std::string>());
     EXPECT_GE(static_cast<int>(sources.size()), t.min_sources);

@@ -52,6 +52,15 @@ std::vector<Choice> choices(const SessionShape& shape, const CollectionContext& 
   return out;
 }
 
+/// True when `g` has an adjacency edge between a part labeled a and a part labeled b.
+bool has_edge_between(const ShapeGraph& g, int a, int b) {
+  for (const AdjacencyEdge& e : g.adjacency) {
+    const int la = g.parts[static_cast<size_t>(e.p)].label, lb = g.parts[static_cast<size_t>(e.q)].label;
+    if ((la == a && lb == b) || (la == b && lb == a)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 Candidate build_candidate(const std::shared_ptr<const CollectionContext>& ctx,
@@ -95,9 +104,17 @@ Candidate build_candidate(const std::shared_ptr<const CollectionContext>& ctx,
            {"omega", plan.omega},
            {"k", plan.k},
            {"exclude_self", true}});
-      const std::vector<ShapeFit>& fits = runner.last_fits();
-      if (fits.empty()) throw UsageError("no best fit");
-      const int donor = fits[static_cast<size_t>(rng.integer(0, static_cast<int>(fits.size()) - 1))].shape;
+      // Donors among the best fits that have the moving part's label next to the staying one's.
+      const int lm = session.shape().graph.parts[static_cast<size_t>(c.moving)].label;
+      const int ls = session.shape().graph.parts[static_cast<size_t>(c.staying)].label;
+      std::vector<int> donors;
+      for (const ShapeFit& f : runner.last_fits())
+        if (has_edge_between(ctx->analysis.graphs[static_cast<size_t>(f.shape)], lm, ls))
+          donors.push_back(f.shape);
+      if (donors.empty())
+        throw UsageError("no best fit has a " + ctx->labels.names[static_cast<size_t>(lm)] +
+                         " part next to a " + ctx->labels.names[static_cast<size_t>(ls)] + " part");
+      const int donor = donors[static_cast<size_t>(rng.integer(0, static_cast<int>(donors.size()) - 1))];
       run({{"op", "exchange"},
            {"shape", ctx->shapes[static_cast<size_t>(donor)].name},
            {"scale", plan.scale}});
