@@ -26,7 +26,10 @@ TEST(RemixApi, JobKeepsShapesServesThumbnailsAndOpensThemAsSessions) {
     EXPECT_GE(status["progress"].get<double>(), last);
     last = status["progress"];
     if (status["state"] != "running") break;
-    EXPECT_EQ(c.Get(("/api/remix/" + job).c_str())->status, 409);
+    // Not served before the job is done (it may finish between the two requests).
+    if (c.Get(("/api/remix/" + job).c_str())->status != 409) {
+      EXPECT_EQ(body_json(c.Get(("/api/jobs/" + job).c_str()))["state"], "done");
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   ASSERT_EQ(status["state"], "done") << status;

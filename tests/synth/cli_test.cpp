@@ -6,33 +6,16 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "partsynth/param/analyze_database.h"
-#include "partsynth/sample/generate.h"
-#include "partsynth/store/database.h"
+#include "analyzed_db_fixture.h"
 #include "run_cli.h"
 #include "test_data.h"
 
 namespace partsynth {
 namespace {
 
-/// A database of 40 sample chairs, imported and analyzed once per test process. ctest runs each
-/// test in its own process, in parallel: the folder is unique per process.
+/// A database of 40 sample chairs, imported and analyzed once per test process.
 std::filesystem::path chair_db() {
-  static std::filesystem::path path = [] {
-    const auto dir = std::filesystem::path(PARTSYNTH_BINARY_DIR) / "test-scratch" /
-                     ("synth-cli-db-" + std::to_string(getpid()));
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    const auto file = dir / "chairs.psdb";
-    sample::SampleOptions o;
-    o.count = 40;
-    const Collection c = sample::generate_collection(sample::Family::chairs, o);
-    Database db = Database::create_or_open(file);
-    db.put_labels(c.labels);
-    for (const Shape& s : c.shapes) db.put_shape(s);
-    analyze_database(db, AnalysisOptions{});
-    return file;
-  }();
+  static const std::filesystem::path path = testing::analyzed_chairs_db("synth-cli-db");
   return path;
 }
 

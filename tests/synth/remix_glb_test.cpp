@@ -20,12 +20,11 @@
 #include "partsynth/geometry/triangle_intersection.h"
 #include "partsynth/graph/find_symmetry.h"
 #include "partsynth/io/mesh_file.h"
-#include "partsynth/param/analyze_database.h"
-#include "partsynth/sample/generate.h"
 #include "partsynth/store/database.h"
 #include "partsynth/synth/remix/remix.h"
 #include "partsynth/synth/remix/remix_report.h"
 #include "partsynth/synth/remix/shape_distance.h"
+#include "analyzed_db_fixture.h"
 #include "run_cli.h"
 #include "test_data.h"
 
@@ -35,23 +34,9 @@ namespace remix_glb_test {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
 
-/// 40 sample chairs, imported and analyzed once per test process (unique folder per process).
+/// 40 sample chairs, imported and analyzed once per test process.
 fs::path remix_db() {
-  static fs::path path = [] {
-    const auto dir = fs::path(PARTSYNTH_BINARY_DIR) / "test-scratch" /
-                     ("remix-db-" + std::to_string(getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    const auto file = dir / "chairs.psdb";
-    sample::SampleOptions o;
-    o.count = 40;
-    const Collection c = sample::generate_collection(sample::Family::chairs, o);
-    Database db = Database::create_or_open(file);
-    db.put_labels(c.labels);
-    for (const Shape& s : c.shapes) db.put_shape(s);
-    analyze_database(db, AnalysisOptions{});
-    return file;
-  }();
+  static const fs::path path = testing::analyzed_chairs_db("remix-db");
   return path;
 }
 
@@ -329,6 +314,13 @@ TEST(RemixCli, ScriptsReplayToTheSameGlbAndTheSheetOpensFromDisk) {
                                          dir);
     ASSERT_EQ(replay.exit_code, 0) << replay.err;
     EXPECT_EQ(slurp(dir / (name + "-replay.glb")), slurp(out / (name + ".glb"))) << name;
+    if (std::system("node --version >/dev/null 2>&1") == 0 &&
+        fs::exists(fs::path(PARTSYNTH_SOURCE_DIR) / "node_modules" / "gltf-validator")) {
+      const std::string cmd = "cd " + testing::q(PARTSYNTH_SOURCE_DIR) +
+                              " && node tools/validate-gltf.mjs " + testing::q(out / (name + ".glb")) +
+                              " >/dev/null 2>&1";
+      EXPECT_EQ(std::system(cmd.c_str()), 0) << "the Khronos validator rejects " << name;
+    }
   }
 }
 

@@ -36,30 +36,36 @@ CheckResult check_sources(const SessionShape& shape, const CollectionContext& ct
   return c;
 }
 
-CheckResult check_novelty(const SampledShape& candidate, const std::vector<SampledShape>& collection,
-                          const CollectionContext& ctx, double min_distance) {
+namespace {
+
+/// A ">= min_distance" check on the nearest of `others` (named by name_of(index)).
+template <class NameOf>
+CheckResult nearest_check(const char* name, const SampledShape& candidate,
+                          const std::vector<SampledShape>& others, double min_distance,
+                          const NameOf& name_of) {
   CheckResult c;
-  c.name = "novelty";
+  c.name = name;
   c.threshold = min_distance;
   c.at_most = false;
-  const auto [d, at] = nearest(candidate, collection);
+  const auto [d, at] = nearest(candidate, others);
   c.value = d;
-  c.detail = {{"nearest", at >= 0 ? nlohmann::json(ctx.shapes[static_cast<size_t>(at)].name) : nullptr}};
+  c.detail = {{"nearest", at >= 0 ? nlohmann::json(name_of(static_cast<size_t>(at))) : nullptr}};
   decide(c);
   return c;
 }
 
+}  // namespace
+
+CheckResult check_novelty(const SampledShape& candidate, const std::vector<SampledShape>& collection,
+                          const CollectionContext& ctx, double min_distance) {
+  return nearest_check("novelty", candidate, collection, min_distance,
+                       [&](size_t i) { return ctx.shapes[i].name; });
+}
+
 CheckResult check_diversity(const SampledShape& candidate, const std::vector<SampledShape>& kept,
                             const std::vector<std::string>& kept_names, double min_distance) {
-  CheckResult c;
-  c.name = "diversity";
-  c.threshold = min_distance;
-  c.at_most = false;
-  const auto [d, at] = nearest(candidate, kept);
-  c.value = d;
-  c.detail = {{"nearest", at >= 0 ? nlohmann::json(kept_names[static_cast<size_t>(at)]) : nullptr}};
-  decide(c);
-  return c;
+  return nearest_check("diversity", candidate, kept, min_distance,
+                       [&](size_t i) { return kept_names[i]; });
 }
 
 }  // namespace partsynth

@@ -27,7 +27,7 @@ struct RemixThresholds {
   double stand_margin = 0.0;       ///< "standing": centre of mass inside the ground hull by at least
   double ground_tolerance = 0.005; ///< vertices this close to the lowest one touch the ground
   StandingRule standing = StandingRule::automatic;
-  double mahalanobis = 3.5;        ///< "relations": largest Mahalanobis distance of an edge, at most
+  double mahalanobis = 3.0;        ///< "relations": largest Mahalanobis distance of an edge, at most
   int symmetry_lost = 0;           ///< "symmetry": symmetric pairs no longer symmetric, at most
   int min_sources = 2;             ///< "sources": distinct source shapes, at least
   double novelty = 0.01;           ///< "novelty": shape distance to every collection shape, at least

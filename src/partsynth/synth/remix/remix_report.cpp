@@ -1,10 +1,8 @@
 #include "partsynth/synth/remix/remix_report.h"
 
-#include <unistd.h>
-
 #include <set>
 
-#include "partsynth/core/error.h"
+#include "partsynth/io/atomic_folder.h"
 #include "partsynth/io/atomic_write.h"
 #include "partsynth/synth/export_session_shape.h"
 #include "partsynth/synth/remix/contact_sheet.h"
@@ -132,19 +130,7 @@ json remix_to_json(const RemixResult& result, const CollectionContext& ctx, cons
 void write_remix_folder(const fs::path& given, const RemixResult& result,
                         const CollectionContext& ctx, const RemixOptions& o,
                         const std::string& database, bool html, bool force) {
-  fs::path dir = given.lexically_normal();
-  if (!dir.has_filename() && dir.has_relative_path()) dir = dir.parent_path();
-  const std::string leaf = dir.filename().string();
-  if (leaf.empty() || leaf == "." || leaf == "..")
-    throw UsageError(given.string() + ": names no new folder (give a folder name, e.g. remix/)");
-  if (fs::exists(dir) && !force) throw UsageError(given.string() + ": exists (use --force to replace it)");
-  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
-  if (!fs::is_directory(parent))
-    throw UsageError(given.string() + ": parent folder " + parent.string() + " does not exist");
-  const fs::path tmp = parent / (leaf + ".partial-" + std::to_string(::getpid()));
-  fs::remove_all(tmp);
-  try {
-    fs::create_directories(tmp);
+  write_folder_atomically(given, force, [&](const fs::path& tmp) {
     const json doc = remix_to_json(result, ctx, o, database);
     if (html) fs::create_directories(tmp / "thumbs");
     for (const RemixShape& s : result.kept) {
@@ -152,18 +138,13 @@ void write_remix_folder(const fs::path& given, const RemixResult& result,
       if (!html) continue;
       ThumbnailOptions t;
       t.up = ctx.features.up;
-      const RgbImage img = render_thumbnail(s.candidate.shape->mesh(), face_colors(*s.candidate.shape, ctx), t);
+      const RgbImage img =
+          render_thumbnail(s.candidate.shape->mesh(), face_colors(*s.candidate.shape, ctx), t);
       write_file_atomically(tmp / "thumbs" / (s.name + ".png"), encode_png(img));
     }
     write_file_atomically(tmp / "remix.json", doc.dump(1) + "\n");
     if (html) write_file_atomically(tmp / "index.html", contact_sheet_html(doc));
-    if (fs::exists(dir)) fs::remove_all(dir);
-    fs::rename(tmp, dir);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-    throw;
-  }
+  });
 }
 
 }  // namespace partsynth
