@@ -110,5 +110,6 @@ add_test(NAME doc_commands
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/docs/run_doc_commands.py
                  --binary $<TARGET_FILE:partsynth> --source ${PROJECT_SOURCE_DIR}
                  --datasets ${PARTSYNTH_DATASETS} --work ${PROJECT_BINARY_DIR}/doc-commands
-                 README.md docs/SCRIPT.md docs/FORMATS.md docs/SAMPLE.md docs/BENCHMARKS.md)
+                 README.md docs/SCRIPT.md docs/FORMATS.md docs/SAMPLE.md docs/BENCHMARKS.md
+                 docs/REMIX.md)
 set_tests_properties(doc_commands PROPERTIES TIMEOUT 900)

@@ -112,8 +112,8 @@ Candidate build_candidate(const std::shared_ptr<const CollectionContext>& ctx,
         if (has_edge_between(ctx->analysis.graphs[static_cast<size_t>(f.shape)], lm, ls))
           donors.push_back(f.shape);
       if (donors.empty())
-        throw UsageError("no best fit has a " + ctx->labels.names[static_cast<size_t>(lm)] +
-                         " part next to a " + ctx->labels.names[static_cast<size_t>(ls)] + " part");
+        throw UsageError("no best fit has a part labeled " + ctx->labels.names[static_cast<size_t>(lm)] +
+                         " next to one labeled " + ctx->labels.names[static_cast<size_t>(ls)]);
       const int donor = donors[static_cast<size_t>(rng.integer(0, static_cast<int>(donors.size()) - 1))];
       run({{"op", "exchange"},
            {"shape", ctx->shapes[static_cast<size_t>(donor)].name},
