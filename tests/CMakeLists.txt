@@ -103,6 +103,11 @@ add_test(NAME e2e_viewer_edit
          COMMAND node ${PROJECT_SOURCE_DIR}/tests/e2e/viewer_edit.test.mjs $<TARGET_FILE:partsynth>
                  ${PROJECT_BINARY_DIR}/e2e-edit-artifacts)
 set_tests_properties(e2e_viewer_edit PROPERTIES TIMEOUT 900 RESOURCE_LOCK browser)
+# The Remix panel: a remix job with progress, the grid of thumbnails, opening a shape in the session.
+add_test(NAME e2e_remix
+         COMMAND node ${PROJECT_SOURCE_DIR}/tests/e2e/remix.test.mjs $<TARGET_FILE:partsynth>
+                 ${PROJECT_BINARY_DIR}/e2e-remix-artifacts)
+set_tests_properties(e2e_remix PROPERTIES TIMEOUT 900 RESOURCE_LOCK browser)
 # The documentation's ```sh command blocks, run in order in a fresh folder laid out like a fresh
 # clone (tests/docs/run_doc_commands.py): README.md and the docs/*.md that have runnable blocks
 # (docs/API.md describes HTTP requests, not command lines).

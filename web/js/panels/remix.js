@@ -51,6 +51,7 @@ export class RemixPanel {
     this.progress.hidden = true;
     this.run.disabled = false;
     this.message.textContent = job.message || 'done';
+    this.job = job.job;
     try {
       this.doc = await api.remix(job.job);
     } catch (e) { this.onError(e); return; }
