@@ -19,11 +19,8 @@ double part_gap(const PartLayout& L, int a, int b) {
 }
 
 CheckResult check_contacts(const PartLayout& L, double max_gap) {
-  CheckResult c;
-  c.name = "contacts";
-  c.threshold = max_gap;
-  c.detail = nlohmann::json::array();
-  const double diag = L.diagonal > 0 ? L.diagonal : 1.0;
+  CheckResult c = start_check("contacts", max_gap);
+  const double diag = L.unit();
   for (const auto& [a, b] : L.adjacency) {
     const double g = part_gap(L, a, b) / diag;
     c.value = std::max(c.value, g);

@@ -12,11 +12,8 @@ double intersection_length(const PartLayout& L, int a, int b) {
 }
 
 CheckResult check_interpenetration(const PartLayout& L, double max_length) {
-  CheckResult c;
-  c.name = "interpenetration";
-  c.threshold = max_length;
-  c.detail = nlohmann::json::array();
-  const double diag = L.diagonal > 0 ? L.diagonal : 1.0;
+  CheckResult c = start_check("interpenetration", max_length);
+  const double diag = L.unit();
   for (int a = 0; a < L.num_parts(); ++a)
     for (int b = a + 1; b < L.num_parts(); ++b) {
       if (L.adjacent(a, b)) continue;

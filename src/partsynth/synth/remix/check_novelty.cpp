@@ -20,17 +20,13 @@ std::pair<double, int> nearest(const SampledShape& x, const std::vector<SampledS
 }  // namespace
 
 CheckResult check_sources(const SessionShape& shape, const CollectionContext& ctx, int min_sources) {
-  CheckResult c;
-  c.name = "sources";
-  c.threshold = min_sources;
-  c.at_most = false;
+  CheckResult c = start_check("sources", min_sources, false);
   std::set<int> sources;
   for (int p = 0; p < shape.num_parts(); ++p)
     if (!shape.graph.parts[static_cast<size_t>(p)].faces.empty() &&
         shape.part_origin[static_cast<size_t>(p)].shape >= 0)
       sources.insert(shape.part_origin[static_cast<size_t>(p)].shape);
   c.value = static_cast<double>(sources.size());
-  c.detail = nlohmann::json::array();
   for (int s : sources) c.detail.push_back(ctx.shapes[static_cast<size_t>(s)].name);
   decide(c);
   return c;
@@ -43,10 +39,7 @@ template <class NameOf>
 CheckResult nearest_check(const char* name, const SampledShape& candidate,
                           const std::vector<SampledShape>& others, double min_distance,
                           const NameOf& name_of) {
-  CheckResult c;
-  c.name = name;
-  c.threshold = min_distance;
-  c.at_most = false;
+  CheckResult c = start_check(name, min_distance, false);
   const auto [d, at] = nearest(candidate, others);
   c.value = d;
   c.detail = {{"nearest", at >= 0 ? nlohmann::json(name_of(static_cast<size_t>(at))) : nullptr}};

@@ -15,10 +15,7 @@ double relation_mahalanobis(const Relation& r, const Eigen::Vector4d& x, double 
 
 CheckResult check_relations(const SessionShape& shape, const CollectionContext& ctx,
                             double max_distance) {
-  CheckResult c;
-  c.name = "relations";
-  c.threshold = max_distance;
-  c.detail = nlohmann::json::array();
+  CheckResult c = start_check("relations", max_distance);
   for (int e = 0; e < shape.num_edges(); ++e) {
     const AdjacencyEdge& a = shape.graph.adjacency[static_cast<size_t>(e)];
     const int r = shape.edge_relation[static_cast<size_t>(e)];

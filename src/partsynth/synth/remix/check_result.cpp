@@ -4,6 +4,15 @@
 
 namespace partsynth {
 
+CheckResult start_check(const char* name, double threshold, bool at_most) {
+  CheckResult c;
+  c.name = name;
+  c.threshold = threshold;
+  c.at_most = at_most;
+  c.detail = nlohmann::json::array();
+  return c;
+}
+
 void decide(CheckResult& c) {
   // NaN fails either comparison.
   c.pass = !c.applies || (c.at_most ? c.value <= c.threshold : c.value >= c.threshold);

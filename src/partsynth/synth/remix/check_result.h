@@ -16,6 +16,10 @@ struct CheckResult {
   nlohmann::json detail = nlohmann::json::object();  ///< per edge / pair values, the nearest shape …
 };
 
+/// A check named `name` against `threshold` (value <= threshold when at_most, else >=), value 0,
+/// detail an empty array.
+CheckResult start_check(const char* name, double threshold, bool at_most = true);
+
 /// Set `pass` from value, threshold, at_most and applies.
 void decide(CheckResult& check);
 

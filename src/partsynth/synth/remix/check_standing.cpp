@@ -100,10 +100,7 @@ Standing standing(const Mesh& mesh, const Eigen::Vector3d& up_in, double ground_
 
 CheckResult check_standing(const Mesh& mesh, const Eigen::Vector3d& up, double ground_tolerance,
                            double min_margin, bool applies) {
-  CheckResult c;
-  c.name = "standing";
-  c.threshold = min_margin;
-  c.at_most = false;
+  CheckResult c = start_check("standing", min_margin, false);
   c.applies = applies;
   const Standing s = standing(mesh, up, ground_tolerance);
   c.value = s.margin;

@@ -8,9 +8,7 @@
 namespace partsynth {
 
 CheckResult check_symmetry(const PartLayout& L, const GraphOptions& options, int max_lost) {
-  CheckResult c;
-  c.name = "symmetry";
-  c.threshold = max_lost;
+  CheckResult c = start_check("symmetry", max_lost);
   std::vector<PartNode> parts(static_cast<size_t>(L.num_parts()));
   for (int p = 0; p < L.num_parts(); ++p) {
     PartNode& n = parts[static_cast<size_t>(p)];

@@ -22,6 +22,8 @@ struct PartLayout {
   int num_parts() const { return static_cast<int>(part_faces.size()); }
   /// Distinct vertices of part p, ascending.
   std::vector<int> part_vertices(int p) const;
+  /// The unit of relative lengths: the diagonal (1 for an empty layout).
+  double unit() const { return diagonal > 0 ? diagonal : 1.0; }
   /// True when parts a and b are adjacent.
   bool adjacent(int a, int b) const;
 };
