@@ -121,6 +121,12 @@ TEST(RemixShapeDistance, ZeroForTheSameSurfaceSymmetricOtherwise) {
   EXPECT_EQ(shape_distance(sa, sample_shape(a, 128)), 0.0);
   EXPECT_GT(shape_distance(sa, sb), 0.01);
   EXPECT_EQ(shape_distance(sa, sb), shape_distance(sb, sa));
+  // A bound below the distance stops early with some value at or above the bound; above it the
+  // distance is exact.
+  const double d = shape_distance(sa, sb);
+  EXPECT_GE(shape_distance(sa, sb, d / 4), d / 4);
+  EXPECT_LT(shape_distance(sa, sb, d / 4), d);
+  EXPECT_EQ(shape_distance(sa, sb, 2 * d), d);
 }
 
 TEST(RemixPng, StoredDeflateLayoutAndCrcs) {

@@ -6,14 +6,19 @@
 namespace partsynth {
 namespace {
 
-/// The smallest shape_distance from `x` to one of `others`, and its index (−1 when none).
-std::pair<double, int> nearest(const SampledShape& x, const std::vector<SampledShape>& others) {
+/// The smallest shape_distance from `x` to one of `others`, and its index (−1 when none). The
+/// `likely` ones (indices) go first: a small bound early lets the others stop early (exact anyway).
+std::pair<double, int> nearest(const SampledShape& x, const std::vector<SampledShape>& others,
+                               const std::vector<int>& likely = {}) {
   double best = std::numeric_limits<double>::infinity();
   int at = -1;
-  for (size_t i = 0; i < others.size(); ++i) {
-    const double d = shape_distance(x, others[i]);
-    if (d < best) best = d, at = static_cast<int>(i);
-  }
+  auto visit = [&](size_t i) {
+    const double d = shape_distance(x, others[i], best);
+    if (d < best || (d == best && static_cast<int>(i) < at)) best = d, at = static_cast<int>(i);
+  };
+  for (int i : likely)
+    if (i >= 0 && static_cast<size_t>(i) < others.size()) visit(static_cast<size_t>(i));
+  for (size_t i = 0; i < others.size(); ++i) visit(i);
   return {best, at};
 }
 
@@ -38,9 +43,9 @@ namespace {
 template <class NameOf>
 CheckResult nearest_check(const char* name, const SampledShape& candidate,
                           const std::vector<SampledShape>& others, double min_distance,
-                          const NameOf& name_of) {
+                          const NameOf& name_of, const std::vector<int>& likely = {}) {
   CheckResult c = start_check(name, min_distance, false);
-  const auto [d, at] = nearest(candidate, others);
+  const auto [d, at] = nearest(candidate, others, likely);
   c.value = d;
   c.detail = {{"nearest", at >= 0 ? nlohmann::json(name_of(static_cast<size_t>(at))) : nullptr}};
   decide(c);
@@ -50,9 +55,10 @@ CheckResult nearest_check(const char* name, const SampledShape& candidate,
 }  // namespace
 
 CheckResult check_novelty(const SampledShape& candidate, const std::vector<SampledShape>& collection,
-                          const CollectionContext& ctx, double min_distance) {
+                          const CollectionContext& ctx, double min_distance,
+                          const std::vector<int>& likely) {
   return nearest_check("novelty", candidate, collection, min_distance,
-                       [&](size_t i) { return ctx.shapes[i].name; });
+                       [&](size_t i) { return ctx.shapes[i].name; }, likely);
 }
 
 CheckResult check_diversity(const SampledShape& candidate, const std::vector<SampledShape>& kept,

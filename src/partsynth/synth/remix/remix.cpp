@@ -44,7 +44,9 @@ Evaluated evaluate(const std::shared_ptr<const CollectionContext>& ctx, const Re
   ev.checks.push_back(check_symmetry(layout, graph, t.symmetry_lost));
   ev.checks.push_back(check_sources(shape, *ctx, t.min_sources));
   ev.samples = sample_shape(layout.mesh, o.samples);
-  ev.checks.push_back(check_novelty(ev.samples, collection, *ctx, t.novelty));
+  std::vector<int> sources;
+  for (const PartOrigin& po : shape.part_origin) sources.push_back(po.shape);
+  ev.checks.push_back(check_novelty(ev.samples, collection, *ctx, t.novelty, sources));
   return ev;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <vector>
 
 #include "partsynth/explore/session_parts.h"
@@ -38,26 +39,25 @@ SampledShape sample_shape(const Mesh& mesh, int count) {
   return s;
 }
 
-namespace {
-
-double mean_closest(const PointKdTree& from, const PointKdTree& to) {
-  double sum = 0.0;
-  const Eigen::MatrixXd& P = from.points();
-  for (Eigen::Index i = 0; i < P.rows(); ++i) {
-    double d2 = 0.0;
-    to.nearest(P.row(i).transpose(), &d2);
-    sum += std::sqrt(d2);
-  }
-  return sum / static_cast<double>(P.rows());
-}
-
-}  // namespace
-
-double shape_distance(const SampledShape& a, const SampledShape& b) {
+double shape_distance(const SampledShape& a, const SampledShape& b, double stop_at) {
   if (!a.tree || !b.tree || a.tree->size() == 0 || b.tree->size() == 0)
     return std::numeric_limits<double>::infinity();
   const double diag = std::max({a.diagonal, b.diagonal, 1e-300});
-  return 0.5 * (mean_closest(*a.tree, *b.tree) + mean_closest(*b.tree, *a.tree)) / diag;
+  // distance = (sa / na + sb / nb) / (2 diag): the sums only grow, so stop once it reaches stop_at.
+  const double na = a.tree->size(), nb = b.tree->size();
+  double sa = 0.0, sb = 0.0;
+  auto now = [&] { return 0.5 * (sa / na + sb / nb) / diag; };
+  for (const auto& [from, to, sum] :
+       {std::tuple{a.tree.get(), b.tree.get(), &sa}, std::tuple{b.tree.get(), a.tree.get(), &sb}}) {
+    const Eigen::MatrixXd& P = from->points();
+    for (Eigen::Index i = 0; i < P.rows(); ++i) {
+      double d2 = 0.0;
+      to->nearest(P.row(i).transpose(), &d2);
+      *sum += std::sqrt(d2);
+      if ((i & 15) == 15 && now() >= stop_at) return now();
+    }
+  }
+  return now();
 }
 
 }  // namespace partsynth

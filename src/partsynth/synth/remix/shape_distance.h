@@ -4,6 +4,7 @@
 /// to the larger bounding-box diagonal. 0 for the same surface; a shape that differs from another
 /// only in one exchanged part is about that part's share of the surface times how far it moved.
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 
 #include "partsynth/core/mesh.h"
@@ -27,7 +28,10 @@ struct SampledShape {
 SampledShape sample_shape(const Mesh& mesh, int count);
 
 /// (mean over a of min over b |a − b| + mean over b of min over a |b − a|) / 2, divided by the
-/// larger diagonal. +inf when either has no samples.
-double shape_distance(const SampledShape& a, const SampledShape& b);
+/// larger diagonal. +inf when either has no samples. With `stop_at`, the sums stop as soon as they
+/// reach it (they only grow): the result is then exact when below stop_at and some value
+/// >= stop_at otherwise — what a nearest-shape search needs.
+double shape_distance(const SampledShape& a, const SampledShape& b,
+                      double stop_at = std::numeric_limits<double>::infinity());
 
 }  // namespace partsynth
