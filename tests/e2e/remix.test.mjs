@@ -35,6 +35,7 @@ async function scenario(context, url) {
   check(seen.length > 0, `the job's progress was shown (${seen.map((s) => s.message).slice(-1)})`);
   const card = await H(page, () => { const c = document.querySelector('#remix-grid .remix-card'); return { name: c.dataset.name, text: c.textContent }; });
   check(/chairs_\d{4}, chairs_\d{4}/.test(card.text), `the card names its sources: ${card.text}`);
+  await page.locator('#remix-grid').scrollIntoViewIfNeeded();
   await shot(page, 'remix-grid');
 
   await page.locator('#remix-grid .remix-card .remix-open').first().click();
