@@ -26,19 +26,23 @@ def replay_with_methods(session):
 
 
 def test_methods_and_run_script_equal_synth_script(sample_chairs, tmp_path):
-    out = tmp_path / "cli.obj"
+    # The same file name in three folders: an OBJ names its .mtl (mtllib shape.mtl).
+    for d in ("cli", "methods", "script"):
+        (tmp_path / d).mkdir()
+    out = tmp_path / "cli" / "shape.obj"
     cli_steps = json.loads(cli("synth", sample_chairs, "--script", SCRIPT, "-o", out, "--json").stdout)["steps"]
     db = partsynth.open(sample_chairs)
     s = db.session()
     fits = replay_with_methods(s)
     assert len(fits) == 5 and fits[0]["rank"] == 1
-    s.export(tmp_path / "methods.obj")
-    assert (tmp_path / "methods.obj").read_bytes() == out.read_bytes()
+    s.export(tmp_path / "methods" / "shape.obj")
+    assert (tmp_path / "methods" / "shape.obj").read_bytes() == out.read_bytes()
+    assert (tmp_path / "methods" / "shape.mtl").read_bytes() == out.with_suffix(".mtl").read_bytes()
     t = db.session()
     reports = t.run_script(SCRIPT)
     assert reports == cli_steps
-    t.export(tmp_path / "script.obj")
-    assert (tmp_path / "script.obj").read_bytes() == out.read_bytes()
+    t.export(tmp_path / "script" / "shape.obj")
+    assert (tmp_path / "script" / "shape.obj").read_bytes() == out.read_bytes()
 
 
 def test_undo_redo_and_result_arrays(sample_chairs, tmp_path):

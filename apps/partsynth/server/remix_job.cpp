@@ -99,11 +99,11 @@ std::string start_remix_job(ServerState& state, const json& body) {
                                                  std::to_string(o.count) + " kept, " +
                                                  std::to_string(considered) + " candidates");
     });
-    progress.report(0.95, "writing the shapes and thumbnails");
+    progress.report(0.95, "remix: writing the shapes and thumbnails");
     write_remix_folder(output->dir(), r, *ctx, o, "the viewer's collection", /*html=*/true,
                        /*force=*/false);
     output->finish(remix_to_json(r, *ctx, o, "the viewer's collection"));
-    progress.report(1.0, std::to_string(r.stats.kept) + " shapes kept of " +
+    progress.report(1.0, "remix: " + std::to_string(r.stats.kept) + " shapes kept of " +
                              std::to_string(r.stats.candidates) + " candidates");
   });
   state.remixes.put(id, output);
