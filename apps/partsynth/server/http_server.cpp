@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "server/memory_stream.h"
+
 namespace partsynth::server {
 namespace {
 
@@ -40,6 +42,17 @@ HttpServer::HttpServer(ConnectionTimeouts timeouts, ClientLimits& clients, size_
 }
 
 ConnectionStream* HttpServer::current_connection() { return t_current; }
+
+std::string HttpServer::answer_in_process(const std::string& raw, size_t max_requests) {
+  MemoryStream stream(raw, "127.0.0.1");
+  for (size_t left = max_requests; left > 0 && !stream.at_end(); --left) {
+    bool client_closes = false;
+    if (!process_request(stream, /*close_connection=*/left == 1, client_closes, nullptr) ||
+        client_closes)
+      break;
+  }
+  return stream.output();
+}
 
 bool HttpServer::process_and_close_socket(socket_t sock) {
   bool ok = false;

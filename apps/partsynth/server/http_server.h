@@ -4,6 +4,7 @@
 /// connection limit (a client over it gets 429 at once), and every connection read and written
 /// through a ConnectionStream with deadlines, so that a few slow clients cannot hold the pool.
 #include <cstddef>
+#include <string>
 
 #include "server/client_limits.h"
 #include "server/connection_stream.h"
@@ -20,6 +21,13 @@ class HttpServer : public httplib::Server {
   /// The connection whose request this thread is answering (nullptr outside a request), for
   /// a pre-routing check that refuses a request before its body is read.
   static ConnectionStream* current_connection();
+
+  /// Answer the requests in `raw` — the bytes one client at 127.0.0.1 sends on one connection,
+  /// keep-alive requests one after the other — in this process without a socket, as a
+  /// connection of listen() is answered (httplib's parser, the pre-routing checks, the routes;
+  /// no deadlines: every byte is already there), at most `max_requests` of them. Returns what
+  /// the server writes back.
+  std::string answer_in_process(const std::string& raw, size_t max_requests = 16);
 
  private:
   /// Replaces httplib's keep-alive loop (same protocol: up to the keep-alive count of requests

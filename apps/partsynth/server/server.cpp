@@ -85,6 +85,7 @@ ViewerServer::ViewerServer(ServerOptions options)
   // Rate, Host, Origin, token and body type: before routing and before the body is read.
   guard_ = std::make_unique<RequestGuard>(options_.host, options_.token, clients_,
                                           router.body_check());
+  if (options_.port > 0) guard_->set_port(options_.port);  // bind() confirms it
   http_.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
     return (*guard_)(req, res);
   });

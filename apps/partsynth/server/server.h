@@ -73,6 +73,10 @@ class ViewerServer {
   void stop();
   /// True while listen() answers requests.
   bool running() const { return http_.is_running(); }
+  /// Answer raw HTTP/1.1 request bytes in-process (HttpServer::answer_in_process): the request
+  /// fuzzer and tests drive every route without a socket. Before bind(), the Host accepted is
+  /// the configured port's (ServerOptions::port).
+  std::string answer_in_process(const std::string& raw) { return http_.answer_in_process(raw); }
   /// "http://HOST:PORT/?token=TOKEN" once bound: the page's URL with its access token.
   std::string url() const;
   /// "http://HOST:PORT" once bound.
