@@ -3,7 +3,9 @@
 # family one shape as OBJ (written by `partsynth sample`), PLY and GLB (`partsynth export`), OFF
 # (converted from the OBJ here) and .gltf with a data: URI (converted from the GLB), its .seg,
 # a label-name CSV, the sample's manifest.json, plus the example synthesis script and one
-# script per operation. Nothing binary is committed.
+# script per operation; and for the server's request path (fuzz_server_request, which serves the
+# same 2-chair sample) raw HTTP requests to every route, each step operation as a session step,
+# an upload of the chair's OBJ and a painting of its labels. Nothing binary is committed.
 # Usage: fuzz/make-seeds.sh PARTSYNTH_BINARY OUTPUT_FOLDER
 set -euo pipefail
 bin=$1
@@ -13,13 +15,14 @@ python=/usr/bin/python3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 rm -rf "$out"
-mkdir -p "$out"/{off,obj,ply,gltf,seg,label_csv,manifest,synth_script}
+mkdir -p "$out"/{off,obj,ply,gltf,seg,label_csv,manifest,synth_script,server_request}
 
 for fam in chairs vases candelabra airplanes; do
   "$bin" --quiet sample --family "$fam" --count 2 --resolution 6 --seed 3 -o "$work/$fam" >/dev/null
   "$bin" --quiet import "$work/$fam" -o "$work/$fam.psdb" >/dev/null
   shape=$(ls "$work/$fam/shapes" | head -1)
   shape=${shape%.obj}
+  [ "$fam" = chairs ] && chair=$shape
   cp "$work/$fam/shapes/$shape.obj" "$out/obj/$fam.obj"
   cp "$work/$fam/gt/$shape.seg" "$out/seg/$fam.seg"
   cp "$work/$fam/manifest.json" "$out/manifest/$fam.json"
@@ -105,4 +108,69 @@ while IFS= read -r step; do
   printf '{"version": 1, "steps": [%s]}\n' "$step" >"$out/synth_script/op_$i.json"
   i=$((i + 1))
 done <<<"$ops"
+# Raw requests to `partsynth serve` (fuzz/fuzz_server_request.cpp: token, Host 127.0.0.1:8080,
+# SESSION = a fresh session's id).
+"$python" - "$out/server_request" "$chair" "$out/obj/chairs.obj" "$out/seg/chairs.seg" \
+    "$out/synth_script" <<'PY'
+import glob, json, os, sys
+out, chair, obj, seg, scripts = sys.argv[1:]
+auth = "Host: 127.0.0.1:8080\r\nAuthorization: Bearer fuzz-access-token-0123456789\r\n"
+def req(method, path, body=b"", ctype="application/json", extra=""):
+    if isinstance(body, str): body = body.encode()
+    head = method + " " + path + " HTTP/1.1\r\n" + auth + extra
+    if body or method in ("POST", "PUT"):
+        head += "Content-Type: " + ctype + "\r\nContent-Length: %d\r\n" % len(body)
+    return head.encode() + b"\r\n" + body
+seeds = {
+    "collection": req("GET", "/api/collection"),
+    "mesh": req("GET", "/api/shapes/0/mesh"),
+    "features": req("GET", "/api/shapes/1/features?feature=agd&format=json"),
+    "options": req("GET", "/api/coanalysis/options"),
+    "session_new": req("POST", "/api/sessions", "{}"),
+    "session_state": req("GET", "/api/sessions/SESSION"),
+    "session_mesh": req("GET", "/api/sessions/SESSION/mesh", extra="X-Preview-Mesh: 0,1\r\n"),
+    "session_export": req("GET", "/api/sessions/SESSION/export?format=glb"),
+    "label_new": req("POST", "/api/labels", '{"name": "armrest"}'),
+    "labels_paint": req("PUT", "/api/shapes/0/labels",
+                        json.dumps({"labels": [int(x) for x in open(seg).read().split()]})),
+    "upload": req("POST", "/api/shapes?name=uploaded&format=obj", open(obj, "rb").read(),
+                  "application/octet-stream"),
+    "delete": req("DELETE", "/api/shapes/1"),
+    "job_analyze": req("POST", "/api/jobs", '{"kind": "analyze"}'),
+    "job_coanalyze": req("POST", "/api/jobs", '{"kind": "coanalyze", "segments": 4, '
+                         '"clusters": 2, "weights": {"agd": 1, "sdf": 0.5}}'),
+    "job_status": req("GET", "/api/jobs/0123abcd"),
+    "job_cancel": req("DELETE", "/api/jobs/0123abcd"),
+    "static": req("GET", "/index.html"),
+    "traversal": req("GET", "/../../etc/passwd"),
+    "no_token": b"GET /api/collection HTTP/1.1\r\nHost: 127.0.0.1:8080\r\n\r\n",
+    "other_host": b"GET / HTTP/1.1\r\nHost: evil.example:8080\r\n\r\n",
+    "cross_origin": req("POST", "/api/labels", '{"name": "x"}', extra="Origin: http://evil.example\r\n"),
+    "text_plain": req("POST", "/api/sessions", "{}", "text/plain"),
+    "token_header": b"GET /api/collection HTTP/1.1\r\nHost: localhost:8080\r\n"
+                    b"X-Partsynth-Token: fuzz-access-token-0123456789\r\n\r\n",
+    "chunked": (("POST /api/sessions/SESSION/steps HTTP/1.1\r\n" + auth +
+                 "Content-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n"
+                 "1a\r\n{\"op\": \"select_shape\", \"s\r\n").encode() +
+                ('%x\r\nhape\": \"%s\"}\r\n0\r\n\r\n' % (len('hape": "%s"}' % chair), chair)).encode()),
+    "expect_continue": req("POST", "/api/sessions", "{}", extra="Expect: 100-continue\r\n"),
+    "keep_alive": req("POST", "/api/sessions/SESSION/steps",
+                      '{"op": "select_shape", "shape": "%s"}' % chair) +
+                  req("GET", "/api/sessions/SESSION") + req("GET", "/api/sessions/SESSION/mesh"),
+}
+for name, body in seeds.items():
+    open(os.path.join(out, name + ".http"), "wb").write(body)
+# Every script seed as the steps of a session that first selects the sample's chair.
+for path in sorted(glob.glob(os.path.join(scripts, "*.json"))):
+    doc = json.load(open(path))
+    steps = [s for s in doc.get("steps", []) if s.get("op") != "export"]
+    for s in steps:
+        if s.get("op") in ("select_shape", "exchange") and "shape" in s: s["shape"] = chair
+    if steps and steps[0].get("op") != "select_shape":
+        steps.insert(0, {"op": "select_shape", "shape": chair})
+    if steps:
+        name = "steps_" + os.path.basename(path)[:-5] + ".http"
+        open(os.path.join(out, name), "wb").write(
+            req("POST", "/api/sessions/SESSION/steps", json.dumps({"steps": steps})))
+PY
 echo "seeds in $out: $(find "$out" -type f | wc -l) files"
