@@ -10,6 +10,11 @@ target_compile_definitions(partsynth_testing INTERFACE
   PARTSYNTH_BINARY_DIR="${PROJECT_BINARY_DIR}"
   PARTSYNTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Floating-point traps in every test program of a debug build (tests/support/fp_traps.cpp):
+# compiled once, linked into each suite (an object library, so its static registration is kept).
+add_library(partsynth_fp_traps OBJECT support/fp_traps.cpp)
+target_link_libraries(partsynth_fp_traps PRIVATE GTest::gtest partsynth_warnings)
+
 function(partsynth_test_suite name)
   cmake_parse_arguments(ARG "" "DIR" "DEPS" ${ARGN})
   if(NOT ARG_DIR)
@@ -21,7 +26,7 @@ function(partsynth_test_suite name)
   endif()
   add_executable(test_${name} ${sources})
   target_link_libraries(test_${name} PRIVATE ${ARG_DEPS} partsynth_testing partsynth_warnings
-                        GTest::gtest_main GTest::gmock)
+                        partsynth_fp_traps GTest::gtest_main GTest::gmock)
   # The test programs' own code at -O1 (the libraries they test keep -O3): their compile time
   # is 43 % of a clean build and -O1 cuts it by a quarter, while a test's time is spent in the
   # libraries (docs/BENCHMARKS.md "Build and test time"). GCC 12 at -O1 reports false
