@@ -38,8 +38,10 @@ test: build
 demo: build-demo
 	@SERVE=$(SERVE) BUILD=$(BUILD) bash tools/demo.sh
 
-# Every test but the browser ones under AddressSanitizer + UndefinedBehaviorSanitizer, in a
-# Debug-like build (-O1, assertions and the floating-point trap test on); CI runs it after `test`.
+# Every test but the browser ones under AddressSanitizer + UndefinedBehaviorSanitizer (+ leaks), in
+# a Debug-like build (-O1, assertions on, floating-point traps in every test program:
+# tests/support/fp_traps.cpp); CI runs it after `test`. One test is made cheaper, not dropped:
+# the PSB benchmark segments every 10th mesh (PARTSYNTH_PSB_EVERY; `make test` runs all 200).
 SANITIZE_BUILD ?= build-sanitize
 sanitize: deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
@@ -47,7 +49,7 @@ sanitize: deps
 	  -DPARTSYNTH_WERROR=$(WERROR) $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_BUILD) -j$(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 PARTSYNTH_PSB_EVERY=10 \
 	  ctest --output-on-failure -j$(JOBS) --timeout 1800 -E '^e2e_'
 
 bench: build

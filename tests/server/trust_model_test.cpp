@@ -232,5 +232,35 @@ TEST(TrustModel, NonLoopbackNeedsAnExplicitToken) {
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
 }
 
+// The in-process path the request fuzzer drives (ViewerServer::answer_in_process) passes the same
+// checks as a socket connection and answers keep-alive requests one after the other.
+TEST(TrustModel, InProcessAnswersPassTheSameChecks) {
+  server::ServerOptions o;
+  o.db = testing::sample_db(true);
+  o.port = 8080;  // not bound: the Host check uses it
+  o.token = "in-process-token-0123456789";
+  server::ViewerServer srv(o);
+  const std::string host = "Host: 127.0.0.1:8080\r\n";
+  const std::string auth = "Authorization: Bearer in-process-token-0123456789\r\n";
+  const std::string get = "GET /api/collection HTTP/1.1\r\n";
+  auto status_of = [](const std::string& answer) {
+    return answer.rfind("HTTP/1.1 ", 0) == 0 ? std::atoi(answer.c_str() + 9) : -1;
+  };
+  EXPECT_EQ(status_of(srv.answer_in_process(get + host + "\r\n")), 401);
+  EXPECT_EQ(status_of(srv.answer_in_process(get + "Host: evil.example:8080\r\n" + auth + "\r\n")),
+            403);
+  const std::string two = srv.answer_in_process(get + host + auth + "\r\n" + get + host + auth +
+                                                "Connection: close\r\n\r\n");
+  EXPECT_EQ(status_of(two), 200);
+  const auto second = two.find("HTTP/1.1 ", 1);
+  ASSERT_NE(second, std::string::npos) << "one answer for two requests";
+  EXPECT_EQ(status_of(two.substr(second)), 200);
+  EXPECT_NE(two.find("\"shapes\""), std::string::npos);
+  // A JSON body as text/plain is refused before routing, as over a socket.
+  const std::string post = "POST /api/sessions HTTP/1.1\r\n" + host + auth +
+                           "Content-Type: text/plain\r\nContent-Length: 2\r\n\r\n{}";
+  EXPECT_EQ(status_of(srv.answer_in_process(post)), 415);
+}
+
 }  // namespace
 }  // namespace partsynth::server_test

@@ -3,6 +3,11 @@
 // segmentation. Segment count per mesh: the mode of the human segmentations' counts (ties: the
 // smaller), which the benchmark allows ("the number of segments of the human segmentations").
 // PARTSYNTH_PSB_METHODS=a,b,… also reports other methods (only the first is asserted).
+// PARTSYNTH_PSB_EVERY=N segments every N-th mesh only (N = 10: 2 of each category's 20): the
+// sanitizer pass (`make sanitize`) sets it: the 200 meshes are too slow under AddressSanitizer
+// for CI (docs/BENCHMARKS.md "Sanitizer pass"). The subset still checks every mesh's segment count and runs the whole
+// evaluation; the Rand Index goal is a figure of the whole benchmark and is asserted only on all
+// 200 meshes (`make test`).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -75,6 +80,14 @@ TEST(PsbBenchmark, BestSegmentationMeetsTheRandIndexGoal) {
     return std::stoi(a.stem().string()) < std::stoi(b.stem().string());
   });
   ASSERT_EQ(files.size(), 200u);
+  size_t every = 1;
+  if (const char* e = std::getenv("PARTSYNTH_PSB_EVERY")) every = std::max(1, std::atoi(e));
+  if (every > 1) {
+    std::vector<std::filesystem::path> subset;
+    for (size_t i = 0; i < files.size(); i += every) subset.push_back(files[i]);
+    files = subset;
+    std::printf("PARTSYNTH_PSB_EVERY=%zu: %zu of the 200 meshes\n", every, files.size());
+  }
   std::vector<Shape> shapes(files.size());
   std::vector<int> counts(files.size());
   tbb::parallel_for(size_t(0), files.size(), [&](size_t i) {
@@ -100,14 +113,14 @@ TEST(PsbBenchmark, BestSegmentationMeetsTheRandIndexGoal) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const SegmentationEvaluation e = evaluate_segmentations(shapes, segs, root / "gt_all");
     print_table(methods[m], e, seconds);
-    EXPECT_EQ(e.shapes.size(), 200u);
+    EXPECT_EQ(e.shapes.size(), files.size());
     EXPECT_EQ(e.categories.size(), 10u);
     for (size_t i = 0; i < shapes.size(); ++i) {
       EXPECT_EQ(static_cast<int>(std::set<int>(segs[i].begin(), segs[i].end()).size()),
                 counts[i])
           << methods[m] << " mesh " << shapes[i].name;
     }
-    if (m == 0 && methods[0] == k_best_method) {
+    if (m == 0 && methods[0] == k_best_method && every == 1) {
       EXPECT_LE(e.overall.rand_index, k_max_mean_rand_index);
     }
   }
