@@ -43,7 +43,7 @@ ParameterEdit set_edge_parameters(SessionShape& shape, const CollectionContext& 
   if (y.size() != rel.num_params)
     throw UsageError("relation " + ctx.relation_name(r) + " has " + std::to_string(rel.num_params) +
                      " parameter(s), got " + std::to_string(y.size()) + " value(s)");
-  if (!y.allFinite()) throw UsageError("parameter values must be finite numbers");
+  if (!y.array().isFinite().all()) throw UsageError("parameter values must be finite numbers");
 
   ParameterEdit out;
   out.edge = sel.edge;
@@ -119,7 +119,7 @@ ParameterEdit parameters_from_obb(SessionShape& shape, const CollectionContext& 
   const Relation& rel = ctx.analysis.relations[static_cast<size_t>(r)];
   if (rel.num_params == 0)
     throw UsageError("relation " + ctx.relation_name(r) + " has no exploration parameters");
-  if (!moved.center.allFinite() || !moved.axes.allFinite() || !moved.half_extents.allFinite() ||
+  if (!moved.center.array().isFinite().all() || !moved.axes.array().isFinite().all() || !moved.half_extents.array().isFinite().all() ||
       !(moved.diameter() > 0.0))
     throw UsageError("gizmo: the transformed OBB must be finite with a non-zero size");
   const AdjacencyEdge& a = shape.graph.adjacency[se];

@@ -60,8 +60,8 @@ Eigen::Matrix3d axis_angle_rotation(const Eigen::Vector3d& axis, double angle) {
 }
 
 bool is_rigid_plus_scale(const Similarity& T) {
-  if (!(std::isfinite(T.scale) && T.scale > 0.0) || !T.rotation.allFinite() ||
-      !T.translation.allFinite())
+  if (!(std::isfinite(T.scale) && T.scale > 0.0) || !T.rotation.array().isFinite().all() ||
+      !T.translation.array().isFinite().all())
     return false;
   const double orth = (T.rotation.transpose() * T.rotation - Eigen::Matrix3d::Identity()).norm();
   return orth < 1e-9 && std::abs(T.rotation.determinant() - 1.0) < 1e-9;

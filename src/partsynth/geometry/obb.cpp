@@ -13,7 +13,7 @@ namespace partsynth {
 namespace {
 
 void check_dir(const Eigen::Vector3d& dir, const char* where) {
-  if (!dir.allFinite() || dir.squaredNorm() == 0.0)
+  if (!dir.array().isFinite().all() || dir.squaredNorm() == 0.0)
     throw UsageError(std::string(where) + ": direction must be non-zero and finite");
 }
 
@@ -251,7 +251,7 @@ Obb obb_in_frame(const Eigen::MatrixXd& V, const std::vector<int>& vertex_ids,
   check_ids(V, vertex_ids, "obb_in_frame");
   Obb box;
   fit_extents(V, &vertex_ids, axes, box);
-  if (!box.center.allFinite() || !box.half_extents.allFinite())
+  if (!box.center.array().isFinite().all() || !box.half_extents.array().isFinite().all())
     throw UsageError("obb_in_frame: points are not finite");
   return box;
 }

@@ -186,7 +186,7 @@ ObbTree ObbTree::build(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                   uniq.begin());
   }
   for (size_t p = 0; p < P.size(); ++p)
-    if (!P[p].allFinite()) throw UsageError("ObbTree::build: non-finite vertex coordinates");
+    if (!P[p].array().isFinite().all()) throw UsageError("ObbTree::build: non-finite vertex coordinates");
 
   std::vector<Item> items(n);
   for (size_t i = 0; i < n; ++i) {

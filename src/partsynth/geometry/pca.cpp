@@ -71,7 +71,7 @@ Pca3 from_eigen(const Eigen::Vector3d& mean,
 }
 
 void check_moments(const Eigen::Vector3d& mean, const Eigen::Matrix3d& covariance) {
-  if (!mean.allFinite() || !covariance.allFinite())
+  if (!mean.array().isFinite().all() || !covariance.array().isFinite().all())
     throw UsageError("pca3: points are not finite");
 }
 
@@ -88,7 +88,7 @@ Pca3 pca3_from_covariance_direct(const Eigen::Vector3d& mean, const Eigen::Matri
   check_moments(mean, covariance);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
   es.computeDirect(covariance);
-  if (!es.eigenvalues().allFinite() || !es.eigenvectors().allFinite()) es.compute(covariance);
+  if (!es.eigenvalues().array().isFinite().all() || !es.eigenvectors().array().isFinite().all()) es.compute(covariance);
   return from_eigen(mean, es);
 }
 

@@ -18,9 +18,9 @@ void check_writable(const Shape& shape, const LabelSet& labels) {
   if (m.V.cols() != 3 && nv > 0) fail("V must have 3 columns");
   if (m.F.cols() != 3 && nf > 0) fail("F must have 3 columns");
   if (nf == 0) fail("it has no faces");
-  if (!m.V.allFinite()) {
+  if (!m.V.array().isFinite().all()) {
     for (int v = 0; v < nv; ++v)
-      if (!m.V.row(v).allFinite())
+      if (!m.V.row(v).array().isFinite().all())
         fail("vertex " + std::to_string(v) + " has a non-finite coordinate");
   }
   for (int f = 0; f < nf; ++f)

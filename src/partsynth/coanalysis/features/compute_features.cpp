@@ -33,7 +33,7 @@ std::string num(double x) {
 std::string mesh_problem(const Mesh& mesh) {
   if (mesh.V.rows() > 0 && mesh.V.cols() != 3) return "V must be #V by 3";
   if (mesh.F.rows() > 0 && mesh.F.cols() != 3) return "F must be #F by 3";
-  if (!mesh.V.allFinite()) return "non-finite vertex coordinate";
+  if (!mesh.V.array().isFinite().all()) return "non-finite vertex coordinate";
   if (mesh.F.size() > 0 && (mesh.F.minCoeff() < 0 || mesh.F.maxCoeff() >= mesh.num_vertices()))
     return "face vertex index out of range";
   return "";
@@ -60,7 +60,7 @@ void FeatureOptions::validate() const {
                        "' (expected agd, gc, cf, sdf, sc, normal, base)");
     if (!std::isfinite(w) || w < 0) throw UsageError("feature weights: " + name + " must be >= 0");
   }
-  if (!up.allFinite() || !(up.norm() > 0)) throw UsageError("features: up must be a non-zero vector");
+  if (!up.array().isFinite().all() || !(up.norm() > 0)) throw UsageError("features: up must be a non-zero vector");
   if (geodesic_samples < 1) throw UsageError("features: geodesic_samples must be >= 1");
   if (sdf_rays < 1) throw UsageError("features: sdf_rays must be >= 1");
   if (!(sdf_cone_degrees > 0 && sdf_cone_degrees < 180))

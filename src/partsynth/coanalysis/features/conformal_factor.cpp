@@ -58,7 +58,7 @@ ConformalFactorResult vertex_conformal_factor(const Mesh& mesh) {
   if (nv > 0) {
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
     if (solver.info() == Eigen::Success) r.phi = solver.solve(b);
-    if (solver.info() != Eigen::Success || !r.phi.allFinite()) {
+    if (solver.info() != Eigen::Success || !r.phi.array().isFinite().all()) {
       r.phi.setZero();
       r.solved = false;
     }

@@ -83,7 +83,7 @@ std::optional<FaceFeatures> decode_face_features(std::string_view bytes) {
   Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> H(hr, hc);
   if (!r.take(H.data(), sizeof(float) * static_cast<size_t>(H.size()))) return std::nullopt;
   f.sc_histograms = H;
-  if (r.at != bytes.size() || !f.values.allFinite()) return std::nullopt;
+  if (r.at != bytes.size() || !f.values.array().isFinite().all()) return std::nullopt;
   return f;
 }
 

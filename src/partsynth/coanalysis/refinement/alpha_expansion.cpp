@@ -43,7 +43,7 @@ void validate(const PottsEnergy& e, const Eigen::VectorXi& labels) {
     if (!(e.weights[k] >= 0) || !std::isfinite(e.weights[k]))
       throw UsageError("graph cut: edge " + std::to_string(k) + " has a negative or non-finite weight");
   }
-  if (!e.unary.allFinite()) throw UsageError("graph cut: non-finite unary costs");
+  if (!e.unary.array().isFinite().all()) throw UsageError("graph cut: non-finite unary costs");
 }
 
 /// One expansion move for label alpha: x_i = 1 switches node i to alpha. Returns the new labels.

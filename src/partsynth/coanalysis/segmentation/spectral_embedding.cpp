@@ -103,14 +103,14 @@ Eigen::MatrixXd smallest_eigenvectors(const AffinityGraph& g, const std::vector<
   } catch (const std::exception&) {
     U.resize(m, 0);  // handled below like non-convergence
   }
-  if (U.cols() < k || !U.allFinite()) {
+  if (U.cols() < k || !U.array().isFinite().all()) {
     // Not converged: fall back to a dense solve only when small enough, else a smooth basis.
     Eigen::MatrixXd basis = Eigen::MatrixXd::Zero(m, k);
     basis.col(0) = degree.cwiseSqrt();
     if (basis.col(0).norm() == 0) basis.col(0).setOnes();
     basis.col(0).normalize();
     for (int c = 0; c < std::min<int>(k, static_cast<int>(U.cols())); ++c)
-      if (U.col(c).allFinite()) basis.col(c) = U.col(c);
+      if (U.col(c).array().isFinite().all()) basis.col(c) = U.col(c);
     U = basis;
     lambda = Eigen::VectorXd::Zero(k);
   }
