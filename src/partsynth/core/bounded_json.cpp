@@ -1,9 +1,9 @@
 #include "partsynth/core/bounded_json.h"
 
 #include <algorithm>
-#include <cfenv>
 
 #include "partsynth/core/error.h"
+#include "partsynth/core/held_fp_environment.h"
 
 namespace partsynth {
 namespace {
@@ -23,22 +23,6 @@ std::string plain_message(const char* what) {
   }
   return s;
 }
-
-/// The floating-point environment held for the lifetime of the object (feholdexcept): no trap
-/// fires and no exception flag is left behind. A number out of a double's range makes strtod
-/// (inside nlohmann's lexer) raise FE_OVERFLOW by design, on its way to the "number overflow"
-/// error that refuses the input; with traps on (debug test runs, CONVENTIONS.md item 8) that
-/// expected signal of hostile input would otherwise be a SIGFPE.
-class HeldFpEnvironment {
- public:
-  HeldFpEnvironment() { feholdexcept(&saved_); }
-  ~HeldFpEnvironment() { fesetenv(&saved_); }
-  HeldFpEnvironment(const HeldFpEnvironment&) = delete;
-  HeldFpEnvironment& operator=(const HeldFpEnvironment&) = delete;
-
- private:
-  std::fenv_t saved_;
-};
 
 }  // namespace
 
@@ -74,6 +58,8 @@ bool try_parse_bounded_json(std::string_view text, nlohmann::json& out, JsonProb
     return false;
   }
   try {
+    // An out-of-range number makes strtod raise FE_OVERFLOW by design before nlohmann refuses
+    // it ("number overflow"): no trap, no flag left behind.
     const HeldFpEnvironment held;
     out = nlohmann::json::parse(text.begin(), text.end());
     return true;
