@@ -150,9 +150,9 @@ seeds = {
     "token_header": b"GET /api/collection HTTP/1.1\r\nHost: localhost:8080\r\n"
                     b"X-Partsynth-Token: fuzz-access-token-0123456789\r\n\r\n",
     "chunked": (("POST /api/sessions/SESSION/steps HTTP/1.1\r\n" + auth +
-                 "Content-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n"
-                 "1a\r\n{\"op\": \"select_shape\", \"s\r\n").encode() +
-                ('%x\r\nhape\": \"%s\"}\r\n0\r\n\r\n' % (len('hape": "%s"}' % chair), chair)).encode()),
+                 "Content-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n") +
+                "".join("%x\r\n%s\r\n" % (len(c), c) for c in
+                        ['{"op": "select_shape", "s', 'hape": "%s"}' % chair]) + "0\r\n\r\n").encode(),
     "expect_continue": req("POST", "/api/sessions", "{}", extra="Expect: 100-continue\r\n"),
     "keep_alive": req("POST", "/api/sessions/SESSION/steps",
                       '{"op": "select_shape", "shape": "%s"}' % chair) +
