@@ -1,4 +1,5 @@
 #include "partsynth/param/relation.h"
+#include "partsynth/param/relation_json.h"
 
 #include <random>
 
@@ -139,4 +140,18 @@ TEST(Relation, DegenerateInputsGiveModeNoneWithNoteNeverNaN) {
   EXPECT_EQ(constant.project(e.x).size(), 0);
   Relation none = fit_relation(0, 1, {}, {});
   EXPECT_EQ(none.mode, ParameterMode::none);
+}
+
+// Found by fuzz_server_request (a 2-chair sample, clang's UBSan): a relation without parameters
+// has #edges × 0 scores, and writing it took a row of the empty matrix (a null-pointer offset).
+TEST(RelationJson, ARelationWithoutParametersWritesEmptyScores) {
+  partsynth::Relation r;
+  r.label_a = 0;
+  r.label_b = 1;
+  r.edges.resize(2);
+  r.scores = Eigen::MatrixXd(2, 0);
+  const nlohmann::json j = partsynth::relation_to_json(r);
+  ASSERT_EQ(j["edges"].size(), 2u);
+  EXPECT_TRUE(j["edges"][1]["y"].is_array());
+  EXPECT_TRUE(j["edges"][1]["y"].empty());
 }

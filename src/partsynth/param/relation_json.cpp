@@ -53,7 +53,11 @@ nlohmann::json relation_to_json(const Relation& r, const LabelSet* labels) {
                      {"p", e.part_p},
                      {"q", e.part_q},
                      {"x", vec(e.x)},
-                     {"y", vec(r.scores.row(static_cast<Eigen::Index>(i)).transpose())}});
+                     // A relation without parameters has #edges × 0 scores: no row to take
+                     // (Eigen's row() of an empty matrix offsets a null pointer).
+                     {"y", r.scores.cols() == 0
+                               ? nlohmann::json::array()
+                               : vec(r.scores.row(static_cast<Eigen::Index>(i)).transpose())}});
   }
   nlohmann::json j = {{"label_a", r.label_a},
                       {"label_b", r.label_b},
