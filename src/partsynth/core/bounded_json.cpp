@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "partsynth/core/error.h"
+#include "partsynth/core/held_fp_environment.h"
 
 namespace partsynth {
 namespace {
@@ -57,6 +58,9 @@ bool try_parse_bounded_json(std::string_view text, nlohmann::json& out, JsonProb
     return false;
   }
   try {
+    // An out-of-range number makes strtod raise FE_OVERFLOW by design before nlohmann refuses
+    // it ("number overflow"): no trap, no flag left behind.
+    const HeldFpEnvironment held;
     out = nlohmann::json::parse(text.begin(), text.end());
     return true;
   } catch (const nlohmann::json::parse_error& e) {
