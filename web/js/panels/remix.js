@@ -37,7 +37,7 @@ export class RemixPanel {
     document.getElementById('panels').append(this.panel);
     this.jobs = new JobRunner({
       onProgress: (j) => { this.progress.hidden = false; this.progress.value = j.progress || 0; this.message.textContent = j.message || ''; onProgress(j); },
-      onDone: (j) => this._show(j),
+      onDone: (j) => { onProgress(j); this._show(j); }, // a short job may end before its first poll
       onFailed: (j) => { this.progress.hidden = true; this.run.disabled = false; this.message.textContent = `remix ${j.state}: ${j.error || j.message}`; },
       onError: (e) => { this.progress.hidden = true; this.run.disabled = false; this.onError(e); },
     });
