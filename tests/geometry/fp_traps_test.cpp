@@ -1,7 +1,7 @@
 // The floating-point traps of debug test runs (tests/support/fp_traps.cpp, linked into every
 // test program) are on: division by zero, invalid operations and overflow trap, on the main
 // thread and on TBB's worker threads. Release runs (`make test`) skip this test; the sanitizer
-// pass (`make sanitize`, a debug build, part of CI) runs it.
+// pass (`make sanitize`, a debug build; not yet in CI) runs it.
 #include <sys/wait.h>
 
 #include <cfenv>
@@ -12,11 +12,11 @@
 
 namespace {
 
-constexpr int k_trapped = FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW;
+[[maybe_unused]] constexpr int k_trapped = FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW;
 
 /// The child did not finish normally: killed by SIGFPE, or (under AddressSanitizer, which
 /// catches SIGFPE to report it) aborted with a report.
-bool did_not_finish(int status) { return !(WIFEXITED(status) && WEXITSTATUS(status) == 0); }
+[[maybe_unused]] bool did_not_finish(int status) { return !(WIFEXITED(status) && WEXITSTATUS(status) == 0); }
 
 }  // namespace
 
