@@ -1,10 +1,13 @@
 // The database cache of features (the thesis's feature export/import, §4.2.1).
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "feature_meshes.h"
 #include "partsynth/coanalysis/features/compute_features.h"
 #include "partsynth/coanalysis/features/feature_cache.h"
 #include "partsynth/sample/generate.h"
+#include "partsynth/core/error.h"
 #include "partsynth/store/database.h"
 #include "test_data.h"
 
@@ -62,6 +65,50 @@ TEST(FeatureCache, SecondCallComputesNothingAndEqualsTheFirst) {
   for (size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(direct[i].values, a[i].values);
   }
+}
+
+// The database path computes and stores the shapes in batches of 64 and samples the Shape
+// Context rows for the quantization as the histograms go by: across a batch boundary, with a
+// sample smaller than the collection's rows, it equals the computation over the whole vector.
+TEST(FeatureCache, BatchesAndTheStreamedSampleEqualTheWholeCollection) {
+  Database db = sample_db(70);
+  FeatureOptions o;
+  o.sc_sample_rows = 777;  // fewer than the rows of 70 shapes: every k-th row is taken
+  FeatureCacheReport r;
+  const auto streamed = load_or_compute_features(db, o, nullptr, &r);
+  EXPECT_EQ(r.computed, 70);
+  const Collection c = db.load_collection();
+  const auto whole = compute_collection_features(c.shapes, o);
+  ASSERT_EQ(streamed.size(), whole.size());
+  long rows = 0;
+  for (size_t i = 0; i < whole.size(); ++i) {
+    rows += whole[i].num_faces();
+    EXPECT_EQ(streamed[i].values, whole[i].values) << c.shapes[i].name;
+    EXPECT_EQ(streamed[i].sc_histograms.size(), 0) << "histograms are not kept";
+  }
+  ASSERT_GT(rows, 777);
+  // Read back from the cache (centers stored, histograms decoded shape by shape): the same.
+  const auto cached = load_or_compute_features(db, o, nullptr, &r);
+  EXPECT_EQ(r.cached, 70);
+  EXPECT_FALSE(r.quantization_computed);
+  for (size_t i = 0; i < whole.size(); ++i) EXPECT_EQ(cached[i].values, whole[i].values) << i;
+}
+
+// A run that fails part-way (here on a broken mesh in the second batch) keeps the batches it
+// finished: the rerun computes only the rest.
+TEST(FeatureCache, AFailedRunKeepsItsFinishedBatches) {
+  Database db = sample_db(70);
+  const std::string broken_name = db.list_shapes()[66].name;
+  const Shape good = db.load_shape(broken_name);
+  Shape broken = good;
+  broken.mesh.V(0, 0) = std::numeric_limits<double>::quiet_NaN();  // the features refuse it
+  db.put_shape(broken);
+  EXPECT_THROW(load_or_compute_features(db, FeatureOptions{}), InputError);
+  db.put_shape(good);
+  FeatureCacheReport r;
+  load_or_compute_features(db, FeatureOptions{}, nullptr, &r);
+  EXPECT_EQ(r.cached, 64);
+  EXPECT_EQ(r.computed, 6);
 }
 
 TEST(FeatureCache, ChangedShapeOrSettingsAreRecomputed) {

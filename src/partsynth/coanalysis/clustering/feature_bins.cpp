@@ -51,13 +51,16 @@ FeatureBinning make_feature_binning(const std::vector<FaceFeatures>& features,
   b.hi.assign(static_cast<size_t>(nc), 0.0);
   b.bins.assign(static_cast<size_t>(nc), options.bins);
   b.categories = layout.categories;
-  std::vector<double> values;
+  size_t rows = 0;
+  for (const FaceFeatures& f : features) rows += static_cast<size_t>(f.values.rows());
+  std::vector<double> values;  // one column of the whole collection at a time
   for (int c = 0; c < nc; ++c) {
     if (layout.categories[static_cast<size_t>(c)] > 0) {
       b.bins[static_cast<size_t>(c)] = layout.categories[static_cast<size_t>(c)];
       continue;
     }
     values.clear();
+    values.reserve(rows);
     for (const FaceFeatures& f : features)
       for (Eigen::Index i = 0; i < f.values.rows(); ++i)
         if (std::isfinite(f.values(i, c))) values.push_back(f.values(i, c));

@@ -177,18 +177,21 @@ Eigen::MatrixXd fit_shape_context_centers(const std::vector<FaceFeatures>& featu
   return kmeans(X, std::max(1, options.sc_clusters), ko).centers;
 }
 
+void apply_shape_context_centers(FaceFeatures& f, const Eigen::MatrixXd& centers,
+                                 bool keep_histograms) {
+  const int c = f.column("sc");
+  if (c < 0) return;
+  if (f.sc_histograms.rows() == f.num_faces() && centers.rows() > 0 &&
+      centers.cols() == f.sc_histograms.cols())
+    f.values.col(c) = assign_shape_context(f.sc_histograms, centers).cast<double>();
+  else
+    f.values.col(c).setZero();
+  if (!keep_histograms) f.sc_histograms.resize(0, 0);
+}
+
 void apply_shape_context_centers(std::vector<FaceFeatures>& features, const Eigen::MatrixXd& centers,
                                  bool keep_histograms) {
-  for (FaceFeatures& f : features) {
-    const int c = f.column("sc");
-    if (c < 0) continue;
-    if (f.sc_histograms.rows() == f.num_faces() && centers.rows() > 0 &&
-        centers.cols() == f.sc_histograms.cols())
-      f.values.col(c) = assign_shape_context(f.sc_histograms, centers).cast<double>();
-    else
-      f.values.col(c).setZero();
-    if (!keep_histograms) f.sc_histograms.resize(0, 0);
-  }
+  for (FaceFeatures& f : features) apply_shape_context_centers(f, centers, keep_histograms);
 }
 
 Eigen::MatrixXd quantize_shape_context(std::vector<FaceFeatures>& features,

@@ -94,6 +94,9 @@ Eigen::MatrixXd fit_shape_context_centers(const std::vector<FaceFeatures>& featu
 /// none), and clear sc_histograms unless keep_histograms.
 void apply_shape_context_centers(std::vector<FaceFeatures>& features,
                                  const Eigen::MatrixXd& centers, bool keep_histograms = false);
+/// The same for one shape.
+void apply_shape_context_centers(FaceFeatures& features, const Eigen::MatrixXd& centers,
+                                 bool keep_histograms = false);
 
 /// All shapes, in parallel over shapes (TBB), with the SC quantized by k-means over the whole
 /// collection (§5.2). One tick of `progress` per shape.

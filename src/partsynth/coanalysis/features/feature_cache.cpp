@@ -1,5 +1,6 @@
 #include "partsynth/coanalysis/features/feature_cache.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <vector>
@@ -7,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "partsynth/coanalysis/features/compute_features.h"
+#include "partsynth/coanalysis/kmeans.h"
 #include "partsynth/coanalysis/preparation/prepare_shape.h"
 #include "partsynth/core/content_hash.h"
 #include "partsynth/core/error.h"
@@ -127,117 +129,188 @@ FaceFeatures select_columns(const FaceFeatures& f, const std::vector<std::string
 
 }  // namespace
 
+namespace {
+
+/// The cache keys of one FeatureOptions and of the same options with every feature on: a shape
+/// computed so (the viewer's color map, a coanalyze with all weights) serves any subset of its
+/// columns — each column's values do not depend on which others are computed
+/// (FeatureCache.SubsetsAreReadFromAFullEntry).
+struct FeatureKeys {
+  std::string settings, every_settings;
+  std::vector<std::string> names, every_names;
+  FeatureOptions every;
+  explicit FeatureKeys(const FeatureOptions& options) : every(options) {
+    settings = to_hex(Hasher().str(options.settings_key()).value());
+    every.weights.clear();
+    every_names = every.enabled_names();
+    every_settings = to_hex(Hasher().str(every.settings_key()).value());
+    names = options.enabled_names();
+  }
+};
+
+/// The stored features of one shape under `keys` (its own entry, else the columns of the
+/// every-feature entry), or nullopt when neither is stored and valid.
+std::optional<FaceFeatures> read_cached_features(const Database& db, const Database::ShapeRow& row,
+                                                 const std::string& geometry, const FeatureKeys& keys) {
+  if (const auto blob = db.get_result("features", row.name, keys.settings, geometry))
+    if (auto f = decode_face_features(*blob); f && f->names == keys.names && f->num_faces() == row.num_faces)
+      return f;
+  if (keys.every_settings != keys.settings)
+    if (const auto full = db.get_result("features", row.name, keys.every_settings, geometry))
+      if (const auto g = decode_face_features(*full);
+          g && g->names == keys.every_names && g->num_faces() == row.num_faces)
+        return select_columns(*g, keys.names);
+  return std::nullopt;
+}
+
+/// The rows of the Shape Context k-means sample taken as the shapes' histograms go by, in
+/// collection order: of `total` rows, row floor(r·total/n) for r = 0..n−1 (n = min(total,
+/// sc_sample_rows)) — the same rows fit_shape_context_centers takes from a vector of all shapes.
+class ShapeContextSample {
+ public:
+  ShapeContextSample(long total, long sample_rows) : total_(total), n_(std::min(total, sample_rows)) {}
+  void add(const Eigen::MatrixXf& H) {
+    if (H.rows() == 0) return;
+    if (X_.cols() != H.cols()) X_.resize(n_, H.cols());
+    for (; next_ < n_; ++next_) {
+      const long row = (next_ * total_) / n_ - seen_;
+      if (row >= H.rows()) break;
+      X_.row(next_) = H.row(row).cast<double>();
+    }
+    seen_ += H.rows();
+  }
+  /// The sampled rows (fewer than n when the histograms had fewer rows than announced).
+  Eigen::MatrixXd rows() const { return X_.topRows(std::min<long>(next_, X_.rows())); }
+
+ private:
+  long total_, n_, next_ = 0, seen_ = 0;
+  Eigen::MatrixXd X_;
+};
+
+/// Shapes per batch: computed together in parallel and stored in one transaction, so a killed
+/// run keeps every finished batch and memory holds one batch's meshes and histograms.
+constexpr size_t k_feature_batch = 64;
+
+}  // namespace
+
 std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOptions& options,
                                                    Progress* progress, FeatureCacheReport* report) {
   options.validate();
-  const std::string settings = to_hex(Hasher().str(options.settings_key()).value());
-  // The same options with every feature on: a shape computed so (the viewer's color map, a
-  // coanalyze with all weights) serves any subset of its columns — each column's values do not
-  // depend on which others are computed (FeatureCache.SubsetsAreReadFromAFullEntry).
-  FeatureOptions every = options;
-  every.weights.clear();
-  const std::vector<std::string> every_names = every.enabled_names();
-  const std::string every_settings = to_hex(Hasher().str(every.settings_key()).value());
+  const FeatureKeys keys(options);
   const std::vector<Database::ShapeRow> rows = db.list_shapes();
-  const std::vector<std::string> names = options.enabled_names();
   // Keyed by the geometry alone: relabeling a shape (coanalyze, label painting) keeps its
   // features valid.
   std::vector<std::string> geometry(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) geometry[i] = db.geometry_hash(rows[i].name);
-  std::vector<FaceFeatures> out(rows.size());
-  std::vector<size_t> missing;
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const auto blob = db.get_result("features", rows[i].name, settings, geometry[i]);
-    std::optional<FaceFeatures> f;
-    if (blob) f = decode_face_features(*blob);
-    if (f && f->names == names && f->num_faces() == rows[i].num_faces) {
-      out[i] = std::move(*f);
-      continue;
-    }
-    if (every_settings != settings)
-      if (const auto full = db.get_result("features", rows[i].name, every_settings, geometry[i]))
-        if (const auto g = decode_face_features(*full);
-            g && g->names == every_names && g->num_faces() == rows[i].num_faces) {
-          out[i] = select_columns(*g, names);
-          continue;
-        }
-    missing.push_back(i);
-  }
-  FeatureCacheReport rep;
-  rep.cached = static_cast<int>(rows.size() - missing.size());
-  rep.computed = static_cast<int>(missing.size());
   // A subset that leaves out only inexpensive features (the co-analysis default drops Gaussian
   // curvature and conformal factor: ~15 of ~160 ms on a 10k-face shape) is computed with every
   // feature on and stored as the full entry, so a later color map or other weights read it.
-  bool compute_every = every_settings != settings;
-  for (const std::string& n : every_names)
+  bool compute_every = keys.every_settings != keys.settings;
+  for (const std::string& n : keys.every_names)
     if (!options.enabled(n) && n != "gc" && n != "cf" && n != "normal" && n != "base")
       compute_every = false;
-  const FeatureOptions& computed_options = compute_every ? every : options;
-  const std::string& computed_settings = compute_every ? every_settings : settings;
+  const FeatureOptions& computed_options = compute_every ? keys.every : options;
+  const std::string& computed_settings = compute_every ? keys.every_settings : keys.settings;
   // The preparation report of every shape: stored next to its features (stage "preparation",
   // keyed by the preparation settings and the geometry), recomputed — it is cheap — if absent.
   const std::string prep_settings = to_hex(Hasher().str(options.preparation.key()).value());
-  rep.shape_names.resize(rows.size());
-  rep.preparation.resize(rows.size());
-  std::vector<size_t> todo = missing;  // shapes needing preparation (with or without features)
-  {
-    std::vector<char> is_missing(rows.size(), 0);
-    for (size_t i : missing) is_missing[i] = 1;
-    for (size_t i = 0; i < rows.size(); ++i) {
-      rep.shape_names[i] = rows[i].name;
-      if (is_missing[i]) continue;
-      if (const auto blob = db.get_result("preparation", rows[i].name, prep_settings, geometry[i]))
-        if (const auto pr = decode_preparation_report(*blob)) {
-          rep.preparation[i] = *pr;
-          continue;
-        }
-      todo.push_back(i);
-    }
-  }
-  if (!todo.empty()) {
-    std::vector<char> is_missing(rows.size(), 0);
-    for (size_t i : missing) is_missing[i] = 1;
-    std::vector<Shape> shapes;
-    shapes.reserve(todo.size());
-    for (size_t i : todo) shapes.push_back(db.load_shape(rows[i].name));
-    tbb::parallel_for(size_t(0), todo.size(), [&](size_t j) {
-      const size_t i = todo[j];
-      try {
-        if (is_missing[i])
-          out[i] = compute_shape_features(shapes[j].mesh, computed_options, &rep.preparation[i]);
-        else
-          rep.preparation[i] = prepare_shape(shapes[j].mesh, options.preparation).report;
-      } catch (const UsageError& e) {
-        throw InputError(shapes[j].name, "mesh", e.what());
-      }
-      if (progress && is_missing[i]) progress->tick();
-    });
-    db.transaction([&] {
-      for (size_t i : todo) {
-        if (is_missing[i])
-          db.put_result("features", rows[i].name, computed_settings, geometry[i],
-                        encode_face_features(out[i]));
-        db.put_result("preparation", rows[i].name, prep_settings, geometry[i],
-                      encode_preparation_report(rep.preparation[i]));
-      }
-    });
-    if (compute_every)
-      for (size_t i : missing) out[i] = select_columns(out[i], names);
-  }
-  if (options.enabled("sc")) {
+  // The Shape Context centers: stored for this very collection (shape "", keyed by all names
+  // and geometry hashes), else fitted on a sample of the histograms taken as they go by.
+  const bool sc = options.enabled("sc");
+  std::string collection_hash;
+  std::optional<Eigen::MatrixXd> centers;
+  long sc_rows = 0;
+  if (sc) {
     Hasher h;
     for (size_t i = 0; i < rows.size(); ++i) h.str(rows[i].name).str(geometry[i]);
-    const std::string collection_hash = h.hex();
-    std::optional<Eigen::MatrixXd> centers;
-    if (const auto blob = db.get_result("features", "", settings, collection_hash))
+    collection_hash = h.hex();
+    if (const auto blob = db.get_result("features", "", keys.settings, collection_hash))
       centers = decode_matrix(*blob);
-    if (!centers) {
-      centers = fit_shape_context_centers(out, options);
-      rep.quantization_computed = true;
-      db.put_result("features", "", settings, collection_hash, encode_matrix(*centers));
+    for (const auto& row : rows) sc_rows += row.num_faces;
+  }
+  ShapeContextSample sample(sc_rows, options.sc_sample_rows);
+  const auto use_histograms = [&](FaceFeatures& f) {
+    if (!sc) return;
+    if (centers) {
+      apply_shape_context_centers(f, *centers);
+    } else {
+      sample.add(f.sc_histograms);
+      f.sc_histograms.resize(0, 0);  // read again once the centers are known
     }
-    apply_shape_context_centers(out, *centers);
+  };
+
+  FeatureCacheReport rep;
+  rep.shape_names.resize(rows.size());
+  rep.preparation.resize(rows.size());
+  std::vector<FaceFeatures> out(rows.size());
+  for (size_t start = 0; start < rows.size(); start += k_feature_batch) {
+    const size_t end = std::min(rows.size(), start + k_feature_batch);
+    std::vector<size_t> todo;  // shapes needing preparation (with or without features)
+    std::vector<char> is_missing(end - start, 0);
+    for (size_t i = start; i < end; ++i) {
+      rep.shape_names[i] = rows[i].name;
+      if (auto f = read_cached_features(db, rows[i], geometry[i], keys)) {
+        out[i] = std::move(*f);
+        ++rep.cached;
+        if (const auto blob = db.get_result("preparation", rows[i].name, prep_settings, geometry[i]))
+          if (const auto pr = decode_preparation_report(*blob)) {
+            rep.preparation[i] = *pr;
+            continue;
+          }
+      } else {
+        is_missing[i - start] = 1;
+        ++rep.computed;
+      }
+      todo.push_back(i);
+    }
+    if (!todo.empty()) {
+      std::vector<Shape> shapes;
+      shapes.reserve(todo.size());
+      for (size_t i : todo) shapes.push_back(db.load_shape(rows[i].name));
+      tbb::parallel_for(size_t(0), todo.size(), [&](size_t j) {
+        const size_t i = todo[j];
+        try {
+          if (is_missing[i - start])
+            out[i] = compute_shape_features(shapes[j].mesh, computed_options, &rep.preparation[i]);
+          else
+            rep.preparation[i] = prepare_shape(shapes[j].mesh, options.preparation).report;
+        } catch (const UsageError& e) {
+          throw InputError(shapes[j].name, "mesh", e.what());
+        }
+        if (progress && is_missing[i - start]) progress->tick();
+      });
+      db.transaction([&] {
+        for (size_t i : todo) {
+          if (is_missing[i - start])
+            db.put_result("features", rows[i].name, computed_settings, geometry[i],
+                          encode_face_features(out[i]));
+          db.put_result("preparation", rows[i].name, prep_settings, geometry[i],
+                        encode_preparation_report(rep.preparation[i]));
+        }
+      });
+      if (compute_every)
+        for (size_t i : todo)
+          if (is_missing[i - start]) out[i] = select_columns(out[i], keys.names);
+    }
+    for (size_t i = start; i < end; ++i) use_histograms(out[i]);
+  }
+  if (sc && !centers) {
+    KMeansOptions ko;
+    ko.seed = options.seed;
+    const Eigen::MatrixXd X = sample.rows();
+    centers = X.rows() > 0 ? kmeans(X, std::max(1, options.sc_clusters), ko).centers
+                           : Eigen::MatrixXd(0, X.cols());
+    rep.quantization_computed = true;
+    db.put_result("features", "", keys.settings, collection_hash, encode_matrix(*centers));
+    // Every shape's histograms are stored now: read them back one batch at a time.
+    for (size_t start = 0; start < rows.size(); start += k_feature_batch) {
+      const size_t end = std::min(rows.size(), start + k_feature_batch);
+      for (size_t i = start; i < end; ++i)
+        if (auto f = read_cached_features(db, rows[i], geometry[i], keys);
+            f && f->sc_histograms.rows() == out[i].num_faces())
+          out[i].sc_histograms = std::move(f->sc_histograms);
+      tbb::parallel_for(start, end, [&](size_t i) { apply_shape_context_centers(out[i], *centers); });
+    }
   }
   if (report) *report = rep;
   return out;

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <string>
+#include <utility>
 
 #include "partsynth/coanalysis/clustering/collection_segments.h"
 #include "partsynth/coanalysis/clustering/supported_clusters.h"
@@ -39,12 +40,9 @@ std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
       throw UsageError("refinement: shape " + shapes[s].name + " has no features for its " +
                        std::to_string(shapes[s].num_faces()) + " faces");
   const std::vector<Eigen::VectorXd> areas = collection_face_areas(shapes);
-  // The smoothness term depends only on the geometry: build it once per shape.
-  std::vector<FaceSmoothness> smooth(shapes.size());
+  // The smoothness term depends only on the geometry. It is rebuilt per shape and round rather
+  // than kept for every shape (the dual edge lists were a fifth of the stage's memory).
   face_smoothness(DualGraph{}, options.smoothness);  // validates the options up front
-  tbb::parallel_for(size_t(0), shapes.size(), [&](size_t s) {
-    smooth[s] = face_smoothness(dual_graph(shapes[s].mesh.V, shapes[s].mesh.F), options.smoothness);
-  });
   std::vector<std::vector<int>> labels = initial;
   std::vector<std::string> names;
   for (int l = 0; l < num_labels; ++l) names.push_back(std::to_string(l));
@@ -61,8 +59,10 @@ std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
       const double mean_area = areas[s].sum() / nf;
       for (int f = 0; f < nf; ++f)
         e.unary.row(f) *= mean_area > 0 ? areas[s][f] / mean_area : 1.0;
-      e.edges = smooth[s].edges;
-      e.weights = smooth[s].weights;
+      FaceSmoothness smooth =
+          face_smoothness(dual_graph(shapes[s].mesh.V, shapes[s].mesh.F), options.smoothness);
+      e.edges = std::move(smooth.edges);
+      e.weights = std::move(smooth.weights);
       Eigen::VectorXi init = Eigen::Map<const Eigen::VectorXi>(labels[s].data(), nf);
       const Eigen::VectorXi out = alpha_expansion(e, init, options.expansion);
       for (int f = 0; f < nf; ++f)
