@@ -3,6 +3,7 @@
 // DIR/<id>/<id>_<k>.seg: Rand Index, cut discrepancy, Hamming distance, consistency error).
 #include <cstdio>
 #include <filesystem>
+#include <system_error>
 
 #include <nlohmann/json.hpp>
 
@@ -30,6 +31,17 @@ struct EvalSettings {
 int run_labeling_eval(const EvalSettings& s, const Database& db) {
   const Collection c = db.load_collection();
   if (c.shapes.empty()) throw UsageError(s.db.string() + ": the collection has no shapes");
+  // A COSEG-style set numbers each shape's .seg labels on its own and names them in a CSV next
+  // to the folder: matching the raw numbers as one label set scores the wrong parts, silently.
+  if (s.label_names.empty())
+    for (const fs::path& csv : {s.gt / "labels.csv", s.gt.parent_path() / "labels.csv"})
+      if (std::error_code ec; fs::is_regular_file(csv, ec)) {
+        std::fprintf(stderr,
+                     "warning: %s may name the ground-truth labels per shape; without "
+                     "--label-names the raw .seg numbers are matched as one label set\n",
+                     csv.string().c_str());
+        break;
+      }
   // True labels: raw .seg numbers, mapped through the CSV's names to collection-wide ids.
   const GroundTruthLabels gt = read_ground_truth_labels(c.shapes, s.gt, s.label_names);
   const std::vector<std::string>& true_names = gt.names;

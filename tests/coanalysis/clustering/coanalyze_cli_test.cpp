@@ -49,6 +49,29 @@ TEST_F(CoanalyzeCli, WritesLabelsAndEvaluates) {
   EXPECT_NE(r.out.find("labeling accuracy over 5 shapes"), std::string::npos) << r.out;
 }
 
+// A COSEG-style labels.csv next to the ground truth, not given: the score is of the raw .seg
+// numbers, so eval says the CSV is there (and is silent once it is given).
+TEST_F(CoanalyzeCli, EvalWarnsOfAnUnusedLabelNameFile) {
+  ASSERT_EQ(run_cli("-q coanalyze " + q(db()) + " --clusters 3", dir_).exit_code, 0);
+  auto r = run_cli("-q eval " + q(db()) + " --gt " + q(dir_ / "s" / "gt"), dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("--label-names"), std::string::npos) << r.err;
+  {
+    std::ofstream csv(dir_ / "s" / "labels.csv");
+    csv << "shape,label,name\n";
+    for (const auto& e : fs::directory_iterator(dir_ / "s" / "gt"))
+      for (int l = 0; l < 4; ++l) csv << e.path().stem().string() << "," << l << ",part" << l << "\n";
+  }
+  r = run_cli("-q eval " + q(db()) + " --gt " + q(dir_ / "s" / "gt"), dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find((dir_ / "s" / "labels.csv").string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("without --label-names"), std::string::npos) << r.err;
+  r = run_cli("-q eval " + q(db()) + " --gt " + q(dir_ / "s" / "gt") + " --label-names " +
+                  q(dir_ / "s" / "labels.csv"), dir_);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+}
+
 TEST_F(CoanalyzeCli, BadGroundTruthExitsWithCode3) {
   fs::copy(dir_ / "s" / "gt", dir_ / "gt");
   std::string first;

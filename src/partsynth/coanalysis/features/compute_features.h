@@ -125,6 +125,12 @@ struct FeatureCacheReport {
 /// (the viewer's color map asks for all seven, a default coanalyze five), and a subset leaving
 /// out only inexpensive features (gc, cf, normal, base) is computed and stored with every
 /// feature on. `report` (optional) tells how many were computed vs cached (read).
+/// Memory and interruption: the shapes go by in batches of 64 — loaded, computed in parallel,
+/// stored in one transaction per batch (a killed or failed run keeps every finished batch, the
+/// rerun computes only the rest) — and the SC histograms are not kept: the k-means sample rows
+/// are taken as they go by (the same rows as fit_shape_context_centers over all shapes), and when
+/// the centers are new each shape's histograms are read back from the cache once to assign them.
+/// What stays in memory per shape is the returned feature values.
 std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOptions& options,
                                                    Progress* progress = nullptr,
                                                    FeatureCacheReport* report = nullptr);
