@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <string>
 
-#include "partsynth/coanalysis/clustering/bhattacharyya_distance.h"
 #include "partsynth/coanalysis/clustering/gaussian_affinity.h"
 #include "partsynth/core/error.h"
 
@@ -44,10 +43,11 @@ SegmentDistances compute_segment_distances(const ClusteringInput& input,
   return sd;
 }
 
-std::vector<std::vector<int>> cluster_segments_spectral(const ClusteringInput& input,
-                                                        const SegmentDistances& sd,
-                                                        const Eigen::SparseMatrix<double>& affinity,
-                                                        const HistogramClusteringOptions& options) {
+std::vector<std::vector<int>> cluster_segments(const ClusteringInput& input,
+                                               const SegmentDistances& sd,
+                                               const Eigen::MatrixXd& embedding,
+                                               const NodeDistance& distance,
+                                               const HistogramClusteringOptions& options) {
   const int n = static_cast<int>(sd.segments.size());
   if (n == 0) throw UsageError("segment clustering: the collection has no faces");
   if (!input.auto_clusters && input.n_clusters < 1)
@@ -55,21 +55,51 @@ std::vector<std::vector<int>> cluster_segments_spectral(const ClusteringInput& i
   if (!input.auto_clusters && input.n_clusters > n)
     throw UsageError("cannot make " + std::to_string(input.n_clusters) + " clusters from " +
                      std::to_string(n) + " segments (ask for fewer clusters or more segments)");
+  // The landmark segments (every segment when the collection is small enough), ascending.
+  const int num_shapes = static_cast<int>(input.shapes->size());
+  const std::vector<int> chosen = landmark_shapes(num_shapes, options.landmarks.max_shapes);
+  std::vector<int> shape_slot(static_cast<size_t>(num_shapes), -1);
+  for (size_t j = 0; j < chosen.size(); ++j) shape_slot[static_cast<size_t>(chosen[j])] = static_cast<int>(j);
+  std::vector<int> nodes;
+  for (int i = 0; i < n; ++i)
+    if (shape_slot[static_cast<size_t>(sd.segments[static_cast<size_t>(i)].shape)] >= 0) nodes.push_back(i);
+  const int m = static_cast<int>(nodes.size());
+  const bool whole = m == n;
+  if (!input.auto_clusters && input.n_clusters > m)
+    throw UsageError("cannot make " + std::to_string(input.n_clusters) + " clusters from the " +
+                     std::to_string(m) + " segments of the landmark shapes");
+  Eigen::MatrixXd sub;
+  if (!whole) {
+    sub.resize(m, embedding.cols());
+    for (int a = 0; a < m; ++a) sub.row(a) = embedding.row(nodes[static_cast<size_t>(a)]);
+  }
+  const NeighborGraph g = nearest_neighbors(
+      whole ? embedding : sub,
+      [&](int a, int b) { return distance(nodes[static_cast<size_t>(a)], nodes[static_cast<size_t>(b)]); },
+      options.search);
+  const Eigen::SparseMatrix<double> affinity = options.affinity_neighbors > 0
+                                                   ? local_scaling_affinity(g, options.affinity_neighbors)
+                                                   : gaussian_affinity(g);
   const int kmax = options.ncuts.max_auto_clusters;
-  const int count = input.auto_clusters ? std::min(n, kmax + 1) : input.n_clusters;
+  const int count = input.auto_clusters ? std::min(m, kmax + 1) : input.n_clusters;
   const SpectralEmbedding e = laplacian_eigenvectors(affinity, count, options.ncuts);
-  const int k = input.auto_clusters ? eigengap_clusters(e.eigenvalues, n, kmax) : input.n_clusters;
-  std::vector<SupportNode> nodes(static_cast<size_t>(n));
+  const int k = input.auto_clusters ? eigengap_clusters(e.eigenvalues, m, kmax) : input.n_clusters;
+  std::vector<SupportNode> support_nodes(static_cast<size_t>(m));
   std::vector<double> shape_area(input.shapes->size(), 0.0);
   for (const CollectionSegment& seg : sd.segments) shape_area[static_cast<size_t>(seg.shape)] += seg.area;
-  for (int i = 0; i < n; ++i) {
-    const CollectionSegment& seg = sd.segments[static_cast<size_t>(i)];
+  for (int a = 0; a < m; ++a) {
+    const CollectionSegment& seg = sd.segments[static_cast<size_t>(nodes[static_cast<size_t>(a)])];
     const double total = shape_area[static_cast<size_t>(seg.shape)];
-    nodes[static_cast<size_t>(i)] = {seg.shape, total > 0 ? seg.area / total : 1.0};
+    support_nodes[static_cast<size_t>(a)] = {shape_slot[static_cast<size_t>(seg.shape)],
+                                             total > 0 ? seg.area / total : 1.0};
   }
-  const Eigen::VectorXi labels = supported_clusters(e.eigenvectors.leftCols(k), nodes,
-                                                    static_cast<int>(input.shapes->size()), k,
-                                                    options.support, options.ncuts.kmeans);
+  const Eigen::VectorXi landmark_labels =
+      supported_clusters(e.eigenvectors.leftCols(k), support_nodes, static_cast<int>(chosen.size()), k,
+                         options.support, options.ncuts.kmeans);
+  const Eigen::VectorXi labels =
+      whole ? landmark_labels
+            : vote_from_landmarks(embedding, distance, nodes, landmark_labels,
+                                  options.landmarks.voters, options.search);
   return labels_from_segments(*input.shapes, sd.segments, labels);
 }
 
@@ -85,12 +115,8 @@ class HistogramClustering : public ClusteringAlgorithm {
   bool requires_features() const override { return true; }
   std::vector<std::vector<int>> cluster(const ClusteringInput& input) const override {
     const SegmentDistances sd = compute_segment_distances(input, options_);
-    const NeighborGraph g = nearest_neighbors(
-        sd.metric.embedding(), [&](int i, int j) { return sd.metric(i, j); }, options_.search);
-    const Eigen::SparseMatrix<double> A = options_.affinity_neighbors > 0
-                                              ? local_scaling_affinity(g, options_.affinity_neighbors)
-                                              : gaussian_affinity(g);
-    return cluster_segments_spectral(input, sd, A, options_);
+    return cluster_segments(input, sd, sd.metric.embedding(),
+                            [&](int i, int j) { return sd.metric(i, j); }, options_);
   }
 
  private:

@@ -9,7 +9,9 @@
 ///
 /// Cost: near-linear in the number of segments n — histograms O(faces), the neighbour search
 /// O(n log n · candidates), the affinity O(n · neighbors), a sparse eigen-solve O(nnz) per Lanczos
-/// iteration, k-means O(n · k) per iteration. Nothing is n × n.
+/// iteration, k-means O(n · k) per iteration; past LandmarkOptions::max_shapes shapes these run
+/// on the landmark shapes' segments only and the rest are labeled by a k-d tree vote,
+/// O(n log n). Nothing is n × n.
 #include <memory>
 #include <vector>
 
@@ -19,6 +21,7 @@
 #include "partsynth/coanalysis/clustering/collection_segments.h"
 #include "partsynth/coanalysis/clustering/feature_bins.h"
 #include "partsynth/coanalysis/clustering/histogram_metric.h"
+#include "partsynth/coanalysis/clustering/landmark_segments.h"
 #include "partsynth/coanalysis/clustering/neighbor_graph.h"
 #include "partsynth/coanalysis/clustering/normalized_cuts.h"
 #include "partsynth/coanalysis/clustering/segment_histograms.h"
@@ -36,6 +39,7 @@ struct HistogramClusteringOptions {
   int affinity_neighbors = 7;
   NeighborSearchOptions search;  ///< the sparse neighbour graph of the affinity
   SupportOptions support;        ///< minimum support of a label, small segments
+  LandmarkOptions landmarks;     ///< large collections: the spectral step on landmark shapes
 };
 
 /// Everything the histogram option computes before the affinity (reused by `structural`).
@@ -54,13 +58,17 @@ struct SegmentDistances {
 SegmentDistances compute_segment_distances(const ClusteringInput& input,
                                            const HistogramClusteringOptions& options);
 
-/// Turn segment clusters into per-face labels after validating k (shared by both spectral
-/// options): the spectral embedding of `affinity` (normalized_cuts.h; k from the eigengap with
-/// input.auto_clusters), then supported_clusters on its rows.
-std::vector<std::vector<int>> cluster_segments_spectral(const ClusteringInput& input,
-                                                        const SegmentDistances& sd,
-                                                        const Eigen::SparseMatrix<double>& affinity,
-                                                        const HistogramClusteringOptions& options);
+/// Per-face labels from the segment distance `distance` (shared by both spectral options),
+/// after validating k: on the segments of the landmark shapes (landmark_segments.h; all shapes
+/// up to options.landmarks.max_shapes), the neighbour graph (nearest_neighbors over `embedding`,
+/// one row per segment), its affinity (local scaling, or eq. 4.3 with affinity_neighbors = 0),
+/// the spectral embedding (normalized_cuts.h; k from the eigengap with input.auto_clusters) and
+/// supported_clusters on its rows; the other segments take their nearest landmarks' vote.
+std::vector<std::vector<int>> cluster_segments(const ClusteringInput& input,
+                                               const SegmentDistances& sd,
+                                               const Eigen::MatrixXd& embedding,
+                                               const NodeDistance& distance,
+                                               const HistogramClusteringOptions& options);
 
 /// The `histogram` clustering algorithm. @throws UsageError when options.affinity_neighbors < 0.
 std::unique_ptr<ClusteringAlgorithm> make_histogram_clustering(

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <string>
 
-#include "partsynth/coanalysis/clustering/gaussian_affinity.h"
 #include "partsynth/core/error.h"
 
 namespace partsynth {
@@ -102,13 +101,8 @@ class StructuralClustering : public ClusteringAlgorithm {
   std::vector<std::vector<int>> cluster(const ClusteringInput& input) const override {
     const SegmentDistances sd = compute_segment_distances(input, options_.histogram);
     const StructuralMetric metric = structural_metric(input, sd, options_);
-    const NeighborGraph g = nearest_neighbors(
-        metric.embedding(), [&](int i, int j) { return metric(i, j); }, options_.histogram.search);
-    const Eigen::SparseMatrix<double> A =
-        options_.histogram.affinity_neighbors > 0
-            ? local_scaling_affinity(g, options_.histogram.affinity_neighbors)
-            : gaussian_affinity(g);
-    return cluster_segments_spectral(input, sd, A, options_.histogram);
+    return cluster_segments(input, sd, metric.embedding(),
+                            [&](int i, int j) { return metric(i, j); }, options_.histogram);
   }
 
  private:

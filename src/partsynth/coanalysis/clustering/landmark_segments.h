@@ -1,0 +1,44 @@
+#pragma once
+/// Segment clustering of large collections on landmark shapes (a landmark spectral clustering
+/// in the sense of Chen & Cai 2011, applied to thesis §4.2.3). The sparse k-nearest-neighbour
+/// affinity of the segments (neighbor_graph.h) keeps each segment's 30 closest segments. In a
+/// collection of many thousands of shapes of one family, every segment has hundreds of
+/// near-copies, its 30 neighbours are all of them, and the graph falls apart into many small
+/// tight groups: the eigenvectors of its smallest eigenvalues then mark arbitrary groups instead
+/// of parts (10,000 sample chairs: 58 % correct, against 90 % at 400 or 2,000). So above
+/// `max_shapes` shapes the spectral step runs on the segments of `max_shapes` landmark shapes
+/// taken evenly across the collection, where a segment's 30 neighbours still span the part's
+/// variety, and every other segment takes the label its nearest landmark segments vote for. The
+/// cost of the spectral step is then bounded, the vote is O(n log n) in the segments.
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "partsynth/coanalysis/clustering/neighbor_graph.h"
+
+namespace partsynth {
+
+struct LandmarkOptions {
+  /// Collections of up to this many shapes are clustered whole; larger ones on this many
+  /// landmark shapes (0 = always whole). 1,000 shapes give 8,000 segments at the default 8.
+  int max_shapes = 1000;
+  int voters = 7;  ///< nearest landmark segments voting for a segment's label
+};
+
+/// The landmark shapes of a collection of `num_shapes`: floor(j · num_shapes / max_shapes) for
+/// j = 0..max_shapes−1, or every shape when num_shapes <= max_shapes (or max_shapes <= 0).
+std::vector<int> landmark_shapes(int num_shapes, int max_shapes);
+
+/// The label of every node from the labels of the `landmarks` (node ids, ascending): a landmark
+/// keeps its own; any other node takes the label with the largest sum of weights
+/// exp(−(d / d_v)²) over its `voters` nearest landmarks under `distance` (d_v: the distance to
+/// the farthest of them; ties to the smaller label). Candidates come from a k-d tree over the
+/// PCA-reduced `embedding` as in nearest_neighbors (search.candidates per node).
+/// @param embedding  one row per node; @param landmark_labels  one label >= 0 per landmark
+/// @throws UsageError when there are no landmarks, sizes differ or voters < 1.
+Eigen::VectorXi vote_from_landmarks(const Eigen::MatrixXd& embedding, const NodeDistance& distance,
+                                    const std::vector<int>& landmarks,
+                                    const Eigen::VectorXi& landmark_labels, int voters,
+                                    const NeighborSearchOptions& search = {});
+
+}  // namespace partsynth
