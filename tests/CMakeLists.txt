@@ -94,27 +94,29 @@ endif()
 # Browser tests (tests/e2e): the viewer (web/) in Debian's chromium through npm playwright-core,
 # against `partsynth serve` on the 400-chair sample. They fail with a clear message when
 # /usr/bin/chromium or node_modules/playwright-core is missing (make test installs both).
-add_test(NAME e2e_viewer
-         COMMAND node ${PROJECT_SOURCE_DIR}/tests/e2e/viewer.test.mjs $<TARGET_FILE:partsynth>
-                 ${PROJECT_BINARY_DIR}/e2e-artifacts)
-set_tests_properties(e2e_viewer PROPERTIES TIMEOUT 900 RESOURCE_LOCK browser)
+# Unit tests of the viewer's pure functions (node's test runner, no browser).
+add_test(NAME web_unit COMMAND node --test ${PROJECT_SOURCE_DIR}/tests/web/)
+# One browser test: node tests/e2e/SCRIPT PARTSYNTH_BINARY ARTIFACT_DIR, one at a time.
+function(partsynth_e2e_test name script artifacts)
+  add_test(NAME ${name}
+           COMMAND node ${PROJECT_SOURCE_DIR}/tests/e2e/${script} $<TARGET_FILE:partsynth>
+                   ${PROJECT_BINARY_DIR}/${artifacts})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 900 RESOURCE_LOCK browser)
+endfunction()
+partsynth_e2e_test(e2e_viewer viewer.test.mjs e2e-artifacts)
 # The co-analysis panels (feature color map, coanalyze job with progress, label painting by
 # click / shift-click / ctrl-click, save and reload) on a 12-chair sample.
-add_test(NAME e2e_coanalysis
-         COMMAND node ${PROJECT_SOURCE_DIR}/tests/e2e/coanalysis.test.mjs $<TARGET_FILE:partsynth>
-                 ${PROJECT_BINARY_DIR}/e2e-coanalysis-artifacts)
-set_tests_properties(e2e_coanalysis PROPERTIES TIMEOUT 900 RESOURCE_LOCK browser)
+partsynth_e2e_test(e2e_coanalysis coanalysis.test.mjs e2e-coanalysis-artifacts)
 # The editing and collection features of the viewer (copy, proxy, delete edge, upload, remove,
 # the parameterization job, fit options, gizmo modes, error messages) on a 40-chair sample.
-add_test(NAME e2e_viewer_edit
-         COMMAND node ${PROJECT_SOURCE_DIR}/tests/e2e/viewer_edit.test.mjs $<TARGET_FILE:partsynth>
-                 ${PROJECT_BINARY_DIR}/e2e-edit-artifacts)
-set_tests_properties(e2e_viewer_edit PROPERTIES TIMEOUT 900 RESOURCE_LOCK browser)
-# The Remix panel: a remix job with progress, the grid of thumbnails, opening a shape in the session.
-add_test(NAME e2e_remix
-         COMMAND node ${PROJECT_SOURCE_DIR}/tests/e2e/remix.test.mjs $<TARGET_FILE:partsynth>
-                 ${PROJECT_BINARY_DIR}/e2e-remix-artifacts)
-set_tests_properties(e2e_remix PROPERTIES TIMEOUT 900 RESOURCE_LOCK browser)
+partsynth_e2e_test(e2e_viewer_edit viewer_edit.test.mjs e2e-edit-artifacts)
+# The Remix panel: a remix job with progress, the grid of thumbnails, opening a shape in the
+# session, cancelling a long remix.
+partsynth_e2e_test(e2e_remix remix.test.mjs e2e-remix-artifacts)
+# The first look at the viewer: layout at 1280×860, one drag = one undo step, no missing glyph.
+partsynth_e2e_test(e2e_viewer_basics viewer_basics.test.mjs e2e-basics-artifacts)
+# 10,000 tiny analyzed shapes: the virtualized list, the last shape, the paged API, explore.
+partsynth_e2e_test(e2e_scale scale.test.mjs e2e-scale-artifacts)
 # The documentation's ```sh command blocks, run in order in a fresh folder laid out like a fresh
 # clone (tests/docs/run_doc_commands.py): README.md and the docs/*.md that have runnable blocks
 # (docs/API.md describes HTTP requests, not command lines).

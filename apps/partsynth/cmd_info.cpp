@@ -30,7 +30,6 @@ struct LabelStats {
 int run_info(const InfoSettings& s) {
   Database db = Database::open(s.db);
   const LabelSet labels = db.labels();
-  const auto rows = db.list_shapes();
   std::vector<LabelStats> stats(labels.size());
   long total_faces = 0, total_vertices = 0, unlabeled_faces = 0;
   nlohmann::json shapes_json = nlohmann::json::array();
@@ -40,19 +39,21 @@ int run_info(const InfoSettings& s) {
     analysis = load_analysis(db);
   } catch (const UsageError&) {
   }
-  Progress progress("info", static_cast<long>(rows.size()));
-  for (size_t si = 0; si < rows.size(); ++si) {
-    const auto& row = rows[si];
-    const Shape shape = db.load_shape(row.name);
-    total_faces += shape.num_faces();
-    total_vertices += shape.mesh.num_vertices();
-    // Parts as `analyze` has them — intersecting same-label parts merged (thesis §4.3.1) —
-    // from the stored analysis when there is one, else computed the same way.
+  // Labels and components only (Database::list_shape_labels): no mesh is read when the database
+  // is analyzed. Without an analysis the parts per label are computed as `analyze` makes them —
+  // intersecting same-label parts merged (thesis §4.3.1) — which needs each shape's geometry.
+  const auto shapes = db.list_shape_labels();
+  Progress progress("info", static_cast<long>(shapes.size()));
+  for (size_t si = 0; si < shapes.size(); ++si) {
+    const Database::ShapeLabels& sl = shapes[si];
+    const auto& row = sl.row;
+    total_faces += row.num_faces;
+    total_vertices += row.num_vertices;
     const std::vector<PartNode> parts =
-        analysis ? analysis->graphs[si].parts : shape_graph_parts(shape);
+        analysis ? analysis->graphs[si].parts : shape_graph_parts(db.load_shape(row.name));
     std::vector<long> faces_of(labels.size(), 0), parts_of(labels.size(), 0);
-    for (Eigen::Index f = 0; f < shape.labels.size(); ++f) {
-      const int l = shape.labels[f];
+    for (Eigen::Index f = 0; f < sl.labels.size(); ++f) {
+      const int l = sl.labels[f];
       if (l < 0 || l >= labels.size())
         ++unlabeled_faces;
       else
@@ -60,6 +61,8 @@ int run_info(const InfoSettings& s) {
     }
     for (const PartNode& p : parts)
       if (p.label >= 0 && p.label < labels.size()) parts_of[p.label] += 1;
+    Shape components;  // for Shape::num_components
+    components.components = sl.components;
     nlohmann::json parts_json = nlohmann::json::object();
     for (int l = 0; l < labels.size(); ++l) {
       if (parts_of[l] == 0) continue;
@@ -70,9 +73,9 @@ int run_info(const InfoSettings& s) {
     }
     shapes_json.push_back({{"name", row.name},
                            {"source", row.source_path},
-                           {"faces", shape.num_faces()},
-                           {"vertices", shape.mesh.num_vertices()},
-                           {"components", shape.num_components()},
+                           {"faces", row.num_faces},
+                           {"vertices", row.num_vertices},
+                           {"components", components.num_components()},
                            {"parts", static_cast<long>(parts.size())},
                            {"parts_per_label", parts_json}});
     if (analysis) {
@@ -101,7 +104,7 @@ int run_info(const InfoSettings& s) {
     nlohmann::json j = {{"database", s.db.string()},
                         {"schema_version", Database::k_schema_version},
                         {"family", db.meta("family").value_or("")},
-                        {"shapes", rows.size()},
+                        {"shapes", shapes.size()},
                         {"faces", total_faces},
                         {"vertices", total_vertices},
                         {"unlabeled_faces", unlabeled_faces},
@@ -117,7 +120,7 @@ int run_info(const InfoSettings& s) {
     std::printf("%s\n", j.dump(2).c_str());
     return k_ok;
   }
-  std::printf("%s: %zu shapes, %ld faces, %ld vertices", s.db.string().c_str(), rows.size(),
+  std::printf("%s: %zu shapes, %ld faces, %ld vertices", s.db.string().c_str(), shapes.size(),
               total_faces, total_vertices);
   if (auto fam = db.meta("family")) std::printf(", family %s", fam->c_str());
   std::printf("\n\n%-16s %8s %10s %8s %12s\n", "label", "shapes", "faces", "parts",

@@ -68,7 +68,7 @@ void print_table(const Relation& r, const LabelSet& labels, bool covariance) {
 
 int run_relations(const RelationsSettings& s) {
   Database db = Database::open(s.db);
-  const CollectionAnalysis a = load_analysis(db);
+  const CollectionAnalysis a = load_relations(db);  // no per-shape graph, no mesh
   const LabelSet labels = db.labels();
   if (!s.plot_dir.empty()) {
     std::filesystem::create_directories(s.plot_dir);
@@ -93,14 +93,14 @@ int run_relations(const RelationsSettings& s) {
       arr.push_back(std::move(j));
     }
     nlohmann::json out = {{"database", s.db.string()},
-                          {"shapes", a.graphs.size()},
+                          {"shapes", a.shape_names.size()},
                           {"standardized", a.standardized},
                           {"relations", arr}};
     std::printf("%s\n", out.dump(2).c_str());
     return k_ok;
   }
   if (s.plot_dir.empty() || s.covariance) {
-    std::printf("%s: %zu shapes, %zu relations\n", s.db.string().c_str(), a.graphs.size(),
+    std::printf("%s: %zu shapes, %zu relations\n", s.db.string().c_str(), a.shape_names.size(),
                 a.relations.size());
     for (const Relation& r : a.relations) print_table(r, labels, s.covariance);
   }

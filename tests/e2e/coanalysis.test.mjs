@@ -263,10 +263,12 @@ async function scenario(context, url) {
   // Unsaved paint survives switching to another shape and back.
   const paintedShape = s.shapeName;
   const other = coll1.shapes.find((x) => x.name !== paintedShape);
+  await H(page, (n) => window.partsynth.revealShape(n), other.name); // the list is virtualized
   await page.locator(`#shape-list li[data-name="${other.name}"]`).click();
   await poll(async () => (await snap(page)).shapeName === other.name && (await snap(page)).labels?.length === other.faces, { what: `shape ${other.name} in the view` });
   await idle(page);
   check((await page.locator('#paint-state').textContent()).includes(paintedShape), `switched to ${other.name}; the panel lists ${paintedShape} as unsaved`);
+  await H(page, (n) => window.partsynth.revealShape(n), paintedShape); // the list is virtualized
   await page.locator(`#shape-list li[data-name="${paintedShape}"]`).click();
   await poll(async () => (await snap(page)).shapeName === paintedShape && JSON.stringify((await snap(page)).labels) === JSON.stringify(painted),
     { what: `the unsaved paint of ${paintedShape} back` });

@@ -132,10 +132,11 @@ export async function poll(fn, { timeoutMs = 20000, intervalMs = 50, what = 'con
  * returns the helpers: ok / check (counted; check throws a Failure), shot (numbered screenshot in
  * the artifact folder), H (page.evaluate), idle (waits for window.partsynth ready and not busy),
  * and start(scenario): a `count`-chair sample imported and analyzed, `partsynth serve` on a free
- * port, headless Chromium, then `scenario(context, url, collection)`; on failure a screenshot and
+ * port (or the database `collection(bin)` makes: {dir, db, seconds}), headless Chromium, then
+ * `scenario(context, url, collection)`; on failure a screenshot and
  * the server log's tail; everything removed afterwards; exit code 0 / 1 with a summary line.
  */
-export function browserTest({ name, artifacts: defaultArtifacts, count = 400 }) {
+export function browserTest({ name, artifacts: defaultArtifacts, count = 400, collection = null }) {
   const bin = path.resolve(process.argv[2] || process.env.PARTSYNTH_BIN || path.join(ROOT, 'build/apps/partsynth/partsynth'));
   const artifacts = path.resolve(process.argv[3] || process.env.PARTSYNTH_E2E_ARTIFACTS || path.join(ROOT, defaultArtifacts));
   let step = 0;
@@ -151,6 +152,16 @@ export function browserTest({ name, artifacts: defaultArtifacts, count = 400 }) 
     return file;
   };
   const H = (page, expr, arg) => page.evaluate(expr, arg);
+  /** The context's page at `url`, ready and idle; `errors` collects its page and console errors. */
+  const openPage = async (context, url) => {
+    const page = context.pages()[0] || await context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(String(e)));
+    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    await page.goto(url);
+    await idle(page);
+    return { page, errors };
+  };
   const idle = (page, what = 'the viewer to be idle') =>
     poll(() => H(page, () => window.partsynth.ready && !window.partsynth.busy), { what, timeoutMs: 30000 });
 
@@ -159,7 +170,7 @@ export function browserTest({ name, artifacts: defaultArtifacts, count = 400 }) 
     if (!fs.existsSync(bin)) throw new Failure(`partsynth binary not found: ${bin}`);
     fs.rmSync(artifacts, { recursive: true, force: true });
     fs.mkdirSync(artifacts, { recursive: true });
-    const coll = makeCollection(bin, { count });
+    const coll = collection ? collection(bin) : makeCollection(bin, { count });
     console.log(`collection: ${coll.db} (sample + import + analyze ${coll.seconds.toFixed(1)} s)`);
     const server = await startServer(bin, coll.db);
     console.log(`server: ${server.url}`);
@@ -186,5 +197,5 @@ export function browserTest({ name, artifacts: defaultArtifacts, count = 400 }) 
     console.error(`${name} FAILED: ${e instanceof Failure ? e.message : e.stack || e}`);
     process.exit(1);
   });
-  return { bin, artifacts, ok, check, shot, H, idle, start };
+  return { bin, artifacts, ok, check, shot, H, idle, openPage, start };
 }

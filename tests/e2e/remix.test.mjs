@@ -2,24 +2,20 @@
 // Browser test of the viewer's Remix panel (web/js/panels/remix.js) against a real `partsynth
 // serve` on a 40-chair sample: the remix runs as a server job with its progress shown, the kept
 // shapes appear as a grid of thumbnails with their sources, "open" replays a shape's script in the
-// session (the session's export is the remix's GLB byte for byte), and the session goes on (undo).
+// session (the session's export is the remix's GLB byte for byte), and the session goes on (undo);
+// Cancel stops a long remix job (DELETE /api/jobs/{id}) and the panel can run another.
 //
 // Usage: node tests/e2e/remix.test.mjs PARTSYNTH_BINARY [ARTIFACT_DIR]
 import { browserTest, poll } from './lib.mjs';
 
-const { check, shot, H, idle, start } =
+const { check, shot, H, idle, openPage, start } =
   browserTest({ name: 'e2e_remix', artifacts: 'build/e2e-remix-artifacts', count: 40 });
 const apiGet = (page, url) => H(page, (u) => fetch(u).then((r) => r.json()), url);
 const apiBytes = (page, url) => H(page, (u) => fetch(u).then((r) => r.arrayBuffer())
   .then((b) => Array.from(new Uint8Array(b)).join(',')), url);
 
 async function scenario(context, url) {
-  const page = context.pages()[0] || await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(String(e)));
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  await page.goto(url);
-  await idle(page);
+  const { page, errors } = await openPage(context, url);
   await page.locator('#panel-remix summary').click();
   await page.fill('#remix-count', '3');
   await page.fill('#remix-seed', '2');
@@ -50,6 +46,26 @@ async function scenario(context, url) {
   check(state.can_undo && state.shape.parts.some((p) => p.origin.exchanged),
     `the opened shape is a session shape with exchanged parts (history ${state.history})`);
   await shot(page, 'remix-opened');
+
+  // A long remix, cancelled from the panel: the job ends "cancelled", the grid keeps the last
+  // remix's shapes, Remix can run again.
+  await page.fill('#remix-count', '500');
+  const longJob = page.waitForResponse((r) => r.request().method() === 'POST' && /\/api\/jobs$/.test(r.url()));
+  await page.locator('#remix-run').click();
+  const { job: longId } = await (await longJob).json();
+  await poll(() => page.locator('#remix-cancel').isVisible(), { what: 'the Cancel button while the remix runs' });
+  check(await page.locator('#remix-run').isDisabled(), 'Remix is disabled while a remix runs; Cancel is shown');
+  const cancelled = page.waitForRequest((r) => r.method() === 'DELETE' && r.url().endsWith(`/api/jobs/${longId}`));
+  await page.locator('#remix-cancel').click();
+  await cancelled;
+  await poll(() => H(page, () => /cancelled/.test(document.getElementById('remix-message').textContent)),
+    { what: 'the panel to report the cancel', timeoutMs: 60000 });
+  const ended = await apiGet(page, `/api/jobs/${longId}`);
+  check(ended.state === 'cancelled', `Cancel sent DELETE /api/jobs/${longId}: the job is ${ended.state} (${ended.message})`);
+  check(!(await page.locator('#remix-cancel').isVisible()) && !(await page.locator('#remix-run').isDisabled()) &&
+    await H(page, () => document.querySelectorAll('#remix-grid .remix-card').length) === 3,
+    'after the cancel: Cancel hidden, Remix enabled, the previous grid kept');
+  await shot(page, 'remix-cancelled');
   check(errors.length === 0, `no page errors${errors.length ? ': ' + errors.join(' | ') : ''}`);
 }
 

@@ -45,6 +45,7 @@ async function scenario(context, url, sample) {
   const lab = Object.fromEntries(coll.labels.map((l) => [l.name, l.index]));
   const target = coll.shapes.find((s) => s.index > 0 && [lab.back, lab.seat, lab.legs].every((l) => s.labels.includes(l)) && !s.labels.includes(lab.arm));
   check(!!target, `a chair with back, seat and legs: ${target?.name}`);
+  check(await H(page, (n) => window.partsynth.revealShape(n), target.name), `the list scrolls to ${target.name}`);
   await page.locator(`#shape-list li[data-name="${target.name}"]`).scrollIntoViewIfNeeded();
   await page.locator(`#shape-list li[data-name="${target.name}"]`).click();
   await poll(() => H(page, (n) => window.partsynth.state?.shape?.origin_shape === n, target.name), { what: `shape ${target.name}` });

@@ -97,6 +97,7 @@ async function scenario(context, url, coll) {
   const lab = Object.fromEntries(c0.labels.map((l) => [l.name, l.index]));
   const target = c0.shapes.find((s) => s.index > 0 && [lab.back, lab.seat, lab.legs].every((l) => s.labels.includes(l)) && !s.labels.includes(lab.arm));
   check(!!target, `collection of ${c0.shapes.length} shapes; chair ${target?.name} has back, seat and legs`);
+  await H(page, (n) => window.partsynth.revealShape(n), target.name); // the list is virtualized
   await page.locator(`#shape-list li[data-name="${target.name}"]`).click();
   await poll(() => H(page, (n) => window.partsynth.state?.shape?.origin_shape === n, target.name), { what: `shape ${target.name}` });
   await idle(page);
@@ -275,7 +276,7 @@ async function scenario(context, url, coll) {
   const upload = path.join(coll.dir, 'uploaded_chair.obj');
   fs.copyFileSync(donorFile, upload);
   await page.locator('#add-shape-file').setInputFiles(upload);
-  await poll(() => H(page, () => !!document.querySelector('#shape-list li[data-name="uploaded_chair"]')), { what: 'the uploaded shape in the list' });
+  await poll(() => H(page, () => window.partsynth.revealShape('uploaded_chair') && !!document.querySelector('#shape-list li[data-name="uploaded_chair"]')), { what: 'the uploaded shape in the list' });
   await idle(page);
   let c1 = await apiGet(page, '/api/collection');
   const added = c1.shapes.find((s) => s.name === 'uploaded_chair');
@@ -309,13 +310,14 @@ async function scenario(context, url, coll) {
   // ---------------------------------------------------------------- remove shape
   // An early shape: the shapes after it move up one index in the collection, not in the analysis.
   const removeName = c0.shapes.find((x) => x.index >= 2 && x.name !== target.name).name;
+  await H(page, (n) => window.partsynth.revealShape(n), removeName);
   await page.locator(`#shape-list li[data-name="${removeName}"]`).scrollIntoViewIfNeeded();
   await page.locator(`#shape-list li[data-name="${removeName}"]`).click();
   await idle(page);
   check(await page.locator(`#shape-list li[data-name="${removeName}"].selected`).count() === 1 && !(await page.locator('#remove-shape').isDisabled()),
     `${removeName} is highlighted in the list; Remove is enabled`);
   await page.locator('#remove-shape').click();
-  await poll(() => H(page, (n) => !document.querySelector(`#shape-list li[data-name="${n}"]`), removeName), { what: 'the removed shape gone from the list' });
+  await poll(() => H(page, (n) => !window.partsynth.revealShape(n) && !document.querySelector(`#shape-list li[data-name="${n}"]`), removeName), { what: 'the removed shape gone from the list' });
   await idle(page);
   const c2 = await apiGet(page, '/api/collection');
   check(!c2.shapes.some((s) => s.name === removeName) && c2.shapes.length === c1.shapes.length - 1 &&

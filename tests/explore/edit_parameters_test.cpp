@@ -229,5 +229,30 @@ TEST(Session, UndoRedoRestoresStates) {
   EXPECT_FALSE(s.can_redo());
 }
 
+TEST(Session, MergeLastMakesSeveralEditsOneUndoStep) {
+  const auto ctx = tables();
+  Session s(ctx);
+  s.select_shape("table_2");
+  s.select_edge("legs", "seat");
+  const Eigen::VectorXd y0 = s.shape().parameters[s.selection()->edge];
+  const long added = s.states_added();
+  for (int i = 1; i <= 5; ++i) s.set_parameters(y0.array() + 0.002 * i);
+  const Eigen::VectorXd y5 = s.shape().parameters[s.selection()->edge];
+  EXPECT_EQ(s.states_added(), added + 5);
+  EXPECT_EQ(s.history_size(), 7);
+  s.merge_last(4);  // the last state replaces the four before it
+  EXPECT_EQ(s.history_size(), 3);
+  EXPECT_EQ(s.cursor(), 2);
+  EXPECT_NEAR((s.shape().parameters[s.selection()->edge] - y5).norm(), 0.0, 0.0);
+  ASSERT_TRUE(s.undo());  // straight back to the edge selection
+  EXPECT_NEAR((s.shape().parameters[s.selection()->edge] - y0).norm(), 0.0, 0.0);
+  EXPECT_EQ(s.state().action, "select edge legs:seat");
+  ASSERT_TRUE(s.redo());
+  s.merge_last(10);  // at most every state before the current one
+  EXPECT_EQ(s.history_size(), 1);
+  EXPECT_FALSE(s.can_undo());
+  EXPECT_EQ(s.states_added(), added + 5);
+}
+
 }  // namespace
 }  // namespace partsynth

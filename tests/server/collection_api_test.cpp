@@ -82,6 +82,39 @@ TEST(CollectionApi, DescribesShapesLabelsAndRelations) {
   EXPECT_GT(explorable, 0);
 }
 
+TEST(CollectionApi, ShapesArePagedWithTheirTotal) {
+  TestServer srv(testing::sample_db(true));
+  const json all = body_json(srv.client().Get("/api/collection"));
+  ASSERT_EQ(all["shapes"].size(), 30u);
+  EXPECT_EQ(all["shape_count"], 30);
+  // Pages of 7 cover the collection answer's entries exactly, in order, the last one short.
+  json joined = json::array();
+  for (int offset = 0; offset < 30; offset += 7) {
+    const json page =
+        body_json(srv.client().Get("/api/shapes?offset=" + std::to_string(offset) + "&limit=7"));
+    EXPECT_EQ(page["total"], 30);
+    EXPECT_EQ(page["offset"], offset);
+    EXPECT_EQ(page["limit"], 7);
+    EXPECT_EQ(page["shapes"].size(), static_cast<size_t>(std::min(7, 30 - offset)));
+    for (const json& s : page["shapes"]) joined.push_back(s);
+  }
+  EXPECT_EQ(joined, all["shapes"]);
+  // Defaults (offset 0, limit 100) and a page past the end.
+  const json first = body_json(srv.client().Get("/api/shapes"));
+  EXPECT_EQ(first["limit"], 100);
+  EXPECT_EQ(first["shapes"], all["shapes"]);
+  const json past = body_json(srv.client().Get("/api/shapes?offset=40&limit=5"));
+  EXPECT_EQ(past["total"], 30);
+  EXPECT_TRUE(past["shapes"].empty());
+  // Bad parameters: 400 naming the parameter.
+  for (const std::string q : {"limit=0", "limit=1001", "limit=ten", "offset=-1", "offset=1e3"}) {
+    const auto r = srv.client().Get("/api/shapes?" + q);
+    ASSERT_TRUE(r) << q;
+    EXPECT_EQ(r->status, 400) << q;
+    EXPECT_NE(r->body.find(q.substr(0, q.find('='))), std::string::npos) << r->body;
+  }
+}
+
 TEST(CollectionApi, UnanalyzedDatabaseIsServed) {
   TestServer srv(testing::sample_db(false));
   const json j = body_json(srv.client().Get("/api/collection"));

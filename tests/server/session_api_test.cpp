@@ -259,3 +259,57 @@ TEST(SessionApi, FailingStepKeepsTheEarlierSteps) {
 
 }  // namespace
 }  // namespace partsynth::server_test
+
+namespace partsynth::server_test {
+namespace {
+
+/// A slider step sent as the viewer sends it during a drag: with header X-Gesture.
+json gesture_step(httplib::Client& c, const std::string& id, double value, const std::string& gesture,
+                  int status = 200) {
+  const json body = {{"steps",
+                      {{{"op", "set_parameters"}, {"values", {value}}},
+                       {{"op", "best_fit"}, {"k", 3}}}}};
+  const auto r = c.Post(("/api/sessions/" + id + "/steps").c_str(),
+                        httplib::Headers{{"X-Gesture", gesture}}, body.dump(), "application/json");
+  EXPECT_TRUE(r);
+  if (!r) return nullptr;
+  EXPECT_EQ(r->status, status) << r->body;
+  return body_json(r);
+}
+
+TEST(SessionApi, OneGestureIsOneUndoStep) {
+  TestServer srv(testing::sample_db(true));
+  auto& c = srv.client();
+  const std::string id = new_session(c);
+  steps(c, id, {{"op", "select_shape"}, {"shape", "chairs_0003"}});
+  const json edge = steps(c, id, {{"op", "select_edge"}, {"edge", "legs:seat"}});
+  const int before = edge["state"]["history"];
+  // Nine moves of one drag: one history entry, holding the last values.
+  json last;
+  for (int i = 1; i <= 9; ++i) last = gesture_step(c, id, 0.1 * i, "drag-1");
+  EXPECT_EQ(last["state"]["history"], before + 1);
+  EXPECT_EQ(last["state"]["actions"].back(), "set parameters 0.9");
+  // A second drag is a second entry; a step without the header between two requests of one
+  // gesture ends it.
+  gesture_step(c, id, -0.2, "drag-2");
+  const json second = gesture_step(c, id, -0.3, "drag-2");
+  EXPECT_EQ(second["state"]["history"], before + 2);
+  steps(c, id, {{"op", "set_parameters"}, {"values", {0.0}}});
+  const json after = gesture_step(c, id, 0.4, "drag-2");
+  EXPECT_EQ(after["state"]["history"], before + 4);
+  // Undo goes back past the whole first drag to the edge selection.
+  for (int i = 0; i < 3; ++i) steps(c, id, {{"op", "undo"}});
+  const json undone = steps(c, id, {{"op", "undo"}});
+  EXPECT_EQ(undone["state"]["cursor"], before - 1);
+  EXPECT_EQ(undone["state"]["actions"][before - 1], edge["state"]["actions"].back());
+  // An undo in between: the next request of the same gesture is a new entry, the redo tail goes.
+  steps(c, id, {{"op", "redo"}});
+  const json branched = gesture_step(c, id, 0.7, "drag-2");
+  EXPECT_EQ(branched["state"]["history"], before + 2);
+  // Not an id: 400, nothing run.
+  const json bad = gesture_step(c, id, 0.1, std::string(65, 'a'), 400);
+  EXPECT_NE(bad["error"].get<std::string>().find("X-Gesture"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace partsynth::server_test

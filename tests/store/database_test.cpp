@@ -407,3 +407,30 @@ TEST(Database, TwoConnectionsSeeEachOthersCommits) {
   b.put_result("s", "tiny", "x", "y", "z");
   EXPECT_EQ(a.get_result("s", "tiny", "x", "y"), "z");
 }
+
+TEST(Database, ListShapeLabelsReadsLabelsAndComponentsWithoutTheMesh) {
+  Database db = fresh_db();
+  Shape a = tiny_shape("a"), b = tiny_shape("b");
+  b.labels << 2, -1;
+  b.components << 7, 3;
+  db.put_shape(a);
+  db.put_shape(b);
+  const std::string file = db.path().string();
+  // The mesh of "a" is unreadable (a wrong-size vertex blob): the labels-only read never decodes it.
+  raw_sql(file, "UPDATE shapes SET vertices = substr(vertices, 1, 40) WHERE name = 'a'");
+  const auto all = db.list_shape_labels();
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[0].row.name, "a");
+  EXPECT_EQ(all[0].row.num_faces, 2);
+  EXPECT_EQ(all[0].labels, a.labels);
+  EXPECT_EQ(all[0].components, a.components);
+  EXPECT_EQ(all[1].row.name, "b");
+  EXPECT_EQ(all[1].row.id, db.find_shape("b")->id);
+  EXPECT_EQ(all[1].labels, (Eigen::VectorXi(2) << 2, -1).finished());
+  EXPECT_EQ(all[1].components, (Eigen::VectorXi(2) << 7, 3).finished());
+  // A labels blob of the wrong size names the shape and the column.
+  raw_sql(file, "UPDATE shapes SET labels = x'01000000' WHERE name = 'b'");
+  EXPECT_THAT(error_of([&] { db.list_shape_labels(); }),
+              AllOf(HasSubstr(file), HasSubstr("shape b"), HasSubstr("labels"),
+                    HasSubstr("4 bytes, expected 8")));
+}

@@ -1,7 +1,7 @@
 // Every kept shape of a small remix, recomputed from the GLB it was written to and checked against
 // each criterion independently of the remix's own code paths (brute-force pair loops instead of
 // OBB trees, a support-function test instead of the convex hull, the covariance's inverse instead
-// of its factorisation); the scripts replay to the same GLB through `partsynth synth`; remixes are
+// of its factorisation, the relations' features from the file's own shape graph); the scripts replay to the same GLB through `partsynth synth`; remixes are
 // deterministic per seed whatever the batch size; the CLI writes a complete folder or nothing.
 #include <unistd.h>
 #include <gtest/gtest.h>
@@ -18,8 +18,10 @@
 #include "partsynth/geometry/obb.h"
 #include "partsynth/geometry/point_triangle_distance.h"
 #include "partsynth/geometry/triangle_intersection.h"
+#include "partsynth/graph/build_shape_graph.h"
 #include "partsynth/graph/find_symmetry.h"
 #include "partsynth/io/mesh_file.h"
+#include "partsynth/param/collection_analysis.h"
 #include "partsynth/store/database.h"
 #include "partsynth/synth/remix/remix.h"
 #include "partsynth/synth/remix/remix_report.h"
@@ -167,6 +169,10 @@ double brute_chamfer(const Eigen::MatrixXd& A, double da, const Eigen::MatrixXd&
   return 0.5 * (one_way(A, B) + one_way(B, A)) / std::max(da, db);
 }
 
+/// How far a Mahalanobis distance recomputed from the written GLB may differ from the remix's own:
+/// the file stores float vertices, and its parts' OBBs are fitted anew to them.
+constexpr double k_relation_tolerance = 1e-3;
+
 double diagonal_of(const Mesh& m) {
   return (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm();
 }
@@ -214,20 +220,37 @@ TEST(RemixGlb, EveryKeptShapePassesEachCriterionRecomputedFromItsFile) {
     const double margin = brute_margin(g.mesh, t.ground_tolerance);
     EXPECT_GE(margin, t.stand_margin - 1e-6);
     EXPECT_NEAR(margin, checks["standing"]["value"].get<double>(), 1e-4);
-    // relations: every edge within the Mahalanobis bound, recomputed from its features.
+    // relations: every edge's features (d_y, d_xz, θ, s) recomputed from the GLB's geometry —
+    // the shape graph `analyze` would build from the file (parts, OBBs, contacts) — and its
+    // Mahalanobis distance within the bound; remix.json's numbers are only compared with it.
+    const Shape file_shape = read_mesh_file(file).shape;
+    AnalysisOptions analysis;
+    analysis.features = ctx->features;
+    const ShapeGraph file_graph = build_shape_graph(file_shape, analysis.graph_options());
+    const std::vector<Eigen::Vector4d> file_x = edge_features(file_graph, ctx->features);
+    const auto component_of = [&](int part) {
+      return file_shape.components[file_graph.parts[static_cast<size_t>(part)].faces.front()];
+    };
     for (const json& e : checks["relations"]["detail"]) {
       ASSERT_FALSE(e["relation"].is_null());
-      const int rel = ctx->analysis.find_relation(
-          ctx->label_index(e["relation"].get<std::string>().substr(0, e["relation"].get<std::string>().find('-'))),
-          ctx->label_index(e["relation"].get<std::string>().substr(e["relation"].get<std::string>().find('-') + 1)));
+      const std::string name = e["relation"].get<std::string>();
+      const int rel = ctx->analysis.find_relation(ctx->label_index(name.substr(0, name.find('-'))),
+                                                  ctx->label_index(name.substr(name.find('-') + 1)));
       ASSERT_GE(rel, 0);
+      const auto parts = std::minmax(e["parts"][0].get<int>(), e["parts"][1].get<int>());
+      int k = -1;
+      for (size_t i = 0; i < file_graph.adjacency.size(); ++i)
+        if (std::minmax(component_of(file_graph.adjacency[i].p),
+                        component_of(file_graph.adjacency[i].q)) == parts)
+          k = static_cast<int>(i);
+      ASSERT_GE(k, 0) << "the file's parts " << parts.first << ", " << parts.second
+                      << " are not adjacent in its shape graph";
       const Relation& R = ctx->analysis.relations[static_cast<size_t>(rel)];
-      Eigen::Vector4d x;
-      for (int k = 0; k < 4; ++k) x[k] = e["features"][k].get<double>();
+      const Eigen::Vector4d x = file_x[static_cast<size_t>(k)];
       const Eigen::Matrix4d inv = (R.covariance + 1e-4 * Eigen::Matrix4d::Identity()).inverse();
       const double d = std::sqrt((x - R.mean).dot(inv * (x - R.mean)));
-      EXPECT_LE(d, t.mahalanobis);
-      EXPECT_NEAR(d, e["distance"].get<double>(), 1e-6);
+      EXPECT_LE(d, t.mahalanobis + k_relation_tolerance) << name << " " << e["parts"].dump();
+      EXPECT_NEAR(d, e["distance"].get<double>(), k_relation_tolerance) << name << " " << e["parts"].dump();
     }
     // symmetry: the symmetric pairs are found again on the file's parts.
     std::vector<PartNode> nodes(g.parts.size());

@@ -86,11 +86,13 @@ const collectionPanel = new CollectionPanel({
   onAdd: (file) => addShape(file),
   onRemove: (s) => removeShape(s),
 });
+/** Scroll the (virtualized) collection list to a shape's row: false when no row shows it. */
+hook.revealShape = (name) => collectionPanel.reveal(name);
 
 const explore = new ExplorePanel({
   onPickP: (p) => pickPart(p),
   onPickQ: (q) => selectEdge(ui.p, q),
-  onSlide: (values) => slide(values),
+  onSlide: (values, gesture) => slide(gesture),
   onFitOptions: () => refreshFits(),
   onChooseFit: (i) => chooseFit(i),
   onSelectFit: () => exchange(),
@@ -365,8 +367,11 @@ function bestFitStep() {
   return { op: 'best_fit', ...explore.fitOptions() };
 }
 
-/** A slider move: coalesced, at most one request in flight, the latest values win. */
-async function slide() {
+/**
+ * A slider move: coalesced, at most one request in flight, the latest values win. The moves of
+ * one drag carry its `gesture` id: the server keeps them as one undo step.
+ */
+async function slide(gesture = null) {
   const tInput = performance.now();
   lastSlide = tInput;
   thumbs.noteActivity();
@@ -376,7 +381,8 @@ async function slide() {
     const res = await session.runLatest('slide', () => {
       sent = { values: explore.sliderValues(), t: performance.now() };
       // The answer carries the new best fit's mesh when the page does not have it yet.
-      return { steps: [{ op: 'set_parameters', values: sent.values }, bestFitStep()], headers: previewMeshHeader() };
+      const headers = { ...previewMeshHeader(), ...(gesture ? { 'X-Gesture': gesture } : {}) };
+      return { steps: [{ op: 'set_parameters', values: sent.values }, bestFitStep()], headers };
     });
     if (!res) return; // superseded by a newer move
     const tApplied = performance.now(); // the state is applied to the panels and the overlay

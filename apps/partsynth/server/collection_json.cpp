@@ -52,39 +52,56 @@ nlohmann::json relation_json(const CollectionContext& ctx, int r) {
 
 nlohmann::json build_collection_json(const Database& db, const CollectionContext* ctx,
                                      bool analysis_stale) {
-  const Collection c = db.load_collection();
+  // Labels only: no mesh is read (10,000 shapes answer in a fraction of a second).
+  const LabelSet label_set = db.labels();
   nlohmann::json labels = nlohmann::json::array();
-  for (int i = 0; i < c.labels.size(); ++i)
+  for (int i = 0; i < label_set.size(); ++i)
     labels.push_back({{"index", i},
-                      {"name", c.labels.names[static_cast<size_t>(i)]},
-                      {"color", color_hex(i < static_cast<int>(c.labels.colors.size())
-                                              ? c.labels.colors[static_cast<size_t>(i)]
+                      {"name", label_set.names[static_cast<size_t>(i)]},
+                      {"color", color_hex(i < static_cast<int>(label_set.colors.size())
+                                              ? label_set.colors[static_cast<size_t>(i)]
                                               : palette_color(i))}});
   nlohmann::json shapes = nlohmann::json::array();
-  for (size_t i = 0; i < c.shapes.size(); ++i) {
-    const Shape& s = c.shapes[i];
+  const std::vector<Database::ShapeLabels> stored = db.list_shape_labels();
+  for (size_t i = 0; i < stored.size(); ++i) {
+    const Database::ShapeLabels& s = stored[i];
     std::vector<int> present(s.labels.data(), s.labels.data() + s.labels.size());
     std::sort(present.begin(), present.end());
     present.erase(std::unique(present.begin(), present.end()), present.end());
+    const bool fully_labeled = present.empty() || present.front() >= 0;  // as Shape::fully_labeled
     std::erase(present, -1);
     shapes.push_back({{"index", i},
-                      {"name", s.name},
-                      {"faces", s.num_faces()},
-                      {"vertices", s.mesh.num_vertices()},
+                      {"name", s.row.name},
+                      {"faces", s.row.num_faces},
+                      {"vertices", s.row.num_vertices},
                       {"labels", present},
-                      {"fully_labeled", s.fully_labeled()}});
+                      {"fully_labeled", fully_labeled}});
   }
   nlohmann::json relations = nlohmann::json::array();
   if (ctx)
     for (int r = 0; r < static_cast<int>(ctx->analysis.relations.size()); ++r)
       relations.push_back(relation_json(*ctx, r));
   return {{"name", db.path().filename().string()},
-          {"family", c.family},
+          {"family", db.meta("family").value_or("")},
+          {"shape_count", shapes.size()},
           {"analyzed", ctx != nullptr},
           {"analysis_stale", analysis_stale},
           {"labels", labels},
           {"shapes", shapes},
           {"relations", relations}};
+}
+
+}  // namespace partsynth::server
+
+namespace partsynth::server {
+
+nlohmann::json shape_page_json(const nlohmann::json& collection, long offset, long limit) {
+  const nlohmann::json& shapes = collection.at("shapes");
+  const long total = static_cast<long>(shapes.size());
+  nlohmann::json page = nlohmann::json::array();
+  for (long i = std::min(offset, total); i < std::min(offset + limit, total); ++i)
+    page.push_back(shapes[static_cast<size_t>(i)]);
+  return {{"total", total}, {"offset", offset}, {"limit", limit}, {"shapes", page}};
 }
 
 }  // namespace partsynth::server

@@ -24,9 +24,14 @@ std::string color_hex(const Color& c);
 /// every score falls in the first bin.
 std::vector<double> score_density(const Relation& relation, int param, int bins = k_density_bins);
 
-/// The answer: {"name", "family", "analyzed", "analysis_stale", "labels", "shapes",
-/// "relations"}; relations come from `ctx` (none when null).
+/// The answer: {"name", "family", "shape_count", "analyzed", "analysis_stale", "labels",
+/// "shapes", "relations"}; relations come from `ctx` (none when null). Reads the shapes' labels,
+/// never their meshes (Database::list_shape_labels).
 nlohmann::json build_collection_json(const Database& db, const CollectionContext* ctx,
                                      bool analysis_stale);
+
+/// GET /api/shapes?offset=&limit=: {"total", "offset", "limit", "shapes"} with the entries
+/// [offset, offset + limit) of the collection answer's "shapes" (fewer at the end, none past it).
+nlohmann::json shape_page_json(const nlohmann::json& collection, long offset, long limit);
 
 }  // namespace partsynth::server

@@ -24,6 +24,19 @@ Database::ShapeRow shape_row(const Database& db, int index) {
   return rows[static_cast<size_t>(index)];
 }
 
+/// Query parameter `name` as a whole number in [lo, hi], `fallback` when absent.
+/// @throws HttpError 400 naming the parameter.
+long query_count(const httplib::Request& req, const char* name, long fallback, long lo, long hi) {
+  if (!req.has_param(name)) return fallback;
+  const std::string v = req.get_param_value(name);
+  if (v.empty() || v.size() > 9 || v.find_first_not_of("0123456789") != std::string::npos ||
+      std::stol(v) < lo || std::stol(v) > hi)
+    throw HttpError(400, std::string("?") + name + "= must be a whole number from " +
+                             std::to_string(lo) + " to " + std::to_string(hi) + ", not '" +
+                             v.substr(0, 20) + "'");
+  return std::stol(v);
+}
+
 /// Shape and label writes never overlap a job (it reads the shapes and writes its results for
 /// them in one transaction): 409 while one runs, and no job starts while the write lasts.
 using NoJob = JobRunner::Write;
@@ -131,6 +144,13 @@ void add_label(ServerState& state, const httplib::Request& req, httplib::Respons
 void add_collection_routes(Router& router, ServerState& state) {
   router.add("GET", "/api/collection", [&state](const httplib::Request&, httplib::Response& res) {
     send_json(res, state.collection.collection_json());
+  });
+  // The shapes a page at a time (docs/API.md "Shapes, paged"): a list of 10,000 shapes is read
+  // in pages of at most 1,000 entries.
+  router.add("GET", "/api/shapes", [&state](const httplib::Request& req, httplib::Response& res) {
+    const long offset = query_count(req, "offset", 0, 0, 999999999);
+    const long limit = query_count(req, "limit", 100, 1, 1000);
+    send_json(res, shape_page_json(state.collection.collection_json(), offset, limit));
   });
   router.add("GET", R"(/api/shapes/(\d+)/mesh)",
              [&state](const httplib::Request& req, httplib::Response& res) {

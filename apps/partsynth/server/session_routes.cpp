@@ -106,9 +106,15 @@ void run_steps(ServerState& state, const httplib::Request& req, httplib::Respons
   const bool want_mesh = req.has_header("X-Preview-Mesh");
   const std::set<int> have = want_mesh ? preview_have(req.get_header_value("X-Preview-Mesh"))
                                        : std::set<int>{};
+  const std::string gesture = req.get_header_value("X-Gesture");
+  if (gesture.size() > 64 ||
+      gesture.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") !=
+          std::string::npos)
+    throw HttpError(400, "X-Gesture must be an id of at most 64 letters, digits, '-' or '_'");
   const auto vs = find_session(state, req);
   std::lock_guard<std::mutex> lock(vs->mutex());
   const auto current = state.collection.context();
+  vs->begin_request(gesture);
   const SessionGeometry* before = geometry_of(vs->session());
   json results = json::array();
   std::string failure;
@@ -126,6 +132,7 @@ void run_steps(ServerState& state, const httplib::Request& req, httplib::Respons
                      .count();
     if (failed >= 0) break;
   }
+  vs->end_request();
   const auto t_state = std::chrono::steady_clock::now();
   json out = {{"results", results},
               {"state", vs->state_json()},

@@ -32,6 +32,13 @@ class ViewerSession {
   /// @throws UsageError as ScriptRunner::run_step.
   StepReport run_step(const ScriptStep& step, const std::shared_ptr<const CollectionContext>& current);
 
+  /// Around the steps of one request: `gesture` is its X-Gesture header ("" without). When a
+  /// request continues the gesture of the request before it on this session (same id, and
+  /// nothing changed the history in between), end_request merges the states it added with that
+  /// gesture's state into one history entry: a slider drag is one undo step (docs/API.md).
+  void begin_request(const std::string& gesture);
+  void end_request();
+
   /// The state of docs/API.md (GET /api/sessions/{id}): has_shape, can_undo, can_redo, history,
   /// cursor, actions (of every state in the history), shape (session_shape_to_json) and
   /// last_fits.
@@ -42,6 +49,19 @@ class ViewerSession {
   std::mutex mutex_;
   std::unique_ptr<Session> session_;
   std::unique_ptr<ScriptRunner> runner_;
+  /// The gesture of the last request, and the session's history as that request left it.
+  struct Gesture {
+    std::string id;
+    const Session* session = nullptr;
+    long states_added = 0;
+    int cursor = -1;
+    int history = 0;
+  };
+  Gesture last_gesture_;
+  std::string request_gesture_;
+  const Session* request_session_ = nullptr;
+  bool continues_gesture_ = false;
+  long added_before_ = 0;
 };
 
 class SessionStore {

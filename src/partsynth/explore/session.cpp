@@ -27,7 +27,15 @@ SessionState& Session::push(std::string action) {
   if (static_cast<int>(states_.size()) > std::max(options_.max_history, 1))
     states_.erase(states_.begin());
   cursor_ = static_cast<int>(states_.size()) - 1;
+  ++states_added_;
   return states_.back();
+}
+
+void Session::merge_last(int n) {
+  n = std::min(n, cursor_);
+  if (n <= 0) return;
+  states_.erase(states_.begin() + (cursor_ - n), states_.begin() + cursor_);
+  cursor_ -= n;
 }
 
 const EdgeSelection& Session::require_selection() const {
@@ -168,6 +176,7 @@ void Session::commit(SessionShape shape, std::optional<EdgeSelection> selection,
   if (states_.empty()) {
     states_.push_back({std::move(shape), selection, std::move(action)});
     cursor_ = 0;
+    ++states_added_;
     return;
   }
   SessionState& st = push(std::move(action));

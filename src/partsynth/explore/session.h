@@ -85,6 +85,15 @@ class Session {
   bool redo();
   /// Number of states in the history.
   int history_size() const { return static_cast<int>(states_.size()); }
+  /// Position of the current state in the history (−1 before a shape was selected).
+  int cursor() const { return cursor_; }
+  /// Number of states ever added to the history (dropped ones included): what a caller compares
+  /// to count the states a call added.
+  long states_added() const { return states_added_; }
+  /// The current state replaces the `n` states before it in the history (at most all of them),
+  /// so undo goes back past all of them at once: one continuous gesture — one slider drag, sent
+  /// as many set_parameters steps — is one undo step.
+  void merge_last(int n);
 
  private:
   SessionState& push(std::string action);
@@ -94,6 +103,7 @@ class Session {
   SessionOptions options_;
   std::vector<SessionState> states_;
   int cursor_ = -1;
+  long states_added_ = 0;
 };
 
 }  // namespace partsynth

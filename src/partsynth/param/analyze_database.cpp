@@ -160,15 +160,20 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
   return report;
 }
 
-CollectionAnalysis load_analysis(const Database& db) {
-  const auto rows = db.list_shapes();
-  // The relations record which per-shape settings they were computed with.
+namespace {
+
+/// The relations of the current analysis and the shapes' rows; `shash` receives the per-shape
+/// settings hash the graphs were stored with.
+CollectionAnalysis read_relations(const Database& db, const std::vector<Database::ShapeRow>& rows,
+                                  std::string& shash) {
   CollectionAnalysis a;
-  std::optional<std::string> blob;
   // analyze records the settings hash it used in the meta table.
-  const auto shash = db.meta("analysis_settings");
-  if (!shash) throw UsageError(db.path().string() + ": not analyzed yet (run `partsynth analyze`)");
-  blob = db.get_result(k_relations_stage, "", *shash, collection_hash(rows));
+  const auto stored_hash = db.meta("analysis_settings");
+  if (!stored_hash)
+    throw UsageError(db.path().string() + ": not analyzed yet (run `partsynth analyze`)");
+  shash = *stored_hash;
+  const std::optional<std::string> blob =
+      db.get_result(k_relations_stage, "", shash, collection_hash(rows));
   if (!blob)
     throw UsageError(db.path().string() +
                      ": the analysis is out of date (shapes changed); run `partsynth analyze`");
@@ -180,15 +185,29 @@ CollectionAnalysis load_analysis(const Database& db) {
   a.standardized = rel.at("standardized");
   for (const auto& r : rel.at("relations")) a.relations.push_back(relation_from_json(r));
   a.shape_names.reserve(rows.size());
+  for (const auto& r : rows) a.shape_names.push_back(r.name);
+  return a;
+}
+
+}  // namespace
+
+CollectionAnalysis load_analysis(const Database& db) {
+  const auto rows = db.list_shapes();
+  std::string shash;
+  CollectionAnalysis a = read_relations(db, rows, shash);
   a.graphs.resize(rows.size());
   a.features.resize(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
-    a.shape_names.push_back(rows[i].name);
-    auto g = db.get_result(k_graph_stage, rows[i].name, *shash, rows[i].content_hash);
+    auto g = db.get_result(k_graph_stage, rows[i].name, shash, rows[i].content_hash);
     if (!g) throw UsageError(db.path().string() + ": shape " + rows[i].name + " not analyzed");
     parse_shape_result(*g, a.graphs[i], a.features[i]);
   }
   return a;
+}
+
+CollectionAnalysis load_relations(const Database& db) {
+  std::string shash;
+  return read_relations(db, db.list_shapes(), shash);
 }
 
 }  // namespace partsynth

@@ -31,6 +31,11 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options,
 /// StoreError when a stored result cannot be read.
 CollectionAnalysis load_analysis(const Database& db);
 
+/// The stored relations alone: load_analysis without the per-shape graphs and features (left
+/// empty; shape_names is filled). One stored result is read instead of one per shape — what
+/// `partsynth relations` needs. @throws as load_analysis.
+CollectionAnalysis load_relations(const Database& db);
+
 /// Stage names in the result table.
 inline constexpr const char* k_graph_stage = "graph";
 inline constexpr const char* k_relations_stage = "relations";

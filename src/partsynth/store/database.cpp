@@ -227,6 +227,15 @@ struct Database::Impl {
     throw StoreError(file() + ": shape " + shape + ": " + column + ": " + problem);
   }
 
+  /// StoreError unless blob `column` of shape `shape` has `expected` bytes (`count` items).
+  void expect_blob_size(const std::string& shape, std::string_view blob, const char* column,
+                        int64_t expected, const char* count_name, int64_t count) const {
+    if (static_cast<int64_t>(blob.size()) != expected)
+      corrupt(shape, column,
+              "blob has " + std::to_string(blob.size()) + " bytes, expected " +
+                  std::to_string(expected) + " (" + count_name + " " + std::to_string(count) + ")");
+  }
+
   Database::ShapeRow read_row(const Statement& q) const {
     Database::ShapeRow r;
     r.id = q.column_int64(0);
@@ -251,11 +260,7 @@ struct Database::Impl {
       corrupt(s.name, "num_faces", "invalid count " + std::to_string(nf));
     auto expect_size = [&](std::string_view blob, const char* column, int64_t expected,
                            const char* count_name, int64_t count) {
-      if (static_cast<int64_t>(blob.size()) != expected)
-        corrupt(s.name, column,
-                "blob has " + std::to_string(blob.size()) + " bytes, expected " +
-                    std::to_string(expected) + " (" + count_name + " " + std::to_string(count) +
-                    ")");
+      expect_blob_size(s.name, blob, column, expected, count_name, count);
     };
     const std::string names = q.column_text(5);
     const std::string_view vb = q.column_blob(6), fb = q.column_blob(7), lb = q.column_blob(8),
@@ -410,6 +415,28 @@ std::vector<Database::ShapeRow> Database::list_shapes() const {
   ResetGuard g(q);
   std::vector<ShapeRow> out;
   while (q.step()) out.push_back(impl_->read_row(q));
+  return out;
+}
+
+std::vector<Database::ShapeLabels> Database::list_shape_labels() const {
+  Statement& q = impl_->stmt(
+      "SELECT id, name, source_path, content_hash, num_vertices, num_faces, labels, components "
+      "FROM shapes ORDER BY id");
+  ResetGuard g(q);
+  std::vector<ShapeLabels> out;
+  while (q.step()) {
+    ShapeLabels s;
+    s.row = impl_->read_row(q);
+    const int64_t nf = q.column_int64(5);
+    if (nf < 0 || nf > INT32_MAX)
+      impl_->corrupt(s.row.name, "num_faces", "invalid count " + std::to_string(nf));
+    const std::string_view lb = q.column_blob(6), cb = q.column_blob(7);
+    impl_->expect_blob_size(s.row.name, lb, "labels", nf * 4, "num_faces", nf);
+    impl_->expect_blob_size(s.row.name, cb, "components", nf * 4, "num_faces", nf);
+    s.labels = decode_int32_vector(lb, static_cast<int>(nf));
+    s.components = decode_int32_vector(cb, static_cast<int>(nf));
+    out.push_back(std::move(s));
+  }
   return out;
 }
 

@@ -43,6 +43,14 @@ class Database {
     int num_faces = 0;
   };
 
+  /// A shape's row with its per-face labels and components but not its geometry: what `info`
+  /// and the server's collection answer need, read without decoding (or hashing) the mesh.
+  struct ShapeLabels {
+    ShapeRow row;
+    Eigen::VectorXi labels;      ///< #F label indices (−1 unlabeled)
+    Eigen::VectorXi components;  ///< #F component ids
+  };
+
   /// Open an existing database. Throws StoreError "FILE: cannot open: …" when the file is
   /// missing or unreadable, "FILE: not a partsynth database" for any other file (text, another
   /// SQLite database), "FILE: schema version N, this partsynth reads version M" for another
@@ -80,6 +88,11 @@ class Database {
 
   /// Every shape's row, ordered by id (import order).
   std::vector<ShapeRow> list_shapes() const;
+  /// Every shape's row with its labels and components, ordered by id, without the vertices and
+  /// faces (a metadata-only read: nothing of the mesh is decoded). The blobs' sizes are checked
+  /// against num_faces (StoreError "FILE: shape X: labels: …"); the content hash, which covers
+  /// the mesh, is checked only by load_shape / load_collection.
+  std::vector<ShapeLabels> list_shape_labels() const;
   /// The row of the shape called `name`, or nullopt.
   std::optional<ShapeRow> find_shape(const std::string& name) const;
   /// The full shape called `name`: mesh, labels, components, component names. Throws

@@ -1,31 +1,51 @@
 // Collection panel (thesis §5.4, second panel): the shapes of the collection with thumbnails;
-// pick the shape to show, add shapes from files, remove shapes. Thumbnails are asked for only
-// when their list item scrolls into view (IntersectionObserver), and drawn when the page is quiet
-// (thumbnails.js): the list of hundreds of shapes costs no mesh request at load.
+// pick the shape to show, add shapes from files, remove shapes. The list is virtualized: only the
+// rows in view (and a few either side) are in the page, between two spacers that keep the
+// scrollbar true to the whole list, so 10,000 shapes cost as much as 20 (docs/BENCHMARKS.md
+// "Collection list at scale"). Thumbnails are asked for only when a row scrolls into view
+// (IntersectionObserver), and drawn when the page is quiet (thumbnails.js).
+
+/** Height of one row in CSS pixels (style.css `#shape-list li`). */
+export const ROW_HEIGHT = 36;
+/** Rows rendered above and below the visible ones. */
+const OVERSCAN = 8;
+
+/** The rows [first, last) to render for a list scrolled to `scrollTop`, `height` pixels tall. */
+export function visibleRange(count, scrollTop, height, row = ROW_HEIGHT, overscan = OVERSCAN) {
+  const first = Math.min(count, Math.max(0, Math.floor(scrollTop / row) - overscan));
+  const last = Math.min(count, Math.ceil((scrollTop + height) / row) + overscan);
+  return { first, last: Math.max(first, last) };
+}
+
 export class CollectionPanel {
   /**
    * @param thumbnails {url(shape) -> cached data URL | null, request(shape, done(url))}
    */
   constructor({ onSelect, onAdd, onRemove, thumbnails = null }) {
     this.thumbnails = thumbnails;
-    this.observer = thumbnails && 'IntersectionObserver' in window
-      ? new IntersectionObserver((entries) => this._visible(entries),
-        { root: document.getElementById('shape-list'), rootMargin: '64px' })
-      : null;
     this.list = document.getElementById('shape-list');
+    this.observer = thumbnails && 'IntersectionObserver' in window
+      ? new IntersectionObserver((entries) => this._visible(entries), { root: this.list, rootMargin: '64px' })
+      : null;
     this.filter = document.getElementById('shape-filter');
     this.count = document.getElementById('collection-count');
     this.removeBtn = document.getElementById('remove-shape');
     this.file = document.getElementById('add-shape-file');
     this.shapes = [];
+    this.shown = [];       // the shapes that pass the filter, in order
+    this.range = null;     // rows in the page: {first, last}
     this.current = null;   // name of the shape the session started from
     this.chosen = null;    // index of the highlighted list item
     this.filter.addEventListener('input', () => this.render());
+    this.list.addEventListener('scroll', () => {
+      if (this.scrollFrame) return;
+      this.scrollFrame = requestAnimationFrame(() => { this.scrollFrame = null; this._paint(); });
+    });
     this.list.addEventListener('click', (e) => {
       const li = e.target.closest('li');
-      if (!li) return;
+      if (!li || li.dataset.index === undefined) return;
       this.chosen = Number(li.dataset.index);
-      this.render();
+      this._paint(true);
       onSelect(this.shapes.find((s) => s.index === this.chosen));
     });
     this.removeBtn.addEventListener('click', () => {
@@ -50,8 +70,22 @@ export class CollectionPanel {
     this.current = name;
     const s = this.shapes.find((x) => x.name === name);
     if (s) this.chosen = s.index;
-    this.render();
-    this.list.querySelector('li.selected')?.scrollIntoView({ block: 'nearest' });
+    if (!this.reveal(name)) this._paint(true);
+  }
+
+  /**
+   * Scroll the list so the row of shape `name` is in view (rendered). False when no shown row
+   * has that name (unknown, or filtered out).
+   */
+  reveal(name) {
+    const i = this.shown.findIndex((s) => s.name === name);
+    if (i < 0) return false;
+    const h = this.list.clientHeight || ROW_HEIGHT * 5;
+    const top = i * ROW_HEIGHT;
+    if (top < this.list.scrollTop || top + ROW_HEIGHT > this.list.scrollTop + h)
+      this.list.scrollTop = Math.max(0, top - (h - ROW_HEIGHT) / 2);
+    this._paint(true);
+    return true;
   }
 
   /** List items scrolled into view: ask for their thumbnails. */
@@ -71,37 +105,62 @@ export class CollectionPanel {
     if (url && img && img.src !== url) img.src = url;
   }
 
+  /** The filter or the shapes changed: the shown rows anew. */
   render() {
     const q = this.filter.value.trim().toLowerCase();
-    const frag = document.createDocumentFragment();
-    let shown = 0;
-    for (const s of this.shapes) {
-      if (q && !s.name.toLowerCase().includes(q)) continue;
-      if (++shown > 2000) break;
-      const li = document.createElement('li');
-      li.dataset.index = s.index;
-      li.dataset.name = s.name;
-      li.setAttribute('role', 'option');
-      if (s.index === this.chosen) li.classList.add('selected');
-      const img = document.createElement('img');
-      img.className = 'thumb';
-      img.alt = '';
-      img.width = 32;
-      img.height = 32;
-      const url = this.thumbnails?.url(s);
-      if (url) img.src = url;
-      const name = document.createElement('span');
-      name.className = 'name';
-      name.textContent = s.name;
-      const meta = document.createElement('span');
-      meta.className = 'meta';
-      meta.textContent = `${s.faces} faces`;
-      li.append(img, name, meta);
-      frag.appendChild(li);
+    this.shown = q ? this.shapes.filter((s) => s.name.toLowerCase().includes(q)) : this.shapes;
+    this._paint(true);
+    this.removeBtn.disabled = this.chosen == null;
+  }
+
+  _row(s) {
+    const li = document.createElement('li');
+    li.dataset.index = s.index;
+    li.dataset.name = s.name;
+    li.setAttribute('role', 'option');
+    if (s.index === this.chosen) {
+      li.classList.add('selected');
+      li.setAttribute('aria-selected', 'true');
     }
+    const img = document.createElement('img');
+    img.className = 'thumb';
+    img.alt = '';
+    img.width = 32;
+    img.height = 32;
+    const url = this.thumbnails?.url(s);
+    if (url) img.src = url;
+    const name = document.createElement('span');
+    name.className = 'name';
+    name.textContent = s.name;
+    const meta = document.createElement('span');
+    meta.className = 'meta';
+    meta.textContent = `${s.faces} faces`;
+    li.append(img, name, meta);
+    return li;
+  }
+
+  static _spacer(rows) {
+    const li = document.createElement('li');
+    li.className = 'spacer';
+    li.setAttribute('aria-hidden', 'true');
+    li.style.height = `${rows * ROW_HEIGHT}px`;
+    return li;
+  }
+
+  /** Render the rows in view; `force` also when they are the same rows (selection, new list). */
+  _paint(force = false) {
+    const h = Math.max(this.list.clientHeight, ROW_HEIGHT * 5);
+    const range = visibleRange(this.shown.length, this.list.scrollTop, h);
+    if (!force && this.range && range.first === this.range.first && range.last === this.range.last) return;
+    this.range = range;
+    const frag = document.createDocumentFragment();
+    if (range.first > 0) frag.appendChild(CollectionPanel._spacer(range.first));
+    for (let i = range.first; i < range.last; ++i) frag.appendChild(this._row(this.shown[i]));
+    if (range.last < this.shown.length) frag.appendChild(CollectionPanel._spacer(this.shown.length - range.last));
     this.observer?.disconnect();
     this.list.replaceChildren(frag);
-    if (this.observer) for (const li of this.list.children) if (!li.firstChild.src) this.observer.observe(li);
+    if (this.observer)
+      for (const li of this.list.children) if (li.dataset.index !== undefined && !li.firstChild.src) this.observer.observe(li);
     this.removeBtn.disabled = this.chosen == null;
   }
 }

@@ -17,6 +17,7 @@ export class ExplorePanel {
     this.sliderEls = [];
     this.sliderKey = '';
     this.dragging = false;
+    this.gesture = null;   // id of the slider drag in progress
 
     this.partP.addEventListener('change', () => handlers.onPickP(this.partP.value === '' ? null : Number(this.partP.value)));
     this.partQ.addEventListener('change', () => this.partQ.value !== '' && handlers.onPickQ(Number(this.partQ.value)));
@@ -123,11 +124,12 @@ export class ExplorePanel {
         this.sliderEls.push(el);
         input.addEventListener('input', () => {
           setText(el.value, Number(input.value).toFixed(3));
-          this.h.onSlide(this.sliderEls.map((s) => Number(s.input.value)));
+          this.h.onSlide(this.sliderEls.map((s) => Number(s.input.value)), this.gesture);
         });
-        input.addEventListener('pointerdown', () => { this.dragging = true; });
-        input.addEventListener('pointerup', () => { this.dragging = false; });
-        input.addEventListener('change', () => { this.dragging = false; });
+        // One drag is one gesture: its moves are one undo step (X-Gesture, docs/API.md).
+        input.addEventListener('pointerdown', () => { this.dragging = true; this.gesture = newGestureId(); });
+        input.addEventListener('pointerup', () => { this.dragging = false; this.gesture = null; });
+        input.addEventListener('change', () => { this.dragging = false; this.gesture = null; });
       }
       requestAnimationFrame(() => this._redrawDensity());
     }
@@ -236,6 +238,10 @@ export class ExplorePanel {
       requestAnimationFrame(() => { ol.scrollTop = ol.scrollHeight; });
   }
 }
+
+let gestures = 0;
+/** A fresh id for the X-Gesture header of one slider drag. */
+export function newGestureId() { return `drag-${Date.now().toString(36)}-${++gestures}`; }
 
 /** Parts adjacent to p (from the state's edges), in index order. */
 export function adjacentParts(shape, p) {

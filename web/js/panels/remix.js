@@ -1,7 +1,8 @@
 // Remix panel (docs/REMIX.md): run `partsynth remix` on the server as a job with progress, show the
 // kept shapes as a grid of thumbnails (rendered by the server) with their sources and check values,
 // and open one in the session — its script's steps replayed there, so it can be explored, exchanged
-// further and exported like any other session shape.
+// further and exported like any other session shape. Cancel stops a running remix (DELETE
+// /api/jobs/{id}; the job stops between two batches of candidates and writes nothing).
 import { api } from '../api.js';
 import { JobRunner } from '../jobs.js';
 
@@ -25,21 +26,41 @@ export class RemixPanel {
     this.count = el('input', { type: 'number', id: 'remix-count', min: '1', max: '500', value: '12' });
     this.seed = el('input', { type: 'number', id: 'remix-seed', min: '0', value: '1' });
     this.run = el('button', { id: 'remix-run', class: 'primary', text: 'Remix' });
+    this.cancel = el('button', { id: 'remix-cancel', text: 'Cancel' });
+    this.cancel.hidden = true;
     this.progress = el('progress', { id: 'remix-progress', max: '1', value: '0' });
     this.progress.hidden = true;
     this.message = el('div', { id: 'remix-message', class: 'muted' });
     this.grid = el('div', { id: 'remix-grid', style: 'display:grid;grid-template-columns:repeat(2,1fr);gap:6px' });
     const body = el('div', { class: 'panel-body' },
       el('div', { class: 'row' }, el('label', { for: 'remix-count', text: 'shapes ' }), this.count,
-        el('label', { for: 'remix-seed', text: ' seed ' }), this.seed, this.run),
+        el('label', { for: 'remix-seed', text: ' seed ' }), this.seed, this.run, this.cancel),
       this.progress, this.message, this.grid);
     this.panel = el('details', { class: 'panel', id: 'panel-remix' }, el('summary', { text: 'Remix' }), body);
     document.getElementById('panels').append(this.panel);
     this.jobs = new JobRunner({
-      onProgress: (j) => { this.progress.hidden = false; this.progress.value = j.progress || 0; this.message.textContent = j.message || ''; onProgress(j); },
-      onDone: (j) => { onProgress(j); this._show(j); }, // a short job may end before its first poll
-      onFailed: (j) => { this.progress.hidden = true; this.run.disabled = false; this.message.textContent = `remix ${j.state}: ${j.error || j.message}`; },
-      onError: (e) => { this.progress.hidden = true; this.run.disabled = false; this.onError(e); },
+      onProgress: (j) => {
+        this.progress.hidden = false;
+        this.progress.value = j.progress || 0;
+        if (!this.cancelling) this.message.textContent = j.message || '';
+        this.cancel.hidden = false;
+        onProgress(j);
+      },
+      onDone: (j) => { this._ended(); onProgress(j); this._show(j); }, // a short job may end before its first poll
+      onFailed: (j) => {
+        this._ended();
+        this.message.textContent = j.state === 'cancelled' ? 'remix cancelled: nothing was kept'
+          : `remix ${j.state}: ${j.error || j.message}`;
+      },
+      onError: (e) => { this._ended(); this.onError(e); },
+    });
+    this.cancel.addEventListener('click', async () => {
+      const id = this.jobs.current;
+      if (!id) return;
+      this.cancelling = true;
+      this.cancel.disabled = true;
+      this.message.textContent = 'cancelling…';
+      try { await api.cancelJob(id); } catch (e) { this.onError(e); }
     });
     this.run.addEventListener('click', () => {
       this.run.disabled = true;
@@ -47,9 +68,16 @@ export class RemixPanel {
     });
   }
 
-  async _show(job) {
+  /** The job ended (done, failed, cancelled or unreachable): the panel can start another. */
+  _ended() {
     this.progress.hidden = true;
     this.run.disabled = false;
+    this.cancel.hidden = true;
+    this.cancel.disabled = false;
+    this.cancelling = false;
+  }
+
+  async _show(job) {
     this.message.textContent = job.message || 'done';
     this.job = job.job;
     try {
