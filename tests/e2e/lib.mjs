@@ -53,7 +53,9 @@ export function makeCollection(bin, { count = 400 } = {}) {
  */
 export function startServer(bin, db, { timeoutMs = 60000 } = {}) {
   return new Promise((resolve, reject) => {
-    const proc = spawn(bin, ['serve', db, '--port', '0'], { stdio: ['ignore', 'pipe', 'pipe'] });
+    // PARTSYNTH_E2E_WEB: another viewer folder (e.g. an older web/, to see a test fail before a fix).
+    const web = process.env.PARTSYNTH_E2E_WEB ? ['--web', process.env.PARTSYNTH_E2E_WEB] : [];
+    const proc = spawn(bin, ['serve', db, '--port', '0', ...web], { stdio: ['ignore', 'pipe', 'pipe'] });
     const log = [];
     let out = '';
     const timer = setTimeout(() => {

@@ -60,10 +60,10 @@ async function scenario(context, url) {
   page.off('request', onRequest);
   const after = await H(page, () => ({ history: window.partsynth.state.history, cursor: window.partsynth.state.cursor,
     value: Number(document.getElementById('param-0').value), actions: window.partsynth.state.actions }));
-  check(sent.length >= 2 && sent.every((g) => g && g === sent[0]), `the drag sent ${sent.length} step requests, all with X-Gesture ${sent[0]}`);
   check(Math.abs(after.value - before.value) > (max - min) * 0.3, `the slider moved ${before.value.toFixed(3)} → ${after.value.toFixed(3)}`);
   check(after.history === before.history + 1 && after.cursor === before.cursor + 1,
     `one drag added one undo entry (history ${before.history} → ${after.history}: "${after.actions.at(-1)}")`);
+  check(sent.length >= 2 && sent.every((g) => g && g === sent[0]), `the drag sent ${sent.length} step requests, all with X-Gesture ${sent[0]}`);
   await page.locator('#undo').click();
   await poll(() => H(page, (c) => window.partsynth.state.cursor === c, before.cursor), { what: 'Undo to the state before the drag' });
   await idle(page);

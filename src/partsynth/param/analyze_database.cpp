@@ -197,11 +197,18 @@ CollectionAnalysis load_analysis(const Database& db) {
   CollectionAnalysis a = read_relations(db, rows, shash);
   a.graphs.resize(rows.size());
   a.features.resize(rows.size());
+  // Read on this thread (a Database is not thread-safe), parsed in parallel: at 10,000 shapes
+  // the JSON parsing is most of the time.
+  std::vector<std::string> blobs(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
     auto g = db.get_result(k_graph_stage, rows[i].name, shash, rows[i].content_hash);
     if (!g) throw UsageError(db.path().string() + ": shape " + rows[i].name + " not analyzed");
-    parse_shape_result(*g, a.graphs[i], a.features[i]);
+    blobs[i] = std::move(*g);
   }
+  tbb::parallel_for(size_t(0), rows.size(), [&](size_t i) {
+    parse_shape_result(blobs[i], a.graphs[i], a.features[i]);
+    std::string().swap(blobs[i]);
+  });
   return a;
 }
 
