@@ -169,9 +169,12 @@ double brute_chamfer(const Eigen::MatrixXd& A, double da, const Eigen::MatrixXd&
   return 0.5 * (one_way(A, B) + one_way(B, A)) / std::max(da, db);
 }
 
-/// How far a Mahalanobis distance recomputed from the written GLB may differ from the remix's own:
-/// the file stores float vertices, and its parts' OBBs are fitted anew to them.
-constexpr double k_relation_tolerance = 1e-3;
+/// How far the relation features and distances recomputed from the written GLB may be from those
+/// remix.json reports: the report reads the session's OBBs (an exchanged part keeps its donor's
+/// OBB, moved and scaled with it), the file's parts get OBBs fitted anew to its float vertices.
+/// Measured here: features up to 0.0045 apart (mostly the scale feature s), distances up to 0.017.
+constexpr double k_feature_tolerance = 0.01;
+constexpr double k_distance_tolerance = 0.05;
 
 double diagonal_of(const Mesh& m) {
   return (m.V.colwise().maxCoeff() - m.V.colwise().minCoeff()).norm();
@@ -237,11 +240,12 @@ TEST(RemixGlb, EveryKeptShapePassesEachCriterionRecomputedFromItsFile) {
       const int rel = ctx->analysis.find_relation(ctx->label_index(name.substr(0, name.find('-'))),
                                                   ctx->label_index(name.substr(name.find('-') + 1)));
       ASSERT_GE(rel, 0);
-      const auto parts = std::minmax(e["parts"][0].get<int>(), e["parts"][1].get<int>());
+      const auto unordered = [](int a, int b) { return std::pair{std::min(a, b), std::max(a, b)}; };
+      const auto parts = unordered(e["parts"][0].get<int>(), e["parts"][1].get<int>());
       int k = -1;
       for (size_t i = 0; i < file_graph.adjacency.size(); ++i)
-        if (std::minmax(component_of(file_graph.adjacency[i].p),
-                        component_of(file_graph.adjacency[i].q)) == parts)
+        if (unordered(component_of(file_graph.adjacency[i].p),
+                      component_of(file_graph.adjacency[i].q)) == parts)
           k = static_cast<int>(i);
       ASSERT_GE(k, 0) << "the file's parts " << parts.first << ", " << parts.second
                       << " are not adjacent in its shape graph";
@@ -249,8 +253,11 @@ TEST(RemixGlb, EveryKeptShapePassesEachCriterionRecomputedFromItsFile) {
       const Eigen::Vector4d x = file_x[static_cast<size_t>(k)];
       const Eigen::Matrix4d inv = (R.covariance + 1e-4 * Eigen::Matrix4d::Identity()).inverse();
       const double d = std::sqrt((x - R.mean).dot(inv * (x - R.mean)));
-      EXPECT_LE(d, t.mahalanobis + k_relation_tolerance) << name << " " << e["parts"].dump();
-      EXPECT_NEAR(d, e["distance"].get<double>(), k_relation_tolerance) << name << " " << e["parts"].dump();
+      EXPECT_LE(d, t.mahalanobis) << name << " " << e["parts"].dump();
+      EXPECT_NEAR(d, e["distance"].get<double>(), k_distance_tolerance) << name << " " << e["parts"].dump();
+      for (int f = 0; f < 4; ++f)
+        EXPECT_NEAR(x[f], e["features"][f].get<double>(), k_feature_tolerance)
+            << name << " " << e["parts"].dump() << " feature " << feature_name(f);
     }
     // symmetry: the symmetric pairs are found again on the file's parts.
     std::vector<PartNode> nodes(g.parts.size());
