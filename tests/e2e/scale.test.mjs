@@ -11,7 +11,7 @@
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { browserTest, run, poll } from './lib.mjs';
+import { browserTest, median, run, poll } from './lib.mjs';
 import { writeTinyChairs } from './tiny_chairs.mjs';
 
 const N = Number(process.env.PARTSYNTH_SCALE_SHAPES || 10000);
@@ -79,6 +79,16 @@ async function scenario(context, url) {
   const fits = res.results?.[2]?.result || [];
   check(fits.length === 5 && fits.every((f) => /^tiny_\d{5}$/.test(f.name) && f.name !== LAST),
     `explore on ${LAST}: best fits ${fits.map((f) => f.name).join(', ')}`);
+
+  // Three more loads (a stored session, as a returning user): the figures of docs/BENCHMARKS.md.
+  const loads = [Math.round(readyAt)];
+  for (let i = 0; i < 3; ++i) {
+    await page.reload();
+    await poll(() => H(page, () => window.partsynth && window.partsynth.ready), { what: 'ready after a reload', timeoutMs: 60000 });
+    loads.push(Math.round(await H(page, () => window.partsynth.readyAt)));
+  }
+  const load = fs.readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' ');
+  console.log(`page loads with ${N} shapes (navigation start to ready): ${loads.join(', ')} ms; median ${median(loads)} ms; load average ${load}`);
   check(errors.length === 0, `no page errors${errors.length ? ': ' + errors.join(' | ') : ''}`);
 }
 

@@ -143,14 +143,14 @@ void add_label(ServerState& state, const httplib::Request& req, httplib::Respons
 
 void add_collection_routes(Router& router, ServerState& state) {
   router.add("GET", "/api/collection", [&state](const httplib::Request&, httplib::Response& res) {
-    send_json(res, state.collection.collection_json());
+    send_json(res, *state.collection.collection_json());
   });
   // The shapes a page at a time (docs/API.md "Shapes, paged"): a list of 10,000 shapes is read
   // in pages of at most 1,000 entries.
   router.add("GET", "/api/shapes", [&state](const httplib::Request& req, httplib::Response& res) {
     const long offset = query_count(req, "offset", 0, 0, 999999999);
     const long limit = query_count(req, "limit", 100, 1, 1000);
-    send_json(res, shape_page_json(state.collection.collection_json(), offset, limit));
+    send_json(res, shape_page_json(*state.collection.collection_json(), offset, limit));
   });
   router.add("GET", R"(/api/shapes/(\d+)/mesh)",
              [&state](const httplib::Request& req, httplib::Response& res) {

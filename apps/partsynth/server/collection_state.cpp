@@ -57,18 +57,18 @@ void CollectionState::labels_changed() {
   ++generation_;
 }
 
-nlohmann::json CollectionState::collection_json() const {
+std::shared_ptr<const nlohmann::json> CollectionState::collection_json() const {
   std::shared_ptr<const CollectionContext> ctx;
   bool stale;
   long generation;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (cached_ && cached_generation_ == generation_) return *cached_;
+    if (cached_ && cached_generation_ == generation_) return cached_;
     ctx = context_;
     stale = stale_;
     generation = generation_;
   }
-  nlohmann::json j = build_collection_json(open(), ctx.get(), stale);
+  auto j = std::make_shared<const nlohmann::json>(build_collection_json(open(), ctx.get(), stale));
   std::lock_guard<std::mutex> lock(mutex_);
   if (generation == generation_) {
     cached_ = j;

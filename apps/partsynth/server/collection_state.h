@@ -44,8 +44,9 @@ class CollectionState {
   /// Record that the labels changed (the collection answer is rebuilt).
   void labels_changed();
 
-  /// The /api/collection answer (docs/API.md), cached until something changes.
-  nlohmann::json collection_json() const;
+  /// The /api/collection answer (docs/API.md), cached until something changes (shared, not
+  /// copied: 10,000 shapes make a megabyte of JSON).
+  std::shared_ptr<const nlohmann::json> collection_json() const;
 
   /// The shapes' names in database order (the API's shape indices), cached until the shapes
   /// change (a slider answer maps its best fit to an index without opening the database).
@@ -62,7 +63,7 @@ class CollectionState {
   std::shared_ptr<const CollectionContext> context_;
   bool stale_ = false;
   long generation_ = 0;  ///< bumped by every change; a cached answer of an older one is dropped
-  mutable std::optional<nlohmann::json> cached_;
+  mutable std::shared_ptr<const nlohmann::json> cached_;
   mutable long cached_generation_ = -1;
   mutable std::shared_ptr<const std::vector<std::string>> names_;
   mutable long names_generation_ = -1;
