@@ -1,8 +1,8 @@
 // The database cache of features (the thesis's feature export/import, §4.2.1).
 #include <gtest/gtest.h>
 
-#include <limits>
 
+#include "../../store/store_test_shapes.h"
 #include "feature_meshes.h"
 #include "partsynth/coanalysis/features/compute_features.h"
 #include "partsynth/coanalysis/features/feature_cache.h"
@@ -94,17 +94,17 @@ TEST(FeatureCache, BatchesAndTheStreamedSampleEqualTheWholeCollection) {
   for (size_t i = 0; i < whole.size(); ++i) EXPECT_EQ(cached[i].values, whole[i].values) << i;
 }
 
-// A run that fails part-way (here on a broken mesh in the second batch) keeps the batches it
-// finished: the rerun computes only the rest.
+// A run that fails part-way (here: shape 66's stored vertices are cut short, so the second
+// batch cannot be loaded) keeps the batches it finished: the rerun computes only the rest.
 TEST(FeatureCache, AFailedRunKeepsItsFinishedBatches) {
   Database db = sample_db(70);
-  const std::string broken_name = db.list_shapes()[66].name;
-  const Shape good = db.load_shape(broken_name);
-  Shape broken = good;
-  broken.mesh.V(0, 0) = std::numeric_limits<double>::quiet_NaN();  // the features refuse it
-  db.put_shape(broken);
-  EXPECT_THROW(load_or_compute_features(db, FeatureOptions{}), InputError);
-  db.put_shape(good);
+  const std::string name = db.list_shapes()[66].name;
+  const Shape good = db.load_shape(name);
+  store_testing::raw_sql(db.path().string(),
+                         "UPDATE shapes SET vertices = substr(vertices, 1, 40) WHERE name = '" + name + "'");
+  EXPECT_THROW(load_or_compute_features(db, FeatureOptions{}), StoreError);
+  db.remove_shape(name);  // (put_shape would read the broken row to compare)
+  db.put_shape(good);     // now the last shape: still in the second batch
   FeatureCacheReport r;
   load_or_compute_features(db, FeatureOptions{}, nullptr, &r);
   EXPECT_EQ(r.cached, 64);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <sstream>
 
 #include <tbb/parallel_for.h>
@@ -157,6 +158,30 @@ FaceFeatures compute_shape_features(const Mesh& stored, const FeatureOptions& op
   return out;
 }
 
+ShapeContextSample::ShapeContextSample(long total, long sample_rows, std::uint64_t seed)
+    : total_(std::max(0L, total)), n_(std::clamp(sample_rows, 0L, std::max(0L, total))), seed_(seed) {}
+
+void ShapeContextSample::add(const Eigen::MatrixXf& H) {
+  const long rows = static_cast<long>(H.rows());
+  const long shape = shape_++;
+  if (rows == 0 || n_ == 0) return;
+  if (X_.cols() != H.cols()) X_.resize(n_, H.cols());
+  // (a·n fits: a <= total rows of a collection, n <= the sample size.)
+  const long from = (seen_ * n_) / total_, to = std::min(n_, ((seen_ + rows) * n_) / total_);
+  seen_ += rows;
+  const long take = std::min(to - from, rows);
+  // A partial Fisher–Yates shuffle of the shape's row indices with a fixed generator (mt19937_64
+  // is specified exactly; the modulo's bias is below 2^-40 for any mesh size).
+  std::mt19937_64 rng(seed_ ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(shape + 1)));
+  std::vector<long> order(static_cast<size_t>(rows));
+  for (long r = 0; r < rows; ++r) order[static_cast<size_t>(r)] = r;
+  for (long t = 0; t < take && next_ < n_; ++t) {
+    const long pick = t + static_cast<long>(rng() % static_cast<std::uint64_t>(rows - t));
+    std::swap(order[static_cast<size_t>(t)], order[static_cast<size_t>(pick)]);
+    X_.row(next_++) = H.row(order[static_cast<size_t>(t)]).cast<double>();
+  }
+}
+
 Eigen::MatrixXd fit_shape_context_centers(const std::vector<FaceFeatures>& features,
                                           const FeatureOptions& options) {
   long total = 0;
@@ -164,17 +189,11 @@ Eigen::MatrixXd fit_shape_context_centers(const std::vector<FaceFeatures>& featu
   for (const FaceFeatures& f : features)
     if (f.sc_histograms.rows() > 0) total += f.sc_histograms.rows(), bins = static_cast<int>(f.sc_histograms.cols());
   if (total == 0 || bins == 0) return Eigen::MatrixXd(0, bins);
-  const long n = std::min<long>(total, options.sc_sample_rows);
-  Eigen::MatrixXd X(n, bins);
-  long next_row = 0, seen = 0;
-  for (const FaceFeatures& f : features) {
-    for (Eigen::Index r = 0; r < f.sc_histograms.rows() && next_row < n; ++r, ++seen)
-      if ((next_row * total) / n == seen) X.row(next_row++) = f.sc_histograms.row(r).cast<double>();
-  }
-  X.conservativeResize(next_row, bins);
+  ShapeContextSample sample(total, options.sc_sample_rows, options.seed);
+  for (const FaceFeatures& f : features) sample.add(f.sc_histograms);
   KMeansOptions ko;
   ko.seed = options.seed;
-  return kmeans(X, std::max(1, options.sc_clusters), ko).centers;
+  return kmeans(sample.rows(), std::max(1, options.sc_clusters), ko).centers;
 }
 
 void apply_shape_context_centers(FaceFeatures& f, const Eigen::MatrixXd& centers,

@@ -86,8 +86,30 @@ FaceFeatures compute_shape_features(const Mesh& mesh, const FeatureOptions& opti
 Eigen::MatrixXd quantize_shape_context(std::vector<FaceFeatures>& features,
                                        const FeatureOptions& options, bool keep_histograms = false);
 
+/// The rows of the Shape Context k-means sample, taken shape by shape as the histograms go by
+/// (the database path never holds every shape's histograms). Of `total` rows in the collection,
+/// n = min(total, sample_rows) are taken: shape s, whose rows are the global rows [a, b), gives
+/// floor(b·n/total) − floor(a·n/total) of its rows, drawn at random without replacement (seeded
+/// by `seed` and s). Evenly strided rows would alias with the meshes' structure: the shapes of
+/// one family often have similar face orders, and at a stride of ~1,400 rows (20,000 rows of
+/// 10,000 chairs) every chair gave the same two places.
+class ShapeContextSample {
+ public:
+  ShapeContextSample(long total, long sample_rows, std::uint64_t seed);
+  /// The next shape's histograms (its rows in order; 0 rows: a shape without faces).
+  void add(const Eigen::MatrixXf& histograms);
+  /// The rows taken so far (n × bins once every shape was added).
+  Eigen::MatrixXd rows() const { return X_.topRows(next_); }
+
+ private:
+  long total_, n_, next_ = 0, seen_ = 0;
+  std::uint64_t seed_;
+  long shape_ = 0;
+  Eigen::MatrixXd X_;
+};
+
 /// k-means centers (k by bins) of the Shape Context histograms of all shapes, fitted on at most
-/// options.sc_sample_rows rows taken evenly across the collection; 0 rows when none.
+/// options.sc_sample_rows rows (ShapeContextSample); 0 rows when none.
 Eigen::MatrixXd fit_shape_context_centers(const std::vector<FaceFeatures>& features,
                                           const FeatureOptions& options);
 /// Set every shape's "sc" column to the nearest of `centers` for its histograms (0 when it has

@@ -1,8 +1,10 @@
 #include "partsynth/coanalysis/features/feature_cache.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <vector>
 
 #include <tbb/parallel_for.h>
@@ -163,30 +165,6 @@ std::optional<FaceFeatures> read_cached_features(const Database& db, const Datab
   return std::nullopt;
 }
 
-/// The rows of the Shape Context k-means sample taken as the shapes' histograms go by, in
-/// collection order: of `total` rows, row floor(r·total/n) for r = 0..n−1 (n = min(total,
-/// sc_sample_rows)) — the same rows fit_shape_context_centers takes from a vector of all shapes.
-class ShapeContextSample {
- public:
-  ShapeContextSample(long total, long sample_rows) : total_(total), n_(std::min(total, sample_rows)) {}
-  void add(const Eigen::MatrixXf& H) {
-    if (H.rows() == 0) return;
-    if (X_.cols() != H.cols()) X_.resize(n_, H.cols());
-    for (; next_ < n_; ++next_) {
-      const long row = (next_ * total_) / n_ - seen_;
-      if (row >= H.rows()) break;
-      X_.row(next_) = H.row(row).cast<double>();
-    }
-    seen_ += H.rows();
-  }
-  /// The sampled rows (fewer than n when the histograms had fewer rows than announced).
-  Eigen::MatrixXd rows() const { return X_.topRows(std::min<long>(next_, X_.rows())); }
-
- private:
-  long total_, n_, next_ = 0, seen_ = 0;
-  Eigen::MatrixXd X_;
-};
-
 /// Shapes per batch: computed together in parallel and stored in one transaction, so a killed
 /// run keeps every finished batch and memory holds one batch's meshes and histograms.
 constexpr size_t k_feature_batch = 64;
@@ -222,13 +200,14 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
   long sc_rows = 0;
   if (sc) {
     Hasher h;
+    h.str("sc-sample:stratified-random");  // how the k-means rows are drawn (ShapeContextSample)
     for (size_t i = 0; i < rows.size(); ++i) h.str(rows[i].name).str(geometry[i]);
     collection_hash = h.hex();
     if (const auto blob = db.get_result("features", "", keys.settings, collection_hash))
       centers = decode_matrix(*blob);
     for (const auto& row : rows) sc_rows += row.num_faces;
   }
-  ShapeContextSample sample(sc_rows, options.sc_sample_rows);
+  ShapeContextSample sample(sc_rows, options.sc_sample_rows, options.seed);
   const auto use_histograms = [&](FaceFeatures& f) {
     if (!sc) return;
     if (centers) {
@@ -267,20 +246,37 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
       std::vector<Shape> shapes;
       shapes.reserve(todo.size());
       for (size_t i : todo) shapes.push_back(db.load_shape(rows[i].name));
+      // A failure (a broken mesh, a cancelled job) is kept, not thrown through TBB: an exception
+      // leaving the body cancels the task group, and with it, silently, the nested parallel
+      // loops of the other shapes' computations, which then go on with half-filled arrays (a
+      // crash in the AGD). The shapes after a failure are skipped; the finished ones are stored.
+      std::vector<std::exception_ptr> failed(todo.size());
+      std::vector<char> finished(todo.size(), 0);
+      std::atomic<bool> stop{false};
       tbb::parallel_for(size_t(0), todo.size(), [&](size_t j) {
+        if (stop.load(std::memory_order_relaxed)) return;
         const size_t i = todo[j];
         try {
-          if (is_missing[i - start])
-            out[i] = compute_shape_features(shapes[j].mesh, computed_options, &rep.preparation[i]);
-          else
-            rep.preparation[i] = prepare_shape(shapes[j].mesh, options.preparation).report;
-        } catch (const UsageError& e) {
-          throw InputError(shapes[j].name, "mesh", e.what());
+          try {
+            if (is_missing[i - start])
+              out[i] = compute_shape_features(shapes[j].mesh, computed_options, &rep.preparation[i]);
+            else
+              rep.preparation[i] = prepare_shape(shapes[j].mesh, options.preparation).report;
+          } catch (const UsageError& e) {
+            throw InputError(shapes[j].name, "mesh", e.what());
+          }
+          finished[j] = 1;
+          if (progress && is_missing[i - start]) progress->tick();
+        } catch (...) {
+          failed[j] = std::current_exception();
+          stop = true;
         }
-        if (progress && is_missing[i - start]) progress->tick();
       });
+      std::vector<size_t> done;
+      for (size_t j = 0; j < todo.size(); ++j)
+        if (finished[j]) done.push_back(todo[j]);
       db.transaction([&] {
-        for (size_t i : todo) {
+        for (size_t i : done) {
           if (is_missing[i - start])
             db.put_result("features", rows[i].name, computed_settings, geometry[i],
                           encode_face_features(out[i]));
@@ -288,6 +284,8 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
                         encode_preparation_report(rep.preparation[i]));
         }
       });
+      for (const std::exception_ptr& e : failed)
+        if (e) std::rethrow_exception(e);
       if (compute_every)
         for (size_t i : todo)
           if (is_missing[i - start]) out[i] = select_columns(out[i], keys.names);
