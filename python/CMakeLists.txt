@@ -31,7 +31,7 @@ target_compile_definitions(_partsynth PRIVATE PARTSYNTH_VERSION="${PROJECT_VERSI
 # The package folder of the build tree: the module beside __init__.py and the stub.
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/partsynth)
 set_target_properties(_partsynth PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-set(package_files __init__.py __init__.pyi py.typed)
+set(package_files __init__.py __init__.pyi py.typed dask_pipeline.py)
 foreach(f ${package_files})
   configure_file(partsynth/${f} ${package_dir}/${f} COPYONLY)
 endforeach()
@@ -43,6 +43,22 @@ install(TARGETS _partsynth LIBRARY DESTINATION ${PARTSYNTH_PYTHON_INSTALL_DIR}/p
 list(TRANSFORM package_files PREPEND partsynth/)
 install(FILES ${package_files} DESTINATION ${PARTSYNTH_PYTHON_INSTALL_DIR}/partsynth)
 
+include(GNUInstallDirs)
+# partsynth-dask (docs/SCALE.md): build/python/partsynth-dask beside the build tree's package,
+# and PREFIX/bin/partsynth-dask finding the installed package relative to itself.
+set(PARTSYNTH_DASK_PACKAGE_DIR ".")
+configure_file(scripts/partsynth-dask.in ${CMAKE_CURRENT_BINARY_DIR}/partsynth-dask @ONLY
+               FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                                WORLD_READ WORLD_EXECUTE)
+if(IS_ABSOLUTE "${PARTSYNTH_PYTHON_INSTALL_DIR}")
+  set(PARTSYNTH_DASK_PACKAGE_DIR "${PARTSYNTH_PYTHON_INSTALL_DIR}")
+else()
+  file(RELATIVE_PATH PARTSYNTH_DASK_PACKAGE_DIR /prefix/${CMAKE_INSTALL_BINDIR}
+       /prefix/${PARTSYNTH_PYTHON_INSTALL_DIR})
+endif()
+configure_file(scripts/partsynth-dask.in ${CMAKE_CURRENT_BINARY_DIR}/install/partsynth-dask @ONLY)
+install(PROGRAMS ${CMAKE_CURRENT_BINARY_DIR}/install/partsynth-dask DESTINATION ${CMAKE_INSTALL_BINDIR})
+
 if(PARTSYNTH_BUILD_TESTS)
   # One ctest per pytest file; they import the build tree's package.
   file(GLOB python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py)
@@ -52,6 +68,6 @@ if(PARTSYNTH_BUILD_TESTS)
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider -rs ${t}
              WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
     set_tests_properties(python_${name} PROPERTIES TIMEOUT 900 ENVIRONMENT
-      "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PARTSYNTH_BINARY=$<TARGET_FILE:partsynth>;PARTSYNTH_DATASETS=${PARTSYNTH_DATASETS};PARTSYNTH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PARTSYNTH_BUILD_DIR=${PROJECT_BINARY_DIR}")
+      "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PARTSYNTH_BINARY=$<TARGET_FILE:partsynth>;PARTSYNTH_DATASETS=${PARTSYNTH_DATASETS};PARTSYNTH_SOURCE_DIR=${PROJECT_SOURCE_DIR};PARTSYNTH_BUILD_DIR=${PROJECT_BINARY_DIR};PARTSYNTH_DASK=${CMAKE_CURRENT_BINARY_DIR}/partsynth-dask")
   endforeach()
 endif()

@@ -30,11 +30,15 @@ from ._partsynth import (  # noqa: F401  (the module's whole API)
     open,
     sample,
     segmentation_methods,
+    shape_analysis,
+    shape_features,
+    shape_segmentation,
     spatial_feature_names,
 )
 
 __all__ = [
     "Cancelled", "Database", "Error", "InputError", "Relation", "Session", "Shape", "StoreError",
     "UsageError", "__version__", "clustering_methods", "create", "feature_names",
-    "import_collection", "open", "sample", "segmentation_methods", "spatial_feature_names",
+    "import_collection", "open", "sample", "segmentation_methods", "shape_analysis",
+    "shape_features", "shape_segmentation", "spatial_feature_names",
 ]

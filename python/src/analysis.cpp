@@ -7,8 +7,8 @@
 #include "arrays.h"
 #include "database_handle.h"
 #include "long_call.h"
+#include "options.h"
 #include "partsynth/core/error.h"
-#include "partsynth/core/up_axis.h"
 #include "partsynth/param/analyze_database.h"
 #include "partsynth/param/relation_json.h"
 
@@ -24,14 +24,9 @@ struct NamedRelation {
 
 py::dict analyze(DatabaseHandle& h, const std::string& up, double gap, double min_variance,
                  bool raw, bool symmetry, const py::object& progress) {
-  AnalysisOptions o;
-  o.features.up = parse_up_axis(up);
-  o.relations.standardized = !raw;
-  o.graph.gap_fraction = gap;
-  o.graph.detect_symmetry = symmetry;
-  o.relations.min_variance = min_variance;
-  if (!(gap >= 0 && gap <= 0.5)) throw UsageError("gap must be in [0, 0.5]");
-  if (!(min_variance >= 0)) throw UsageError("min_variance must be >= 0");
+  const AnalysisOptions o = analysis_options(py::dict(py::arg("up") = up, py::arg("gap") = gap,
+                                                      py::arg("min_variance") = min_variance,
+                                                      py::arg("raw") = raw, py::arg("symmetry") = symmetry));
   AnalyzeReport report;
   long parts = 0, edges = 0;
   std::vector<std::string> relations;

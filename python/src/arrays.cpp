@@ -37,7 +37,8 @@ void copy_2d(const py::array_t<T, py::array::forcecast>& a, Out& out) {
     for (py::ssize_t i = 0; i < r.shape(0); ++i) out(i, j) = static_cast<typename Out::Scalar>(r(i, j));
 }
 
-/// Per-face integers (labels, components) as an Eigen vector of #F entries.
+}  // namespace
+
 Eigen::VectorXi face_vector(py::handle o, Eigen::Index faces, const std::string& what) {
   py::array a = py::array::ensure(o);
   if (!a || a.ndim() != 1 || a.shape(0) != faces)
@@ -59,7 +60,31 @@ Eigen::VectorXi face_vector(py::handle o, Eigen::Index faces, const std::string&
   return out;
 }
 
+namespace {
+
+/// `o` as a 2-D array of numbers, else UsageError naming `what`.
+py::array require_2d_numbers(py::handle o, const std::string& what) {
+  py::array a = py::array::ensure(o);
+  if (!a || a.ndim() != 2)
+    throw UsageError(what + " must be a 2-D array, got " + (a ? "shape " + shape_text(a) : "no array"));
+  if (a.dtype().kind() != 'f' && a.dtype().kind() != 'i' && a.dtype().kind() != 'u')
+    throw UsageError(what + " must hold numbers, got dtype " + std::string(py::str(a.dtype())));
+  return a;
+}
+
 }  // namespace
+
+Eigen::MatrixXd double_matrix(py::handle o, const std::string& what) {
+  Eigen::MatrixXd out;
+  copy_2d(py::array_t<double, py::array::forcecast>::ensure(require_2d_numbers(o, what)), out);
+  return out;
+}
+
+Eigen::MatrixXf float_matrix(py::handle o, const std::string& what) {
+  Eigen::MatrixXf out;
+  copy_2d(py::array_t<float, py::array::forcecast>::ensure(require_2d_numbers(o, what)), out);
+  return out;
+}
 
 py::array matrix_copy(const Eigen::MatrixXd& m) {
   py::array_t<double> a({m.rows(), m.cols()});

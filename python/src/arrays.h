@@ -52,6 +52,15 @@ py::array vector_copy(const Eigen::VectorXd& v);
 Shape shape_from_arrays(const std::string& name, py::handle V, py::handle F, py::handle labels,
                         py::handle components);
 
+/// Per-face integers (labels, components, segment ids: int32 or int64) as an Eigen vector of
+/// `faces` entries. @throws UsageError naming `what` for another shape or dtype.
+Eigen::VectorXi face_vector(py::handle o, Eigen::Index faces, const std::string& what);
+
+/// A 2-D array of numbers (any memory order) copied into a column-major Eigen matrix.
+/// @throws UsageError naming `what` for another shape or dtype.
+Eigen::MatrixXd double_matrix(py::handle o, const std::string& what);
+Eigen::MatrixXf float_matrix(py::handle o, const std::string& what);
+
 /// nlohmann::json → dict / list / str / int / float / bool / None.
 py::object to_python(const nlohmann::json& j);
 /// A Python object of those types → nlohmann::json. @throws UsageError for anything else.

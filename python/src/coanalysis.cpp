@@ -11,6 +11,7 @@
 #include "arrays.h"
 #include "database_handle.h"
 #include "long_call.h"
+#include "options.h"
 #include "partsynth/coanalysis/clustering/collection_segments.h"
 #include "partsynth/coanalysis/clustering/make_clustering_algorithm.h"
 #include "partsynth/coanalysis/coanalyze.h"
@@ -20,7 +21,6 @@
 #include "partsynth/coanalysis/segmentation/segmentation_registry.h"
 #include "partsynth/coanalysis/segmentation/segmentation_store.h"
 #include "partsynth/core/error.h"
-#include "partsynth/core/up_axis.h"
 #include "partsynth/io/ground_truth_labels.h"
 
 namespace partsynth::python {
@@ -29,17 +29,6 @@ namespace {
 namespace fs = std::filesystem;
 using Weights = std::optional<std::map<std::string, double>>;
 using Count = std::variant<int, std::string>;
-
-/// Feature options from the keyword arguments; weights are laid over `defaults`.
-FeatureOptions feature_options(const Weights& weights, const std::map<std::string, double>& defaults,
-                               const std::string& up) {
-  FeatureOptions o;
-  o.weights = defaults;
-  if (weights)
-    for (const auto& [k, v] : *weights) o.weights[k] = v;
-  o.up = parse_up_axis(up);
-  return o;
-}
 
 py::dict features(DatabaseHandle& h, const Weights& weights, const std::string& up, int sdf_rays,
                   int samples, int sc_clusters, const py::object& progress) {
@@ -129,27 +118,12 @@ py::dict coanalyze(DatabaseHandle& h, const std::string& segment_method, int seg
                    bool refine, std::optional<double> smoothness, std::optional<int> iterations,
                    const Weights& weights, const std::string& up, bool keep_names,
                    const py::object& progress) {
-  CoanalysisOptions o;
-  o.segmentation = segment_method;
-  o.segments = segments;
-  o.clustering = cluster;
-  o.auto_clusters = auto_clusters;
-  if (const auto* text = std::get_if<std::string>(&clusters)) {
-    if (*text != "auto")
-      throw UsageError("clusters: expected a count >= 1 or 'auto', got '" + *text + "'");
-    o.auto_clusters = true;
-  } else {
-    if (std::get<int>(clusters) < 1)
-      throw UsageError("clusters: expected a count >= 1 or 'auto', got '" +
-                       std::to_string(std::get<int>(clusters)) + "'");
-    o.clusters = std::get<int>(clusters);
-  }
-  o.refine = refine;
-  if (smoothness) o.refinement.smoothness.smoothness = *smoothness;
-  if (iterations) o.refinement.iterations = *iterations;
-  o.features.weights = feature_options(weights, coanalysis_feature_weights(), up).weights;
-  o.features.up = parse_up_axis(up);
-  o.keep_names = keep_names;
+  const CoanalysisOptions o = coanalysis_options(py::dict(
+      py::arg("segment") = segment_method, py::arg("segments") = segments,
+      py::arg("cluster") = cluster, py::arg("clusters") = clusters,
+      py::arg("auto_clusters") = auto_clusters, py::arg("refine") = refine,
+      py::arg("smoothness") = smoothness, py::arg("iterations") = iterations,
+      py::arg("weights") = weights, py::arg("up") = up, py::arg("keep_names") = keep_names));
   CoanalyzeReport r;
   run_long_call(progress, [&](ProgressRelay& relay) {
     std::lock_guard<std::mutex> lock(h.mutex);

@@ -40,5 +40,6 @@ void bind_collection(pybind11::module_& m);
 void bind_coanalysis(pybind11::module_& m);
 void bind_analysis(pybind11::module_& m);
 void bind_session(pybind11::module_& m);
+void bind_shape_tasks(pybind11::module_& m);
 
 }  // namespace partsynth::python

@@ -17,4 +17,5 @@ PYBIND11_MODULE(_partsynth, m) {
   partsynth::python::bind_coanalysis(m);
   partsynth::python::bind_analysis(m);
   partsynth::python::bind_session(m);
+  partsynth::python::bind_shape_tasks(m);
 }

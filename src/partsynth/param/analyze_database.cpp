@@ -2,22 +2,18 @@
 
 #include <tbb/parallel_for.h>
 
-#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "partsynth/core/bounded_json.h"
 #include "partsynth/core/content_hash.h"
 #include "partsynth/core/error.h"
-#include "partsynth/graph/build_shape_graph.h"
-#include "partsynth/graph/graph_json.h"
 #include "partsynth/param/relation_json.h"
+#include "partsynth/param/shape_analysis.h"
 
 namespace partsynth {
 namespace {
 
 constexpr int k_batch = 32;
-
-std::string settings_hash(const std::string& key) { return Hasher().str(key).hex(); }
 
 /// Hash over every shape's content hash: the relations are valid for exactly this collection.
 std::string collection_hash(const std::vector<Database::ShapeRow>& rows) {
@@ -26,56 +22,12 @@ std::string collection_hash(const std::vector<Database::ShapeRow>& rows) {
   return h.hex();
 }
 
-/// JSON pointer of the first NaN or infinite number in `j` ("" when every number is finite).
-/// JSON has no such numbers: nlohmann would write them as null, which no later read accepts.
-std::string first_non_finite(const nlohmann::json& j, const std::string& at = "") {
-  if (j.is_number_float()) return std::isfinite(j.get<double>()) ? "" : (at.empty() ? "/" : at);
-  if (j.is_array()) {
-    for (size_t i = 0; i < j.size(); ++i) {
-      std::string found = first_non_finite(j[i], at + "/" + std::to_string(i));
-      if (!found.empty()) return found;
-    }
-  } else if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      std::string found = first_non_finite(it.value(), at + "/" + it.key());
-      if (!found.empty()) return found;
-    }
-  }
-  return "";
-}
-
-nlohmann::json shape_result(const ShapeGraph& g, const std::vector<Eigen::Vector4d>& x) {
-  nlohmann::json feats = nlohmann::json::array();
-  for (const auto& v : x) feats.push_back({v[0], v[1], v[2], v[3]});
-  return {{"graph", graph_to_json(g)}, {"features", feats}};
-}
-
-void parse_shape_result(const std::string& blob, ShapeGraph& g, std::vector<Eigen::Vector4d>& x) {
-  nlohmann::json j;
-  JsonProblem problem;
-  if (!try_parse_bounded_json(blob, j, problem))
-    throw StoreError("stored graph is not valid JSON: " + problem.message);
-  try {
-    g = graph_from_json(j.at("graph"));
-    x.clear();
-    for (const auto& v : j.at("features")) {
-      const auto a = v.get<std::vector<double>>();
-      if (a.size() != 4) throw StoreError("stored features: expected 4 values per edge");
-      x.emplace_back(a[0], a[1], a[2], a[3]);
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw StoreError(std::string("stored graph has an unexpected structure: ") + e.what());
-  }
-  if (x.size() != g.adjacency.size()) throw StoreError("stored features: edge count mismatch");
-}
-
 }  // namespace
 
 AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Progress* progress) {
   AnalyzeReport report;
   const auto rows = db.list_shapes();
-  const std::string shash = settings_hash(options.shape_cache_key());
-  const GraphOptions graph_options = options.graph_options();
+  const std::string shash = shape_analysis_settings_hash(options);
   const int n = static_cast<int>(rows.size());
   CollectionAnalysis analysis;
   analysis.graphs.resize(n);
@@ -89,7 +41,9 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
       auto blob = db.get_result(k_graph_stage, rows[i].name, shash, rows[i].content_hash);
       if (blob) {
         try {
-          parse_shape_result(*blob, analysis.graphs[i], analysis.features[i]);
+          ShapeAnalysis a = decode_shape_analysis(*blob);
+          analysis.graphs[i] = std::move(a.graph);
+          analysis.features[i] = std::move(a.features);
           ++report.reused;
           if (progress) progress->tick();
           continue;
@@ -103,21 +57,15 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
     tbb::parallel_for(size_t(0), todo.size(), [&](size_t t) {
       const int i = todo[t];
       const Shape& shape = shapes[i - start];
-      analysis.graphs[i] = build_shape_graph(shape, graph_options);
-      analysis.features[i] = edge_features(analysis.graphs[i], options.features);
+      ShapeAnalysis a = analyze_shape(shape, options);
+      analysis.graphs[i] = std::move(a.graph);
+      analysis.features[i] = std::move(a.features);
       if (progress) progress->tick();
     });
     if (!todo.empty()) {
       std::vector<std::string> blobs;
-      for (int i : todo) {
-        const nlohmann::json result = shape_result(analysis.graphs[i], analysis.features[i]);
-        const std::string bad = first_non_finite(result);
-        if (!bad.empty())
-          throw InputError(rows[i].name, "analysis result " + bad,
-                           "the shape's graph or edge features came out NaN or infinite (its "
-                           "geometry is degenerate); nothing was stored — fix or remove the shape");
-        blobs.push_back(result.dump());
-      }
+      for (int i : todo)
+        blobs.push_back(encode_shape_analysis(rows[i].name, {analysis.graphs[i], analysis.features[i]}));
       db.transaction([&] {
         for (size_t t = 0; t < todo.size(); ++t)
           db.put_result(k_graph_stage, rows[todo[t]].name, shash, rows[todo[t]].content_hash,
@@ -186,7 +134,9 @@ CollectionAnalysis load_analysis(const Database& db) {
     a.shape_names.push_back(rows[i].name);
     auto g = db.get_result(k_graph_stage, rows[i].name, *shash, rows[i].content_hash);
     if (!g) throw UsageError(db.path().string() + ": shape " + rows[i].name + " not analyzed");
-    parse_shape_result(*g, a.graphs[i], a.features[i]);
+    ShapeAnalysis sa = decode_shape_analysis(*g);
+    a.graphs[i] = std::move(sa.graph);
+    a.features[i] = std::move(sa.features);
   }
   return a;
 }

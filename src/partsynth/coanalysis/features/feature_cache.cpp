@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "partsynth/coanalysis/features/compute_features.h"
+#include "partsynth/coanalysis/features/feature_cache_entry.h"
 #include "partsynth/coanalysis/preparation/prepare_shape.h"
 #include "partsynth/core/content_hash.h"
 #include "partsynth/core/error.h"
@@ -108,36 +109,13 @@ std::optional<Eigen::MatrixXd> decode_matrix(std::string_view bytes) {
   return Eigen::MatrixXd(R);
 }
 
-namespace {
-
-/// The columns `names` (a subset of f's, in f's order) of `f`, with the SC histograms when "sc"
-/// is among them.
-FaceFeatures select_columns(const FaceFeatures& f, const std::vector<std::string>& names) {
-  FaceFeatures out;
-  out.names = names;
-  out.values.resize(f.values.rows(), static_cast<Eigen::Index>(names.size()));
-  for (size_t j = 0; j < names.size(); ++j) {
-    const int c = f.column(names[j]);
-    out.values.col(static_cast<Eigen::Index>(j)) = f.values.col(c);
-    out.categories.push_back(f.categories[static_cast<size_t>(c)]);
-  }
-  if (out.column("sc") >= 0) out.sc_histograms = f.sc_histograms;
-  return out;
-}
-
-}  // namespace
-
 std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOptions& options,
                                                    Progress* progress, FeatureCacheReport* report) {
   options.validate();
-  const std::string settings = to_hex(Hasher().str(options.settings_key()).value());
-  // The same options with every feature on: a shape computed so (the viewer's color map, a
-  // coanalyze with all weights) serves any subset of its columns — each column's values do not
-  // depend on which others are computed (FeatureCache.SubsetsAreReadFromAFullEntry).
-  FeatureOptions every = options;
-  every.weights.clear();
-  const std::vector<std::string> every_names = every.enabled_names();
-  const std::string every_settings = to_hex(Hasher().str(every.settings_key()).value());
+  // Computed with every feature on when the options leave out only inexpensive ones
+  // (feature_options_to_compute), so that a later color map or other weights read the entry.
+  const FeatureOptions computed_options = feature_options_to_compute(options);
+  const bool compute_every = computed_options.enabled_names() != options.enabled_names();
   const std::vector<Database::ShapeRow> rows = db.list_shapes();
   const std::vector<std::string> names = options.enabled_names();
   // Keyed by the geometry alone: relabeling a shape (coanalyze, label painting) keeps its
@@ -147,37 +125,18 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
   std::vector<FaceFeatures> out(rows.size());
   std::vector<size_t> missing;
   for (size_t i = 0; i < rows.size(); ++i) {
-    const auto blob = db.get_result("features", rows[i].name, settings, geometry[i]);
-    std::optional<FaceFeatures> f;
-    if (blob) f = decode_face_features(*blob);
-    if (f && f->names == names && f->num_faces() == rows[i].num_faces) {
+    if (auto f = read_cached_features(db, rows[i].name, geometry[i], rows[i].num_faces, options)) {
       out[i] = std::move(*f);
       continue;
     }
-    if (every_settings != settings)
-      if (const auto full = db.get_result("features", rows[i].name, every_settings, geometry[i]))
-        if (const auto g = decode_face_features(*full);
-            g && g->names == every_names && g->num_faces() == rows[i].num_faces) {
-          out[i] = select_columns(*g, names);
-          continue;
-        }
     missing.push_back(i);
   }
   FeatureCacheReport rep;
   rep.cached = static_cast<int>(rows.size() - missing.size());
   rep.computed = static_cast<int>(missing.size());
-  // A subset that leaves out only inexpensive features (the co-analysis default drops Gaussian
-  // curvature and conformal factor: ~15 of ~160 ms on a 10k-face shape) is computed with every
-  // feature on and stored as the full entry, so a later color map or other weights read it.
-  bool compute_every = every_settings != settings;
-  for (const std::string& n : every_names)
-    if (!options.enabled(n) && n != "gc" && n != "cf" && n != "normal" && n != "base")
-      compute_every = false;
-  const FeatureOptions& computed_options = compute_every ? every : options;
-  const std::string& computed_settings = compute_every ? every_settings : settings;
   // The preparation report of every shape: stored next to its features (stage "preparation",
   // keyed by the preparation settings and the geometry), recomputed — it is cheap — if absent.
-  const std::string prep_settings = to_hex(Hasher().str(options.preparation.key()).value());
+  const std::string prep_settings = preparation_settings_hash(options);
   rep.shape_names.resize(rows.size());
   rep.preparation.resize(rows.size());
   std::vector<size_t> todo = missing;  // shapes needing preparation (with or without features)
@@ -216,19 +175,20 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
     db.transaction([&] {
       for (size_t i : todo) {
         if (is_missing[i])
-          db.put_result("features", rows[i].name, computed_settings, geometry[i],
-                        encode_face_features(out[i]));
+          db.put_result("features", rows[i].name, feature_settings_hash(computed_options),
+                        geometry[i], encode_face_features(out[i]));
         db.put_result("preparation", rows[i].name, prep_settings, geometry[i],
                       encode_preparation_report(rep.preparation[i]));
       }
     });
     if (compute_every)
-      for (size_t i : missing) out[i] = select_columns(out[i], names);
+      for (size_t i : missing) out[i] = select_feature_columns(out[i], names);
   }
   if (options.enabled("sc")) {
     Hasher h;
     for (size_t i = 0; i < rows.size(); ++i) h.str(rows[i].name).str(geometry[i]);
     const std::string collection_hash = h.hex();
+    const std::string settings = feature_settings_hash(options);
     std::optional<Eigen::MatrixXd> centers;
     if (const auto blob = db.get_result("features", "", settings, collection_hash))
       centers = decode_matrix(*blob);

@@ -72,6 +72,41 @@ int segments_for_auto(const Shape& shape) {
   return labels.empty() ? 8 : static_cast<int>(labels.size());
 }
 
+std::vector<int> segment_shape_for_key(const Shape& shape, const SegmentationKey& key,
+                                       const SegmentationAlgorithm& algorithm, std::string* note) {
+  if (note) note->clear();
+  int count = key.n_segments > 0 ? key.n_segments : segments_for_auto(shape);
+  if (count > shape.num_faces()) {
+    if (note)
+      *note = shape.name + ": " + std::to_string(count) + " segments requested, the mesh has " +
+              std::to_string(shape.num_faces()) + " faces; using " + std::to_string(shape.num_faces());
+    count = shape.num_faces();
+  }
+  return algorithm.segment(shape, count);
+}
+
+bool has_segmentation(const Database& db, const Database::ShapeRow& row, const SegmentationKey& key) {
+  const auto algorithm = make_segmentation_algorithm(key.method);
+  return db.get_result(k_segmentation_stage, row.name, settings_hash(key, *algorithm),
+                       input_hash(db, row, key, *algorithm))
+      .has_value();
+}
+
+void store_segmentation(Database& db, const Database::ShapeRow& row, const SegmentationKey& key,
+                        const std::vector<int>& segments) {
+  const auto algorithm = make_segmentation_algorithm(key.method);
+  if (segments.size() != static_cast<size_t>(row.num_faces))
+    throw InputError(row.name, "segmentation",
+                     std::to_string(segments.size()) + " segment ids for " +
+                         std::to_string(row.num_faces) + " faces");
+  for (size_t f = 0; f < segments.size(); ++f)
+    if (segments[f] < 0)
+      throw InputError(row.name, "segmentation", "face " + std::to_string(f) + ": segment id " +
+                                                     std::to_string(segments[f]) + " < 0");
+  db.put_result(k_segmentation_stage, row.name, settings_hash(key, *algorithm),
+                input_hash(db, row, key, *algorithm), encode(segments));
+}
+
 SegmentDatabaseReport segment_database(Database& db, const SegmentationKey& key,
                                        Progress* progress) {
   const auto algorithm = make_segmentation_algorithm(key.method);  // validates the name
@@ -97,15 +132,7 @@ SegmentDatabaseReport segment_database(Database& db, const SegmentationKey& key,
     std::vector<std::vector<int>> result(todo.size());
     std::vector<std::string> notes(todo.size());
     tbb::parallel_for(size_t(0), todo.size(), [&](size_t t) {
-      const Shape& shape = shapes[todo[t] - start];
-      int count = key.n_segments > 0 ? key.n_segments : segments_for_auto(shape);
-      if (count > shape.num_faces()) {
-        notes[t] = shape.name + ": " + std::to_string(count) + " segments requested, the mesh has " +
-                   std::to_string(shape.num_faces()) + " faces; using " +
-                   std::to_string(shape.num_faces());
-        count = shape.num_faces();
-      }
-      result[t] = algorithm->segment(shape, count);
+      result[t] = segment_shape_for_key(shapes[todo[t] - start], key, *algorithm, &notes[t]);
       if (progress) progress->tick();
     });
     for (const auto& note : notes)

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "partsynth/coanalysis/segmentation/segmentation_algorithm.h"
 #include "partsynth/core/progress.h"
 #include "partsynth/store/database.h"
 
@@ -45,6 +46,22 @@ struct SegmentDatabaseReport {
 /// shape's face count is reduced to it (noted). @throws UsageError for an unknown method.
 SegmentDatabaseReport segment_database(Database& db, const SegmentationKey& key,
                                        Progress* progress = nullptr);
+
+/// One shape's segmentation for `key` as segment_database computes it: key's count (or
+/// segments_for_auto), reduced to the face count when above it — `note` (optional) then says
+/// so ("shape: 8 segments requested, the mesh has 4 faces; using 4"), else is cleared.
+std::vector<int> segment_shape_for_key(const Shape& shape, const SegmentationKey& key,
+                                       const SegmentationAlgorithm& algorithm,
+                                       std::string* note = nullptr);
+
+/// True when `row` has a stored segmentation for `key` that is still valid.
+bool has_segmentation(const Database& db, const Database::ShapeRow& row, const SegmentationKey& key);
+
+/// Store one shape's segmentation for `key`, computed elsewhere (segment_shape_for_key on a Dask
+/// worker, docs/SCALE.md). @throws InputError naming the shape unless it has one id >= 0 per
+/// face; UsageError for an unknown method.
+void store_segmentation(Database& db, const Database::ShapeRow& row, const SegmentationKey& key,
+                        const std::vector<int>& segments);
 
 /// The stored segmentation of one shape row for `key`, or nullopt when missing or stale.
 std::optional<std::vector<int>> load_segmentation(const Database& db,
