@@ -6,7 +6,7 @@
 #   tools/install-deps.sh [all]  also what the tests and benchmarks need: GoogleTest, Google
 #                                Benchmark, CGAL (the SDF's peer), Chromium (the browser tests),
 #                                pybind11, NumPy and pytest for Debian's /usr/bin/python3 (the
-#                                Python module, python/)
+#                                Python module, python/) and Dask (partsynth-dask, docs/SCALE.md)
 # The same package names serve Debian 12 and Debian 13 (libembree-dev is Embree 3 on 12, Embree 4
 # on 13; CMake picks either, cmake/dependencies.cmake).
 set -euo pipefail
@@ -19,7 +19,8 @@ packages=(cmake g++ make pkg-config libeigen3-dev libtbb-dev libsqlite3-dev nloh
   libspectra-dev libembree-dev libboost-dev)
 if [ "$mode" = all ]; then
   packages+=(libcgal-dev libsuitesparse-dev libgtest-dev libgmock-dev libbenchmark-dev chromium
-    python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest)
+    python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest python3-distributed
+    python3-dask)
 fi
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)

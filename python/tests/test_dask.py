@@ -9,6 +9,7 @@ import signal
 import subprocess
 
 import numpy as np
+import psutil
 import pytest
 
 import partsynth
@@ -106,14 +107,19 @@ def test_a_killed_client_loses_no_stored_batch_and_a_rerun_resumes(collection, c
     # no clean-up) as soon as it reports its first stored batch.
     p = subprocess.Popen([dask_cli(), "local:2", "coanalyze", str(db), *COANALYZE, "--batch", "2"],
                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    seen = []
+    seen, workers = [], []
     for line in p.stderr:
         seen.append(line)
         if ": stored " in line:
+            workers = psutil.Process(p.pid).children(recursive=True)
             p.send_signal(signal.SIGKILL)
             break
     p.wait(timeout=60)
     assert p.returncode == -signal.SIGKILL, "".join(seen)
+    # Its worker processes notice and end: nothing is left running.
+    assert workers
+    _, alive = psutil.wait_procs(workers, timeout=60)
+    assert not alive, alive
     options = {"clusters": 4}
     left = partsynth.open(db).shapes_to_compute("features", options)
     stored = COUNT - len(left)

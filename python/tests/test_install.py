@@ -1,6 +1,7 @@
 """`cmake --install` into a temporary prefix, then use what it installed: the executable (and its
 viewer files), the CMake package from a tiny consumer project, the pkg-config file and the Python
 module."""
+import json
 import os
 import pathlib
 import shutil
@@ -37,7 +38,8 @@ def test_installed_layout(prefix):
               "share/partsynth/web/index.html",
               "share/partsynth/node_modules/three/build/three.module.js",
               "share/partsynth/node_modules/three/examples/jsm/controls/OrbitControls.js",
-              f"{SITE}/partsynth/__init__.py", f"{SITE}/partsynth/__init__.pyi"]:
+              f"{SITE}/partsynth/__init__.py", f"{SITE}/partsynth/__init__.pyi",
+              f"{SITE}/partsynth/dask_pipeline.py", "bin/partsynth-dask"]:
         assert (prefix / f).exists(), f
 
 
@@ -117,3 +119,15 @@ def test_python_module_from_the_prefix(prefix, tmp_path):
             "s = partsynth.Shape(np.eye(3), np.array([[0, 1, 2]])); print(s.num_faces)")
     out = run("/usr/bin/python3", "-c", code, env=env, cwd=tmp_path).stdout.split()
     assert out[0].startswith(str(prefix / SITE)) and out[1] == "1"
+
+
+def test_installed_partsynth_dask_finds_the_installed_module(prefix, tmp_path):
+    pytest.importorskip("distributed", reason="python3-distributed is not installed")
+    exe = prefix / "bin" / "partsynth"
+    run(exe, "--quiet", "sample", "--family", "vases", "--count", 3, "-o", tmp_path / "vases")
+    run(exe, "--quiet", "import", tmp_path / "vases", "-o", tmp_path / "v.psdb")
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    out = run(prefix / "bin" / "partsynth-dask", "local:1", "analyze", tmp_path / "v.psdb", "--json",
+              env=env, cwd=tmp_path).stdout
+    report = json.loads(out)
+    assert report["dask"]["graphs_computed"] == 3 and report["dask"]["workers"] == 1
