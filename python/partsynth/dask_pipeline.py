@@ -97,16 +97,19 @@ def connect(address, log):
         raise ConnectionError(f"cannot reach the Dask scheduler at {address}: {e}") from e
 
 
-def check_workers(client):
-    """Every worker imports the same partsynth as the client (else a clear error)."""
+def check_workers(client, wait_seconds=60):
+    """Wait up to `wait_seconds` for a first worker; every worker must import the same partsynth
+    as the client (else a clear error). Workers joining later get tasks as they come."""
+    try:
+        client.wait_for_workers(1, timeout=wait_seconds)
+    except TimeoutError:
+        raise partsynth.UsageError(f"no Dask worker joined the scheduler within {wait_seconds} s") from None
     try:
         versions = client.run(worker_version)
     except ImportError as e:
         raise partsynth.UsageError(
             f"a Dask worker cannot import partsynth ({e}): install the module on the workers or "
             "set PYTHONPATH there (docs/SCALE.md)") from e
-    if not versions:
-        raise partsynth.UsageError("the Dask cluster has no workers")
     for worker, version in versions.items():
         if version != partsynth.__version__:
             raise partsynth.UsageError(f"Dask worker {worker} runs partsynth {version}, the client "

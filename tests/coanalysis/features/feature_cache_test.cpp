@@ -4,8 +4,8 @@
 #include "feature_meshes.h"
 #include "partsynth/coanalysis/features/compute_features.h"
 #include "partsynth/coanalysis/features/feature_cache.h"
-#include "partsynth/sample/generate.h"
 #include "partsynth/store/database.h"
+#include "sample_database.h"
 #include "test_data.h"
 
 namespace partsynth {
@@ -13,16 +13,7 @@ namespace {
 
 using namespace partsynth::testing;
 
-Database sample_db(int count) {
-  Database db = Database::create_or_open(scratch_dir() / "f.psdb");
-  sample::SampleOptions so;
-  so.count = count;
-  so.resolution = 8;
-  const Collection c = sample::generate_collection(sample::Family::chairs, so);
-  db.put_labels(c.labels);
-  for (const Shape& s : c.shapes) db.put_shape(s);
-  return db;
-}
+Database sample_db(int count) { return sample_chairs_database(scratch_dir() / "f.psdb", count); }
 
 TEST(FeatureCache, BlobRoundTrip) {
   FeatureOptions o;
