@@ -16,7 +16,9 @@ thread per worker process. Prints per worker count the medians of (docs/BENCHMAR
               relations)
   total       the two commands' wall time
 the bytes per shape sent to and received from the workers (pickled, as Dask sends them), and the
-speed-up of `shapes` from the first worker count to each other. With --cli also the single-process
+speed-up of `shapes` from the first worker count to each other, and the tasks' CPU time per shape
+with the share of a core they got while running (below 100 %: the machine is busy with other
+work, and the speed-up is bounded by what it leaves). With --cli also the single-process
 `partsynth coanalyze` + `analyze` (TBB on every core) for reference.
 """
 import argparse
@@ -52,14 +54,15 @@ def main():
         base = os.path.join(d, "base.psdb")
         partsynth.sample("chairs", base, count=args.count, seed=1)
         faces = sum(r["num_faces"] for r in partsynth.open(base).shapes())
-        rows = {w: {"shapes": [], "start": [], "collection": [], "total": []} for w in counts}
+        rows = {w: {"shapes": [], "start": [], "collection": [], "total": [], "cpu": [], "share": []}
+                for w in counts}
         rows_cli = []
         traffic = {}
         for run in range(args.runs):
             for w in counts:
                 db = os.path.join(d, f"w{w}-{run}.psdb")
                 shutil.copy(base, db)
-                total, shapes, start, collection = 0.0, 0.0, 0.0, 0.0
+                total, shapes, start, collection, wall, cpu = 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
                 for command, extra in (("coanalyze", ["--clusters", "4"]), ("analyze", [])):
                     t, out = timed([args.dask, f"local:{w}", command, db, *extra, "--json", "--quiet"])
                     s = json.loads(out)["dask"]
@@ -67,9 +70,12 @@ def main():
                     shapes += s["seconds_shapes"]
                     start += s["seconds_connect"]
                     collection += s["seconds_collection"]
+                    wall += s["task_seconds"]
+                    cpu += s["task_cpu_seconds"]
                     traffic[command] = (s["bytes_to_workers"] / s["shapes"], s["bytes_from_workers"] / s["shapes"])
                 for key, value in (("shapes", shapes), ("start", start), ("collection", collection),
-                                   ("total", total)):
+                                   ("total", total), ("cpu", 1e3 * cpu / args.count),
+                                   ("share", cpu / wall)):
                     rows[w][key].append(value)
             if args.cli:
                 db = os.path.join(d, f"cli-{run}.psdb")
@@ -77,12 +83,14 @@ def main():
                 t1, _ = timed([args.cli, "--quiet", "coanalyze", db, "--clusters", "4"])
                 t2, _ = timed([args.cli, "--quiet", "analyze", db])
                 rows_cli.append(t1 + t2)
-    print(f"{args.count} sample chairs ({faces} faces), {args.runs} runs, medians:")
+    print(f"{args.count} sample chairs ({faces} faces), {args.runs} runs, load average "
+          f"{os.getloadavg()[0]:.1f}, medians:")
     first = statistics.median(rows[counts[0]]["shapes"])
     for w in counts:
         m = {k: statistics.median(v) for k, v in rows[w].items()}
         print(f"  {w} worker(s): shapes {m['shapes']:6.1f} s  start {m['start']:4.1f} s  collection "
-              f"{m['collection']:4.1f} s  total {m['total']:6.1f} s  speed-up {first / m['shapes']:.2f}x")
+              f"{m['collection']:4.1f} s  total {m['total']:6.1f} s  speed-up {first / m['shapes']:.2f}x"
+              f"  task CPU {m['cpu']:.0f} ms/shape, {100 * m['share']:.0f}% of a core while running")
     if rows_cli:
         print(f"  single-process CLI coanalyze + analyze: {statistics.median(rows_cli):6.1f} s")
     for command, (sent, received) in traffic.items():

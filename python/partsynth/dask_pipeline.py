@@ -24,25 +24,44 @@ import partsynth
 #: How many shapes' results are stored per transaction (--batch), as coanalyze/analyze do.
 DEFAULT_BATCH = 32
 
+#: Shapes whose arrays exceed this many bytes go straight to a worker (client.scatter) instead of
+#: inside their task through the scheduler (--scatter-bytes; Dask warns above 1 MB in a task).
+DEFAULT_SCATTER_BYTES = 1_000_000
+
 #: Exit codes of the partsynth command line.
 EXIT_ERROR, EXIT_USAGE, EXIT_INPUT, EXIT_STORE = 1, 2, 3, 4
 
 
 # --- the tasks (run on the workers; importable, so spawned worker processes can load them) -------
 
-def coanalysis_task(name, V, F, labels, components, options, stages):
-    """Features and/or segmentation of one shape: {stage: result} for the stages asked."""
-    out = {}
-    if "features" in stages:
-        out["features"] = partsynth.shape_features(name, V, F, options)
-    if "segmentation" in stages:
-        out["segmentation"] = partsynth.shape_segmentation(name, V, F, labels, components, options)
-    return out
+def timed(work):
+    """(work(), wall seconds, CPU seconds of this process) — the CPU share a task got tells how
+    loaded its worker's machine is."""
+    t0, c0 = time.perf_counter(), time.process_time()
+    result = work()
+    return result, time.perf_counter() - t0, time.process_time() - c0
 
 
-def analysis_task(name, V, F, labels, components, options, stages):
-    """The graph and spatial features of one shape: {"analysis": bytes}."""
-    return {"analysis": partsynth.shape_analysis(name, V, F, labels, components, options)}
+def coanalysis_task(name, mesh, options, stages):
+    """Features and/or segmentation of one shape, mesh = (V, F, labels, components), timed:
+    ({stage: result} for the stages asked, wall, CPU)."""
+    V, F, labels, components = mesh
+
+    def work():
+        out = {}
+        if "features" in stages:
+            out["features"] = partsynth.shape_features(name, V, F, options)
+        if "segmentation" in stages:
+            out["segmentation"] = partsynth.shape_segmentation(name, V, F, labels, components, options)
+        return out
+    return timed(work)
+
+
+def analysis_task(name, mesh, options, stages):
+    """The graph and spatial features of one shape, mesh = (V, F, labels, components), timed:
+    ({"analysis": bytes}, wall, CPU)."""
+    V, F, labels, components = mesh
+    return timed(lambda: {"analysis": partsynth.shape_analysis(name, V, F, labels, components, options)})
 
 
 def worker_version():
@@ -117,32 +136,43 @@ def check_workers(client, wait_seconds=60):
     return len(versions), sum(client.nthreads().values())
 
 
-def run_shape_tasks(client, db, todo, task, options, batch, log, what, stats):
+def run_shape_tasks(client, db, todo, task, options, batch, scatter_bytes, log, what, stats):
     """Run `task` for every (shape name, stages) of `todo` on the cluster, storing the results as
-    they arrive: every `batch` shapes one transaction per stage. At most a few tasks per worker
-    thread are in flight, so the client holds a bounded number of meshes and results. On a task's
-    error the finished results are stored, the rest cancelled, and the error raised.
-    Counts shapes, batches and bytes (pickled, as Dask sends them) into `stats`."""
+    they arrive: every `batch` shapes one transaction per stage. A shape's arrays travel inside
+    its task, or, above `scatter_bytes`, straight to a worker (client.scatter). At most a few
+    tasks per worker thread are in flight, so the client holds a bounded number of meshes and
+    results. A task lost with its worker is rerun by Dask; one whose scattered arrays were lost
+    is sent again (once). On a task's error the finished results are stored, the rest cancelled,
+    and the error raised. Counts shapes, batches, bytes (pickled, as Dask sends them) and the
+    tasks' wall and CPU seconds into `stats`."""
     from distributed import as_completed
+    from distributed.scheduler import KilledWorker
 
     total = len(todo)
     window = max(8, 4 * sum(client.nthreads().values()))
-    names = {}  # future key -> shape name
+    items = {}  # future key -> (shape name, stages)
+    resent = set()  # shapes sent again after their scattered arrays were lost
     pending = {}  # stage -> {shape name: result}
     queue = iter(todo)
     running = as_completed()
 
-    def submit_next():
-        item = next(queue, None)
-        if item is None:
-            return
+    def submit(item):
         name, stages = item
         s = db.load_shape(name)
-        args = (name, s.V, s.F, s.labels, s.components, options, stages)
-        stats["bytes_to_workers"] += len(pickle.dumps(args, protocol=5))
-        future = client.submit(task, *args, pure=False, key=f"partsynth-{what}-{name}-{time.time_ns()}")
-        names[future.key] = name
+        mesh = (s.V, s.F, s.labels, s.components)
+        stats["bytes_to_workers"] += len(pickle.dumps((name, mesh, options, stages), protocol=5))
+        if sum(a.nbytes for a in mesh) > scatter_bytes:
+            mesh = client.scatter([mesh], hash=False)[0]
+            stats["scattered"] += 1
+        future = client.submit(task, name, mesh, options, stages, pure=False,
+                               key=f"partsynth-{what}-{name}-{time.time_ns()}")
+        items[future.key] = item
         running.add(future)
+
+    def submit_next():
+        item = next(queue, None)
+        if item is not None:
+            submit(item)
 
     def flush():
         stored = 0
@@ -153,19 +183,34 @@ def run_shape_tasks(client, db, todo, task, options, batch, log, what, stats):
             log(f"{what}: stored {stats['shapes']}/{total} shapes ({stored} in this batch)")
         pending.clear()
 
+    def stop():
+        flush()
+        for other in list(running.futures):
+            other.cancel()
+
     for _ in range(window):
         submit_next()
     in_batch = 0
     for future in running:
-        name = names.pop(future.key)
+        item = items.pop(future.key)
+        name = item[0]
         try:
             result = future.result()
-        except BaseException:
-            flush()
-            for other in list(running.futures):
-                other.cancel()
+        except (partsynth.Error, KilledWorker, KeyboardInterrupt, SystemExit):
+            stop()
             raise
+        except Exception as e:  # the arrays' worker died (lost or cancelled data): send again
+            if name in resent:
+                stop()
+                raise
+            resent.add(name)
+            log(f"{what}: {name}: {type(e).__name__} {e}; sending it again")
+            submit(item)
+            continue
         stats["bytes_from_workers"] += len(pickle.dumps(result, protocol=5))
+        result, wall, cpu = result
+        stats["task_seconds"] += wall
+        stats["task_cpu_seconds"] += cpu
         for stage, r in result.items():
             pending.setdefault(stage, {})[name] = r
         stats["shapes"] += 1
@@ -211,7 +256,7 @@ def collection_steps(db, command, options, log):
     return db.coanalyze(**options, progress=progress)
 
 
-def run(command, scheduler, db_path, options, batch, log):
+def run(command, scheduler, db_path, options, batch, log, scatter_bytes=DEFAULT_SCATTER_BYTES):
     """The whole command: plan, the per-shape tasks on the cluster (connected only when a shape
     needs one), then the collection-wide steps. Returns (report, statistics)."""
     db = partsynth.open(db_path)
@@ -219,8 +264,9 @@ def run(command, scheduler, db_path, options, batch, log):
     todo, counts = plan(db, options)
     log(f"{command}: {len(todo)} of {len(db)} shapes need per-shape results; the others have "
         "them in the database")
-    stats = {"shapes": 0, "batches": 0, "bytes_to_workers": 0, "bytes_from_workers": 0,
-             "workers": 0, "threads": 0, "scheduler": scheduler}
+    stats = {"shapes": 0, "batches": 0, "scattered": 0, "bytes_to_workers": 0,
+             "bytes_from_workers": 0, "task_seconds": 0.0, "task_cpu_seconds": 0.0, "workers": 0,
+             "threads": 0, "scheduler": scheduler}
     stats.update(counts, seconds_connect=0.0, seconds_shapes=0.0)
     if todo:
         t0 = time.perf_counter()
@@ -230,7 +276,7 @@ def run(command, scheduler, db_path, options, batch, log):
             t1 = time.perf_counter()
             stats["seconds_connect"] = t1 - t0
             task = coanalysis_task if command == "coanalyze" else analysis_task
-            run_shape_tasks(client, db, todo, task, options, batch, log, command, stats)
+            run_shape_tasks(client, db, todo, task, options, batch, scatter_bytes, log, command, stats)
             stats["seconds_shapes"] = time.perf_counter() - t1
         finally:
             client.close()
@@ -281,6 +327,9 @@ def argument_parser():
     common.add_argument("--up", help="Up axis of the shapes: x, y, z, -x, -y, -z (default y)")
     common.add_argument("--batch", type=int, default=DEFAULT_BATCH,
                         help=f"Shapes stored per transaction (default {DEFAULT_BATCH})")
+    common.add_argument("--scatter-bytes", type=int, default=DEFAULT_SCATTER_BYTES,
+                        help="Shapes with larger arrays go straight to a worker instead of through "
+                             f"the scheduler (default {DEFAULT_SCATTER_BYTES})")
     common.add_argument("--json", action="store_true", help="Report as JSON")
     common.add_argument("-q", "--quiet", action="store_true", help="No progress lines on stderr")
     sub = p.add_subparsers(dest="command", required=True, metavar="coanalyze|analyze")
@@ -371,7 +420,8 @@ def main(argv=None):
         if args.batch < 1:
             raise partsynth.UsageError("--batch must be >= 1")
         local_workers(args.scheduler)
-        report, stats = run(args.command, args.scheduler, args.db, options_from(args), args.batch, log)
+        report, stats = run(args.command, args.scheduler, args.db, options_from(args), args.batch, log,
+                            args.scatter_bytes)
         print_report(args, report, stats)
         return 0
     except partsynth.UsageError as e:

@@ -137,8 +137,11 @@ def test_a_killed_worker_loses_nothing(collection, cluster):
     db = fresh(collection, "worker.psdb")
     c, client = cluster
     pids = client.run(os.getpid)
+    # Every shape's arrays are scattered to a worker first: the killed worker loses some of them
+    # too, and those shapes are sent again.
     p = subprocess.Popen([dask_cli(), c.scheduler_address, "coanalyze", str(db), *COANALYZE,
-                          "--batch", "2"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                          "--batch", "2", "--scatter-bytes", "0", "--json"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     seen = []
     for line in p.stderr:
         seen.append(line)
@@ -147,6 +150,8 @@ def test_a_killed_worker_loses_nothing(collection, cluster):
             break
     out, err = p.communicate(timeout=240)
     assert p.returncode == 0, "".join(seen) + err
+    r = json.loads(out)["dask"]
+    assert r["shapes"] == COUNT and r["scattered"] >= COUNT, r
     client.wait_for_workers(2, timeout=60)  # the nanny restarted it
     assert set(client.run(os.getpid).values()) != set(pids.values())
     assert_labels_equal(db, collection / "cli.psdb")
