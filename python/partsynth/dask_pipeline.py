@@ -125,7 +125,9 @@ def check_workers(client, wait_seconds=60):
         raise partsynth.UsageError(f"no Dask worker joined the scheduler within {wait_seconds} s") from None
     try:
         versions = client.run(worker_version)
-    except ImportError as e:
+    except Exception as e:  # the worker's ModuleNotFoundError arrives wrapped
+        if "No module named" not in str(e):
+            raise
         raise partsynth.UsageError(
             f"a Dask worker cannot import partsynth ({e}): install the module on the workers or "
             "set PYTHONPATH there (docs/SCALE.md)") from e
