@@ -186,3 +186,36 @@ def test_per_shape_functions_take_and_return_arrays(collection):
         db.store_shape_results("segmentation", {name: np.zeros(3, np.int32)}, {})
     with pytest.raises(partsynth.UsageError, match="unknown option 'cluster_count'"):
         db.shapes_to_compute("features", {"cluster_count": 4})
+
+
+def test_a_failing_task_keeps_the_finished_results_and_names_the_shape(collection, cluster):
+    from types import SimpleNamespace
+
+    from partsynth import dask_pipeline
+
+    real = partsynth.open(collection / "base.psdb")
+    names = real.shape_names()[:4]
+    bad = names[3]
+
+    class Db:  # the database, but one shape's vertices are NaN (no stored shape can be)
+        stored = []
+
+        def load_shape(self, name):
+            s = real.load_shape(name)
+            if name != bad:
+                return s
+            return SimpleNamespace(V=np.full(s.V.shape, np.nan), F=s.F, labels=s.labels,
+                                   components=s.components)
+
+        def store_shape_results(self, stage, results, options):
+            self.stored += list(results)
+            return len(results)
+
+    stats = dict.fromkeys(["shapes", "batches", "scattered", "bytes_to_workers",
+                           "bytes_from_workers", "task_seconds", "task_cpu_seconds"], 0)
+    db = Db()
+    with pytest.raises(partsynth.InputError, match=f"^{bad}: vertex 0: non-finite coordinate"):
+        dask_pipeline.run_shape_tasks(cluster[1], db, [(n, ["segmentation"]) for n in names],
+                                      dask_pipeline.coanalysis_task, {}, 1, 10**9, lambda text: None,
+                                      "coanalyze", stats)
+    assert set(db.stored) <= set(names[:3]) and stats["shapes"] == len(db.stored)
