@@ -164,8 +164,11 @@ def run_shape_tasks(client, db, todo, task, options, batch, scatter_bytes, log, 
         mesh = (s.V, s.F, s.labels, s.components)
         stats["bytes_to_workers"] += len(pickle.dumps((name, mesh, options, stages), protocol=5))
         if sum(a.nbytes for a in mesh) > scatter_bytes:
-            mesh = client.scatter([mesh], hash=False)[0]
-            stats["scattered"] += 1
+            try:
+                mesh = client.scatter([mesh], hash=False)[0]
+                stats["scattered"] += 1
+            except (OSError, TimeoutError) as e:  # its worker just died: send the arrays inline
+                log(f"{what}: {name}: scatter failed ({type(e).__name__}); sending the arrays with the task")
         future = client.submit(task, name, mesh, options, stages, pure=False,
                                key=f"partsynth-{what}-{name}-{time.time_ns()}")
         items[future.key] = item

@@ -151,7 +151,8 @@ def test_a_killed_worker_loses_nothing(collection, cluster):
     out, err = p.communicate(timeout=240)
     assert p.returncode == 0, "".join(seen) + err
     r = json.loads(out)["dask"]
-    assert r["shapes"] == COUNT and r["scattered"] >= COUNT, r
+    assert r["shapes"] == COUNT and r["scattered"] > 0, r  # a scatter to the dead worker
+    # may fail before the scheduler knows: that shape's arrays go with its task
     client.wait_for_workers(2, timeout=60)  # the nanny restarted it
     assert set(client.run(os.getpid).values()) != set(pids.values())
     assert_labels_equal(db, collection / "cli.psdb")
