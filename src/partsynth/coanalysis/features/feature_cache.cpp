@@ -1,5 +1,6 @@
 #include "partsynth/coanalysis/features/feature_cache.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <vector>
@@ -8,6 +9,7 @@
 
 #include "partsynth/coanalysis/features/compute_features.h"
 #include "partsynth/coanalysis/features/feature_cache_entry.h"
+#include "partsynth/coanalysis/kmeans.h"
 #include "partsynth/coanalysis/preparation/prepare_shape.h"
 #include "partsynth/core/content_hash.h"
 #include "partsynth/core/error.h"
@@ -109,95 +111,153 @@ std::optional<Eigen::MatrixXd> decode_matrix(std::string_view bytes) {
   return Eigen::MatrixXd(R);
 }
 
+namespace {
+
+/// The rows of the Shape Context k-means sample taken as the shapes' histograms go by, in
+/// collection order: of `total` rows, row floor(r·total/n) for r = 0..n−1 (n = min(total,
+/// sc_sample_rows)) — the same rows fit_shape_context_centers takes from a vector of all shapes.
+class ShapeContextSample {
+ public:
+  ShapeContextSample(long total, long sample_rows) : total_(total), n_(std::min(total, sample_rows)) {}
+  void add(const Eigen::MatrixXf& H) {
+    if (H.rows() == 0) return;
+    if (X_.cols() != H.cols()) X_.resize(n_, H.cols());
+    for (; next_ < n_; ++next_) {
+      const long row = (next_ * total_) / n_ - seen_;
+      if (row >= H.rows()) break;
+      X_.row(next_) = H.row(row).cast<double>();
+    }
+    seen_ += H.rows();
+  }
+  /// The sampled rows (fewer than n when the histograms had fewer rows than announced).
+  Eigen::MatrixXd rows() const { return X_.topRows(std::min<long>(next_, X_.rows())); }
+
+ private:
+  long total_, n_, next_ = 0, seen_ = 0;
+  Eigen::MatrixXd X_;
+};
+
+/// Shapes per batch: computed together in parallel and stored in one transaction, so a killed
+/// run keeps every finished batch and memory holds one batch's meshes and histograms.
+constexpr size_t k_feature_batch = 64;
+
+}  // namespace
+
 std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOptions& options,
                                                    Progress* progress, FeatureCacheReport* report) {
   options.validate();
-  // Computed with every feature on when the options leave out only inexpensive ones
-  // (feature_options_to_compute), so that a later color map or other weights read the entry.
-  const FeatureOptions computed_options = feature_options_to_compute(options);
-  const bool compute_every = computed_options.enabled_names() != options.enabled_names();
-  const std::vector<Database::ShapeRow> rows = db.list_shapes();
+  const std::string settings = feature_settings_hash(options);
   const std::vector<std::string> names = options.enabled_names();
+  const std::vector<Database::ShapeRow> rows = db.list_shapes();
   // Keyed by the geometry alone: relabeling a shape (coanalyze, label painting) keeps its
   // features valid.
   std::vector<std::string> geometry(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) geometry[i] = db.geometry_hash(rows[i].name);
-  std::vector<FaceFeatures> out(rows.size());
-  std::vector<size_t> missing;
-  for (size_t i = 0; i < rows.size(); ++i) {
-    if (auto f = read_cached_features(db, rows[i].name, geometry[i], rows[i].num_faces, options)) {
-      out[i] = std::move(*f);
-      continue;
-    }
-    missing.push_back(i);
-  }
-  FeatureCacheReport rep;
-  rep.cached = static_cast<int>(rows.size() - missing.size());
-  rep.computed = static_cast<int>(missing.size());
+  // Computed with every feature on when the options leave out only inexpensive ones
+  // (feature_options_to_compute), so that a later color map or other weights read the entry.
+  const FeatureOptions computed_options = feature_options_to_compute(options);
+  const bool compute_every = computed_options.enabled_names() != names;
+  const std::string computed_settings = feature_settings_hash(computed_options);
   // The preparation report of every shape: stored next to its features (stage "preparation",
   // keyed by the preparation settings and the geometry), recomputed — it is cheap — if absent.
   const std::string prep_settings = preparation_settings_hash(options);
-  rep.shape_names.resize(rows.size());
-  rep.preparation.resize(rows.size());
-  std::vector<size_t> todo = missing;  // shapes needing preparation (with or without features)
-  {
-    std::vector<char> is_missing(rows.size(), 0);
-    for (size_t i : missing) is_missing[i] = 1;
-    for (size_t i = 0; i < rows.size(); ++i) {
-      rep.shape_names[i] = rows[i].name;
-      if (is_missing[i]) continue;
-      if (const auto blob = db.get_result("preparation", rows[i].name, prep_settings, geometry[i]))
-        if (const auto pr = decode_preparation_report(*blob)) {
-          rep.preparation[i] = *pr;
-          continue;
-        }
-      todo.push_back(i);
-    }
-  }
-  if (!todo.empty()) {
-    std::vector<char> is_missing(rows.size(), 0);
-    for (size_t i : missing) is_missing[i] = 1;
-    std::vector<Shape> shapes;
-    shapes.reserve(todo.size());
-    for (size_t i : todo) shapes.push_back(db.load_shape(rows[i].name));
-    tbb::parallel_for(size_t(0), todo.size(), [&](size_t j) {
-      const size_t i = todo[j];
-      try {
-        if (is_missing[i])
-          out[i] = compute_shape_features(shapes[j].mesh, computed_options, &rep.preparation[i]);
-        else
-          rep.preparation[i] = prepare_shape(shapes[j].mesh, options.preparation).report;
-      } catch (const UsageError& e) {
-        throw InputError(shapes[j].name, "mesh", e.what());
-      }
-      if (progress && is_missing[i]) progress->tick();
-    });
-    db.transaction([&] {
-      for (size_t i : todo) {
-        if (is_missing[i])
-          db.put_result("features", rows[i].name, feature_settings_hash(computed_options),
-                        geometry[i], encode_face_features(out[i]));
-        db.put_result("preparation", rows[i].name, prep_settings, geometry[i],
-                      encode_preparation_report(rep.preparation[i]));
-      }
-    });
-    if (compute_every)
-      for (size_t i : missing) out[i] = select_feature_columns(out[i], names);
-  }
-  if (options.enabled("sc")) {
+  // The Shape Context centers: stored for this very collection (shape "", keyed by all names
+  // and geometry hashes), else fitted on a sample of the histograms taken as they go by.
+  const bool sc = options.enabled("sc");
+  std::string collection_hash;
+  std::optional<Eigen::MatrixXd> centers;
+  long sc_rows = 0;
+  if (sc) {
     Hasher h;
     for (size_t i = 0; i < rows.size(); ++i) h.str(rows[i].name).str(geometry[i]);
-    const std::string collection_hash = h.hex();
-    const std::string settings = feature_settings_hash(options);
-    std::optional<Eigen::MatrixXd> centers;
+    collection_hash = h.hex();
     if (const auto blob = db.get_result("features", "", settings, collection_hash))
       centers = decode_matrix(*blob);
-    if (!centers) {
-      centers = fit_shape_context_centers(out, options);
-      rep.quantization_computed = true;
-      db.put_result("features", "", settings, collection_hash, encode_matrix(*centers));
+    for (const auto& row : rows) sc_rows += row.num_faces;
+  }
+  ShapeContextSample sample(sc_rows, options.sc_sample_rows);
+  const auto use_histograms = [&](FaceFeatures& f) {
+    if (!sc) return;
+    if (centers) {
+      apply_shape_context_centers(f, *centers);
+    } else {
+      sample.add(f.sc_histograms);
+      f.sc_histograms.resize(0, 0);  // read again once the centers are known
     }
-    apply_shape_context_centers(out, *centers);
+  };
+
+  FeatureCacheReport rep;
+  rep.shape_names.resize(rows.size());
+  rep.preparation.resize(rows.size());
+  std::vector<FaceFeatures> out(rows.size());
+  for (size_t start = 0; start < rows.size(); start += k_feature_batch) {
+    const size_t end = std::min(rows.size(), start + k_feature_batch);
+    std::vector<size_t> todo;  // shapes needing preparation (with or without features)
+    std::vector<char> is_missing(end - start, 0);
+    for (size_t i = start; i < end; ++i) {
+      rep.shape_names[i] = rows[i].name;
+      if (auto f = read_cached_features(db, rows[i].name, geometry[i], rows[i].num_faces, options)) {
+        out[i] = std::move(*f);
+        ++rep.cached;
+        if (const auto blob = db.get_result("preparation", rows[i].name, prep_settings, geometry[i]))
+          if (const auto pr = decode_preparation_report(*blob)) {
+            rep.preparation[i] = *pr;
+            continue;
+          }
+      } else {
+        is_missing[i - start] = 1;
+        ++rep.computed;
+      }
+      todo.push_back(i);
+    }
+    if (!todo.empty()) {
+      std::vector<Shape> shapes;
+      shapes.reserve(todo.size());
+      for (size_t i : todo) shapes.push_back(db.load_shape(rows[i].name));
+      tbb::parallel_for(size_t(0), todo.size(), [&](size_t j) {
+        const size_t i = todo[j];
+        try {
+          if (is_missing[i - start])
+            out[i] = compute_shape_features(shapes[j].mesh, computed_options, &rep.preparation[i]);
+          else
+            rep.preparation[i] = prepare_shape(shapes[j].mesh, options.preparation).report;
+        } catch (const UsageError& e) {
+          throw InputError(shapes[j].name, "mesh", e.what());
+        }
+        if (progress && is_missing[i - start]) progress->tick();
+      });
+      db.transaction([&] {
+        for (size_t i : todo) {
+          if (is_missing[i - start])
+            db.put_result("features", rows[i].name, computed_settings, geometry[i],
+                          encode_face_features(out[i]));
+          db.put_result("preparation", rows[i].name, prep_settings, geometry[i],
+                        encode_preparation_report(rep.preparation[i]));
+        }
+      });
+      if (compute_every)
+        for (size_t i : todo)
+          if (is_missing[i - start]) out[i] = select_feature_columns(out[i], names);
+    }
+    for (size_t i = start; i < end; ++i) use_histograms(out[i]);
+  }
+  if (sc && !centers) {
+    KMeansOptions ko;
+    ko.seed = options.seed;
+    const Eigen::MatrixXd X = sample.rows();
+    centers = X.rows() > 0 ? kmeans(X, std::max(1, options.sc_clusters), ko).centers
+                           : Eigen::MatrixXd(0, X.cols());
+    rep.quantization_computed = true;
+    db.put_result("features", "", settings, collection_hash, encode_matrix(*centers));
+    // Every shape's histograms are stored now: read them back one batch at a time.
+    for (size_t start = 0; start < rows.size(); start += k_feature_batch) {
+      const size_t end = std::min(rows.size(), start + k_feature_batch);
+      for (size_t i = start; i < end; ++i)
+        if (auto f = read_cached_features(db, rows[i].name, geometry[i], rows[i].num_faces, options);
+            f && f->sc_histograms.rows() == out[i].num_faces())
+          out[i].sc_histograms = std::move(f->sc_histograms);
+      tbb::parallel_for(start, end, [&](size_t i) { apply_shape_context_centers(out[i], *centers); });
+    }
   }
   if (report) *report = rep;
   return out;
