@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include "partsynth/coanalysis/features/compute_features.h"
+#include "partsynth/coanalysis/features/feature_cache_entry.h"
 #include "partsynth/coanalysis/kmeans.h"
 #include "partsynth/coanalysis/preparation/prepare_shape.h"
 #include "partsynth/core/content_hash.h"
@@ -114,57 +115,6 @@ std::optional<Eigen::MatrixXd> decode_matrix(std::string_view bytes) {
 
 namespace {
 
-/// The columns `names` (a subset of f's, in f's order) of `f`, with the SC histograms when "sc"
-/// is among them.
-FaceFeatures select_columns(const FaceFeatures& f, const std::vector<std::string>& names) {
-  FaceFeatures out;
-  out.names = names;
-  out.values.resize(f.values.rows(), static_cast<Eigen::Index>(names.size()));
-  for (size_t j = 0; j < names.size(); ++j) {
-    const int c = f.column(names[j]);
-    out.values.col(static_cast<Eigen::Index>(j)) = f.values.col(c);
-    out.categories.push_back(f.categories[static_cast<size_t>(c)]);
-  }
-  if (out.column("sc") >= 0) out.sc_histograms = f.sc_histograms;
-  return out;
-}
-
-}  // namespace
-
-namespace {
-
-/// The cache keys of one FeatureOptions and of the same options with every feature on: a shape
-/// computed so (the viewer's color map, a coanalyze with all weights) serves any subset of its
-/// columns — each column's values do not depend on which others are computed
-/// (FeatureCache.SubsetsAreReadFromAFullEntry).
-struct FeatureKeys {
-  std::string settings, every_settings;
-  std::vector<std::string> names, every_names;
-  FeatureOptions every;
-  explicit FeatureKeys(const FeatureOptions& options) : every(options) {
-    settings = to_hex(Hasher().str(options.settings_key()).value());
-    every.weights.clear();
-    every_names = every.enabled_names();
-    every_settings = to_hex(Hasher().str(every.settings_key()).value());
-    names = options.enabled_names();
-  }
-};
-
-/// The stored features of one shape under `keys` (its own entry, else the columns of the
-/// every-feature entry), or nullopt when neither is stored and valid.
-std::optional<FaceFeatures> read_cached_features(const Database& db, const Database::ShapeRow& row,
-                                                 const std::string& geometry, const FeatureKeys& keys) {
-  if (const auto blob = db.get_result("features", row.name, keys.settings, geometry))
-    if (auto f = decode_face_features(*blob); f && f->names == keys.names && f->num_faces() == row.num_faces)
-      return f;
-  if (keys.every_settings != keys.settings)
-    if (const auto full = db.get_result("features", row.name, keys.every_settings, geometry))
-      if (const auto g = decode_face_features(*full);
-          g && g->names == keys.every_names && g->num_faces() == row.num_faces)
-        return select_columns(*g, keys.names);
-  return std::nullopt;
-}
-
 /// Shapes per batch: computed together in parallel and stored in one transaction, so a killed
 /// run keeps every finished batch and memory holds one batch's meshes and histograms.
 constexpr size_t k_feature_batch = 64;
@@ -174,24 +124,21 @@ constexpr size_t k_feature_batch = 64;
 std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOptions& options,
                                                    Progress* progress, FeatureCacheReport* report) {
   options.validate();
-  const FeatureKeys keys(options);
+  const std::string settings = feature_settings_hash(options);
+  const std::vector<std::string> names = options.enabled_names();
   const std::vector<Database::ShapeRow> rows = db.list_shapes();
   // Keyed by the geometry alone: relabeling a shape (coanalyze, label painting) keeps its
   // features valid.
   std::vector<std::string> geometry(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) geometry[i] = db.geometry_hash(rows[i].name);
-  // A subset that leaves out only inexpensive features (the co-analysis default drops Gaussian
-  // curvature and conformal factor: ~15 of ~160 ms on a 10k-face shape) is computed with every
-  // feature on and stored as the full entry, so a later color map or other weights read it.
-  bool compute_every = keys.every_settings != keys.settings;
-  for (const std::string& n : keys.every_names)
-    if (!options.enabled(n) && n != "gc" && n != "cf" && n != "normal" && n != "base")
-      compute_every = false;
-  const FeatureOptions& computed_options = compute_every ? keys.every : options;
-  const std::string& computed_settings = compute_every ? keys.every_settings : keys.settings;
+  // Computed with every feature on when the options leave out only inexpensive ones
+  // (feature_options_to_compute), so that a later color map or other weights read the entry.
+  const FeatureOptions computed_options = feature_options_to_compute(options);
+  const bool compute_every = computed_options.enabled_names() != names;
+  const std::string computed_settings = feature_settings_hash(computed_options);
   // The preparation report of every shape: stored next to its features (stage "preparation",
   // keyed by the preparation settings and the geometry), recomputed — it is cheap — if absent.
-  const std::string prep_settings = to_hex(Hasher().str(options.preparation.key()).value());
+  const std::string prep_settings = preparation_settings_hash(options);
   // The Shape Context centers: stored for this very collection (shape "", keyed by all names
   // and geometry hashes), else fitted on a sample of the histograms taken as they go by.
   const bool sc = options.enabled("sc");
@@ -203,7 +150,7 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
     h.str("sc-sample:stratified-random");  // how the k-means rows are drawn (ShapeContextSample)
     for (size_t i = 0; i < rows.size(); ++i) h.str(rows[i].name).str(geometry[i]);
     collection_hash = h.hex();
-    if (const auto blob = db.get_result("features", "", keys.settings, collection_hash))
+    if (const auto blob = db.get_result("features", "", settings, collection_hash))
       centers = decode_matrix(*blob);
     for (const auto& row : rows) sc_rows += row.num_faces;
   }
@@ -228,7 +175,7 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
     std::vector<char> is_missing(end - start, 0);
     for (size_t i = start; i < end; ++i) {
       rep.shape_names[i] = rows[i].name;
-      if (auto f = read_cached_features(db, rows[i], geometry[i], keys)) {
+      if (auto f = read_cached_features(db, rows[i].name, geometry[i], rows[i].num_faces, options)) {
         out[i] = std::move(*f);
         ++rep.cached;
         if (const auto blob = db.get_result("preparation", rows[i].name, prep_settings, geometry[i]))
@@ -288,7 +235,7 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
         if (e) std::rethrow_exception(e);
       if (compute_every)
         for (size_t i : todo)
-          if (is_missing[i - start]) out[i] = select_columns(out[i], keys.names);
+          if (is_missing[i - start]) out[i] = select_feature_columns(out[i], names);
     }
     for (size_t i = start; i < end; ++i) use_histograms(out[i]);
   }
@@ -299,12 +246,12 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
     centers = X.rows() > 0 ? kmeans(X, std::max(1, options.sc_clusters), ko).centers
                            : Eigen::MatrixXd(0, X.cols());
     rep.quantization_computed = true;
-    db.put_result("features", "", keys.settings, collection_hash, encode_matrix(*centers));
+    db.put_result("features", "", settings, collection_hash, encode_matrix(*centers));
     // Every shape's histograms are stored now: read them back one batch at a time.
     for (size_t start = 0; start < rows.size(); start += k_feature_batch) {
       const size_t end = std::min(rows.size(), start + k_feature_batch);
       for (size_t i = start; i < end; ++i)
-        if (auto f = read_cached_features(db, rows[i], geometry[i], keys);
+        if (auto f = read_cached_features(db, rows[i].name, geometry[i], rows[i].num_faces, options);
             f && f->sc_histograms.rows() == out[i].num_faces())
           out[i].sc_histograms = std::move(f->sc_histograms);
       tbb::parallel_for(start, end, [&](size_t i) { apply_shape_context_centers(out[i], *centers); });
