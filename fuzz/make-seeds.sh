@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Seed corpora for the fuzzers (fuzz/), generated from the built-in sample families: for each
 # family one shape as OBJ (written by `partsynth sample`), PLY and GLB (`partsynth export`), OFF
-# (converted from the OBJ here) and .gltf with a data: URI (converted from the GLB), its .seg,
+# and STL (ASCII, and binary with VisCAM colours by component; converted from the OBJ here) and
+# .gltf with a data: URI (converted from the GLB), its .seg,
 # a label-name CSV, the sample's manifest.json, plus the example synthesis script and one
 # script per operation; and for the server's request path (fuzz_server_request, which serves the
 # same 2-chair sample) raw HTTP requests to every route, each step operation as a session step,
@@ -15,12 +16,12 @@ python=/usr/bin/python3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 rm -rf "$out"
-mkdir -p "$out"/{off,obj,ply,gltf,seg,label_csv,manifest,synth_script,server_request}
+mkdir -p "$out"/{off,obj,ply,stl,gltf,seg,label_csv,manifest,synth_script,server_request}
 
 for fam in chairs vases candelabra airplanes; do
   "$bin" --quiet sample --family "$fam" --count 2 --resolution 6 --seed 3 -o "$work/$fam" >/dev/null
   "$bin" --quiet import "$work/$fam" -o "$work/$fam.psdb" >/dev/null
-  shape=$(ls "$work/$fam/shapes" | head -1)
+  shape=$(ls "$work/$fam/shapes" | grep '\.obj$' | head -1)  # not its .mtl
   shape=${shape%.obj}
   [ "$fam" = chairs ] && chair=$shape
   cp "$work/$fam/shapes/$shape.obj" "$out/obj/$fam.obj"
@@ -34,6 +35,31 @@ for fam in chairs vases candelabra airplanes; do
                    f[nf++] = s }
        END { print "OFF"; print nv, nf, 0; for (i = 0; i < nv; i++) print v[i];
              for (i = 0; i < nf; i++) print f[i] }' "$out/obj/$fam.obj" >"$out/off/$fam.off"
+  "$python" - "$out/obj/$fam.obj" "$out/stl/$fam.stl" "$out/stl/${fam}_binary.stl" <<'PY'
+import struct, sys
+obj, ascii_stl, binary_stl = sys.argv[1:]
+v, faces, group = [], [], 0
+for line in open(obj):
+    t = line.split()
+    if not t: continue
+    if t[0] == "v": v.append(tuple(float(x) for x in t[1:4]))
+    elif t[0] in ("g", "o"): group += 1
+    elif t[0] == "f":
+        idx = [int(p.split("/")[0]) - 1 for p in t[1:]]
+        for k in range(1, len(idx) - 1): faces.append(((idx[0], idx[k], idx[k + 1]), group))
+with open(ascii_stl, "w") as f:
+    f.write("solid seed\n")
+    for (a, b, c), _ in faces[:400]:  # under -max_len=65536
+        f.write("facet normal 0 0 0\nouter loop\n")
+        for i in (a, b, c): f.write("vertex %.6g %.6g %.6g\n" % v[i])
+        f.write("endloop\nendfacet\n")
+    f.write("endsolid seed\n")
+with open(binary_stl, "wb") as f:
+    f.write(b"binary seed".ljust(80, b" ") + struct.pack("<I", len(faces)))
+    for (a, b, c), g in faces:
+        colour = 0x8000 | ((g * 7919) & 0x7FFF)  # bit 15: a VisCAM colour per group
+        f.write(struct.pack("<12fH", 0, 0, 0, *v[a], *v[b], *v[c], colour))
+PY
   "$python" - "$out/gltf/$fam.glb" "$out/gltf/$fam.gltf" "$out/manifest/$fam.json" \
       "$out/seg/$fam.seg" "$shape" "$out/label_csv/$fam.csv" <<'PY'
 import base64, json, struct, sys

@@ -9,7 +9,7 @@ BUILD=${BUILD:-build}
 FUZZ_BUILD=${FUZZ_BUILD:-build-fuzz}
 FUZZ_SECONDS=${FUZZ_SECONDS:-60}
 FUZZ_OUT=${FUZZ_OUT:-$FUZZ_BUILD/fuzz-runs}
-FUZZ_TARGETS=${FUZZ_TARGETS:-off obj ply gltf seg label_csv manifest synth_script server_request}
+FUZZ_TARGETS=${FUZZ_TARGETS:-off obj ply stl gltf seg label_csv manifest synth_script server_request}
 JOBS=${JOBS:-2}
 CMAKE_FLAGS=${CMAKE_FLAGS:-}
 
@@ -23,6 +23,7 @@ dict_of() {
     off) echo fuzz/dicts/off.dict ;;
     obj) echo fuzz/dicts/obj.dict ;;
     ply) echo fuzz/dicts/ply.dict ;;
+    stl) echo fuzz/dicts/stl.dict ;;
     gltf | manifest | synth_script) echo fuzz/dicts/json.dict ;;
     server_request) echo fuzz/dicts/http.dict ;;
     *) echo "" ;;

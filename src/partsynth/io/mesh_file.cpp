@@ -13,7 +13,6 @@
 #include "partsynth/io/off_reader.h"
 #include "partsynth/io/ply_reader.h"
 #include "partsynth/io/stl_reader.h"
-#include "partsynth/io/text_scan.h"
 
 namespace partsynth {
 namespace {
@@ -70,19 +69,8 @@ void finish_mesh_file(MeshFile& file, const std::filesystem::path& path) {
   if (nf == 0) throw InputError(fname, "", "the mesh has no faces");
   if (m.F.cols() != 3 || m.V.cols() != 3)
     throw InputError(fname, "", "internal error: mesh matrices must have 3 columns");
-  for (int v = 0; v < nv; ++v)
-    for (int k = 0; k < 3; ++k) {
-      const double x = m.V(v, k);
-      if (!std::isfinite(x))
-        throw InputError(fname, "vertex " + std::to_string(v),
-                         "non-finite coordinate (" + std::to_string(x) + ")");
-      if (std::fabs(x) > k_max_abs_coordinate) {
-        std::string text;
-        text::append_double(text, x);
-        throw InputError(fname, "vertex " + std::to_string(v),
-                         "coordinate " + text + " is outside the accepted range [-1e12, 1e12]");
-      }
-    }
+  if (const int v = first_vertex_out_of_range(m.V); v >= 0)
+    throw InputError(fname, "vertex " + std::to_string(v), coordinate_range_problem(m.V, v));
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k)
       if (m.F(f, k) < 0 || m.F(f, k) >= nv)

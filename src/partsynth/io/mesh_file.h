@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "partsynth/core/coordinate_range.h"
 #include "partsynth/core/shape.h"
 
 namespace partsynth {
@@ -40,13 +41,9 @@ bool is_mesh_file(const std::filesystem::path& path);
 /// Lower-case extension of `path` including the dot (".off"), or "".
 std::string lower_extension(const std::filesystem::path& path);
 
-/// Largest absolute coordinate a mesh file may hold. Beyond it, squared distances and volumes
-/// computed from the mesh stop being meaningful in double precision (and 1e303 overflows them).
-inline constexpr double k_max_abs_coordinate = 1e12;
-
 /// Final checks and defaults shared by all readers: sets shape.name (stem) and source_path,
 /// fills missing labels with -1 and missing components with 0, and verifies that the mesh has
-/// faces, that face indices are in range, coordinates finite and within ±k_max_abs_coordinate,
+/// faces, that face indices are in range, coordinates finite and within ±k_max_abs_coordinate (core/coordinate_range.h),
 /// labels >= -1, components >= 0, face_colors / face_materials empty or one per face (material
 /// indices below material_names.size()), and that every label, component and material name the
 /// file records passes check_name. Component ids are renumbered 0..k-1 (in increasing id order, names

@@ -7,6 +7,7 @@
 
 #include "partsynth/core/bounded_json.h"
 #include "partsynth/core/content_hash.h"
+#include "partsynth/core/coordinate_range.h"
 #include "partsynth/core/error.h"
 #include "partsynth/graph/build_shape_graph.h"
 #include "partsynth/graph/graph_json.h"
@@ -98,6 +99,13 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
         }
       }
       shapes[i - start] = db.load_shape(rows[i].name);
+      // Refused before any arithmetic: a database written before the range was enforced may
+      // hold such a vertex, and its bounding box would overflow to infinity.
+      const Eigen::MatrixXd& V = shapes[i - start].mesh.V;
+      if (const int v = first_vertex_out_of_range(V); v >= 0)
+        throw InputError(rows[i].name, "vertex " + std::to_string(v),
+                         coordinate_range_problem(V, v) +
+                             "; nothing was stored — fix or remove the shape");
       todo.push_back(i);
     }
     tbb::parallel_for(size_t(0), todo.size(), [&](size_t t) {

@@ -19,6 +19,9 @@ struct AnalyzeReport {
 /// Compute (in parallel over shapes) every shape graph that is missing or stale, store them in
 /// batches, then fit and store the relations. Shapes that are not fully labeled are analyzed with
 /// their labeled faces only and reported. Interrupting leaves finished batches stored.
+/// A shape with a coordinate outside ±1e12 (core/coordinate_range.h; only a database written
+/// before that range was enforced can hold one) is an InputError naming the shape and the vertex,
+/// raised before anything is computed from it.
 /// A non-finite value is never stored (JSON cannot hold it and every later read would fail):
 /// a shape whose graph or features come out NaN or infinite is an InputError naming the shape
 /// and the value's JSON pointer; a non-finite relation is an internal Error. Either way the

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "partsynth/core/content_hash.h"
+#include "partsynth/core/coordinate_range.h"
 #include "partsynth/core/error.h"
 #include "partsynth/store/blob_codec.h"
 #include "partsynth/store/sqlite.h"
@@ -482,6 +483,8 @@ void validate_shape(const Shape& s, int64_t num_labels) {
   if (s.components.size() != nf)
     bad("components",
         std::to_string(s.components.size()) + " entries for " + std::to_string(nf) + " faces");
+  if (const int v = first_vertex_out_of_range(m.V); v >= 0)
+    bad("vertex " + std::to_string(v), coordinate_range_problem(m.V, v));
   if (nf == 0) return;
   if (m.F.minCoeff() < 0 || m.F.maxCoeff() >= nv)
     for (int f = 0; f < nf; ++f)

@@ -20,10 +20,12 @@
 #define PARTSYNTH_SDF_HAS_MXCSR 1
 #endif
 #include <tbb/parallel_for.h>
+#include <tbb/task_group.h>
 
 #include <Eigen/Geometry>
 
 #include "partsynth/core/error.h"
+#include "partsynth/core/held_fp_environment.h"
 #include "partsynth/geometry/mesh_measures.h"
 
 namespace partsynth {
@@ -96,6 +98,30 @@ class FlushDenormals {
  private:
   unsigned saved_;
 #endif
+};
+
+/// The floating-point environment Embree runs in: held (no trap fires, the caller's mask and
+/// flags are restored afterwards, core/held_fp_environment.h) on the calling thread, and the same
+/// held settings for every TBB task run in context() — oneTBB sets a context's captured FP
+/// settings on each worker for the time of its tasks, and nested contexts (Embree's own parallel
+/// BVH build) inherit them. Embree computes with IEEE infinities by design (empty bounds, ray
+/// reciprocals of zero direction components, tfar = ∞), which debug test runs would otherwise
+/// trap (tests/support/fp_traps.cpp). It covers the scene build and the ray-casting loop (whose
+/// own result is checked with isfinite); the smoothing and normalization keep the caller's traps.
+class EmbreeFpEnvironment {
+ public:
+  EmbreeFpEnvironment()
+      : context_(tbb::task_group_context::bound,
+                 tbb::task_group_context::default_traits | tbb::task_group_context::fp_settings) {
+    context_.capture_fp_settings();  // the held settings of this thread
+  }
+  EmbreeFpEnvironment(const EmbreeFpEnvironment&) = delete;
+  EmbreeFpEnvironment& operator=(const EmbreeFpEnvironment&) = delete;
+  tbb::task_group_context& context() { return context_; }
+
+ private:
+  HeldFpEnvironment held_;  // first: the context captures the held settings
+  tbb::task_group_context context_;
 };
 
 /// Bilateral filter over edge-neighbour rings (SSCO08's smoothing; parameters as CGAL's
@@ -226,6 +252,7 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
     return sdf;
   }
 
+  EmbreeFpEnvironment embree_fp;  // until the last ray is cast
   const RTCDevice device = embree_device();
   EmbreeScene es;
   es.scene = rtcNewScene(device);
@@ -244,7 +271,8 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
   rtcCommitGeometry(geom);
   rtcAttachGeometry(es.scene, geom);
   rtcReleaseGeometry(geom);
-  rtcCommitScene(es.scene);
+  // The BVH build runs on TBB tasks, bound to embree_fp's context by this task.
+  tbb::parallel_for(0, 1, [&](int) { rtcCommitScene(es.scene); }, embree_fp.context());
 
   // Normals row by row (the hit test reads the hit face's normal: one cache line, not three).
   std::vector<double> normal(3 * static_cast<size_t>(nf));
@@ -302,7 +330,7 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
       const double value = sdf_ray_mean(rays);
       if (std::isfinite(value)) sdf[f] = value, ok[f] = 1;
     }
-  });
+  }, embree_fp.context());
   if (hit) *hit = ok;
   return sdf;
 }
