@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "partsynth/core/content_hash.h"
@@ -170,6 +171,15 @@ TEST(Database, PutShapeRejectsInconsistentShapes) {
   s.labels[0] = 3;
   EXPECT_THAT(error_of<InputError>([&] { db.put_shape(s); }),
               AllOf(HasSubstr("face 0"), HasSubstr("label 3 out of range")));
+  s = tiny_shape();
+  s.mesh.V(3, 0) = -5e303;  // the shape a vertex beyond ±1e12 would poison
+  EXPECT_THAT(error_of<InputError>([&] { db.put_shape(s); }),
+              AllOf(HasSubstr("vertex 3"),
+                    HasSubstr("coordinate -5e+303 is outside the accepted range [-1e12, 1e12]")));
+  s = tiny_shape();
+  s.mesh.V(1, 2) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THAT(error_of<InputError>([&] { db.put_shape(s); }),
+              AllOf(HasSubstr("vertex 1"), HasSubstr("non-finite coordinate (nan)")));
   s = tiny_shape();
   s.components[1] = -2;
   EXPECT_THROW(db.put_shape(s), InputError);

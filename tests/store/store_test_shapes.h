@@ -11,7 +11,8 @@
 namespace partsynth::store_testing {
 
 /// Two triangles sharing an edge, with every field set to a value that would show a mix-up
-/// (negative and non-integral coordinates, an unlabeled face, odd component names).
+/// (negative, non-integral and extreme coordinates: 1e-300, and 1e12, the largest magnitude a
+/// shape may have (core/coordinate_range.h); an unlabeled face, odd component names).
 inline Shape tiny_shape(const std::string& name = "tiny") {
   Shape s;
   s.name = name;
@@ -19,7 +20,7 @@ inline Shape tiny_shape(const std::string& name = "tiny") {
   s.mesh.V.resize(4, 3);
   s.mesh.V << 0.0, -1.5, 2.25,  //
       1.0 / 3.0, 0.0, -0.0,     //
-      1e-300, 1e300, 7.0,       //
+      1e-300, 1e12, 7.0,        //
       -4.0, 5.5, 0.125;
   s.mesh.F.resize(2, 3);
   s.mesh.F << 0, 1, 2,  //

@@ -305,7 +305,7 @@ TEST(PreparationReport, EncodesAndDecodes) {
   EXPECT_NE(describe(r).find("3 vertices welded"), std::string::npos);
 }
 
-TEST(PrepareShape, HundredThousandFacesWellUnderASecond) {
+TEST(PrepareShape, HundredThousandFaceSoupWeldsIntoOneShell) {
   // A soup: 100k faces of a subdivided sphere-like grid, every face with its own vertices.
   const int n = 224;  // 2·n·n ≈ 100k faces
   Mesh m;
@@ -332,8 +332,8 @@ TEST(PrepareShape, HundredThousandFacesWellUnderASecond) {
   EXPECT_EQ(p.report.components_before, 2 * n * n);
   EXPECT_LE(p.report.components_after, 2);
   EXPECT_GT(p.report.vertices_welded, 5 * n * n - 2 * n);
-  // Generous for a loaded 2-core machine; measured ≈ 0.1–0.2 s (docs/PREPARATION.md).
-  EXPECT_LT(s, 3.0) << s << " s";
+  // The time is recorded, not asserted (no timed tests: the sanitizer build took 6.5 s on the
+  // loaded machine); measured ≈ 0.1–0.3 s in Release (docs/PREPARATION.md).
   RecordProperty("prepare_seconds", std::to_string(s));
 }
 
