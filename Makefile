@@ -39,14 +39,18 @@ demo: build-demo
 	@SERVE=$(SERVE) BUILD=$(BUILD) bash tools/demo.sh
 
 # Every test but the browser ones under AddressSanitizer + UndefinedBehaviorSanitizer (+ leaks), in
-# a Debug-like build (-O1, assertions on, floating-point traps in every test program:
-# tests/support/fp_traps.cpp); CI runs it after `test`. One test is made cheaper, not dropped:
-# the PSB benchmark segments every 10th mesh (PARTSYNTH_PSB_EVERY; `make test` runs all 200).
+# a Debug-like build (-O1 with line tables only (-g1: the reports' stack traces keep file:line,
+# the compile is 22 % cheaper than -g), assertions on, floating-point traps in every test
+# program: tests/support/fp_traps.cpp); CI runs it after `test` (.ci/run). No benchmarks and no
+# Python module are built. Never with -Werror: GCC 12 at -O1 with ASan reports a false
+# -Wmaybe-uninitialized inside std::regex. One test is made cheaper, not dropped: the PSB
+# benchmark segments every 10th mesh (PARTSYNTH_PSB_EVERY; `make test` runs all 200).
+# Timings and findings: docs/BENCHMARKS.md "Sanitizer pass".
 SANITIZE_BUILD ?= build-sanitize
 sanitize: deps
-	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
 	  -DPARTSYNTH_SANITIZE=address,undefined -DPARTSYNTH_BUILD_BENCH=OFF \
-	  -DPARTSYNTH_WERROR=$(WERROR) $(CMAKE_FLAGS)
+	  -DPARTSYNTH_WERROR=OFF $(CMAKE_FLAGS)
 	cmake --build $(SANITIZE_BUILD) -j$(JOBS)
 	cd $(SANITIZE_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 PARTSYNTH_PSB_EVERY=10 \
