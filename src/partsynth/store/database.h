@@ -92,7 +92,7 @@ class Database {
   /// Insert the shape, or update the one with the same name (keeping its id). Returns false
   /// and writes nothing when the stored shape is identical: same content hash
   /// (shape_content_hash), source path and component names. Throws InputError "NAME: COLUMN:
-  /// PROBLEM" for an inconsistent shape (labels/components not #F long, a coordinate not within ±1e12,
+  /// PROBLEM" for an inconsistent shape (labels/components not #F long, a coordinate not in ±1e12,
   /// face index out of range, label < -1 or >= labels().size(), component < 0); UsageError: no name
   bool put_shape(const Shape& shape);
   /// Remove the shape called `name` and all its stage results. Throws UsageError when missing.
