@@ -35,7 +35,7 @@ std::vector<RelationEdge> edges_with_covariance(const Eigen::Matrix4d& cov, cons
 
 }  // namespace
 
-TEST(Relation, TableB1CorrelationEigenvaluesAsReadingNotesSay) {
+TEST(Relation, TableB1CorrelationEigenvaluesMatchTableB3) {
   // Table B.1 (chair test set, back–seat): the standardized PCA gives 1.5955 / 1.3038.
   Eigen::Matrix4d cov;
   cov << 0.0172, 0.0010, -0.0046, 0.0068,  //
@@ -154,4 +154,15 @@ TEST(RelationJson, ARelationWithoutParametersWritesEmptyScores) {
   ASSERT_EQ(j["edges"].size(), 2u);
   EXPECT_TRUE(j["edges"][1]["y"].is_array());
   EXPECT_TRUE(j["edges"][1]["y"].empty());
+}
+
+TEST(Relation, ScoreAtFractionSpansTheCollectionsRange) {
+  partsynth::Relation r;
+  r.num_params = 2;
+  r.score_min = Eigen::Vector2d(-1.0, 2.0);
+  r.score_max = Eigen::Vector2d(3.0, 2.5);
+  EXPECT_EQ(r.score_at_fraction(Eigen::Vector2d(0, 0)), r.score_min);
+  EXPECT_EQ(r.score_at_fraction(Eigen::Vector2d(1, 1)), r.score_max);
+  EXPECT_EQ(r.score_at_fraction(Eigen::Vector2d(0.25, 0.5)), Eigen::Vector2d(0.0, 2.25));
+  EXPECT_EQ(r.score_at_fraction(Eigen::Vector2d(1.5, -1)), Eigen::Vector2d(5.0, 1.5));
 }

@@ -1,5 +1,6 @@
 #include "partsynth/explore/collection_context.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "partsynth/core/error.h"
@@ -21,6 +22,18 @@ int CollectionContext::label_index(const std::string& name) const {
   throw UsageError("unknown label '" + name + "' (labels: " + known + ")");
 }
 
+std::optional<int> CollectionContext::first_shape_with_labels(
+    const std::vector<int>& with, const std::vector<int>& without) const {
+  for (size_t i = 0; i < analysis.graphs.size(); ++i) {
+    const std::vector<int> present = analysis.graphs[i].labels_present();  // sorted
+    auto has = [&](int l) { return std::binary_search(present.begin(), present.end(), l); };
+    if (std::all_of(with.begin(), with.end(), has) &&
+        std::none_of(without.begin(), without.end(), has))
+      return static_cast<int>(i);
+  }
+  return std::nullopt;
+}
+
 std::string CollectionContext::relation_name(int r) const {
   const Relation& rel = analysis.relations.at(static_cast<size_t>(r));
   auto name = [&](int l) {
@@ -32,14 +45,15 @@ std::string CollectionContext::relation_name(int r) const {
 CollectionContext make_collection_context(Collection collection, CollectionAnalysis analysis,
                                           const SpatialFeatureOptions& features) {
   if (collection.shapes.size() != analysis.graphs.size())
-    throw UsageError("collection has " + std::to_string(collection.shapes.size()) +
-                     " shapes but the analysis " + std::to_string(analysis.graphs.size()));
+    throw PreconditionError("collection has " + std::to_string(collection.shapes.size()) +
+                            " shapes but the analysis " + std::to_string(analysis.graphs.size()));
   if (analysis.shape_names.empty())
     for (const Shape& s : collection.shapes) analysis.shape_names.push_back(s.name);
   for (size_t i = 0; i < collection.shapes.size(); ++i)
     if (analysis.shape_names[i] != collection.shapes[i].name)
-      throw UsageError("analysis shape " + std::to_string(i) + " is '" + analysis.shape_names[i] +
-                       "', collection shape is '" + collection.shapes[i].name + "'");
+      throw PreconditionError("analysis shape " + std::to_string(i) + " is '" +
+                              analysis.shape_names[i] + "', collection shape is '" +
+                              collection.shapes[i].name + "'");
   CollectionContext c;
   c.labels = std::move(collection.labels);
   c.shapes = std::move(collection.shapes);

@@ -2,6 +2,7 @@
 /// The unchanging originals an exploration session searches (thesis §5.3): the collection's
 /// shapes, their analysis (graphs, features, relations) and the best-fit index.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,12 +29,16 @@ struct CollectionContext {
   int shape_index(const std::string& name) const;
   /// Index of the label called `name`. @throws UsageError when unknown.
   int label_index(const std::string& name) const;
+  /// The first shape (lowest index) whose graph has every label of `with` and none of
+  /// `without` (label indices), or nullopt when no shape has.
+  std::optional<int> first_shape_with_labels(const std::vector<int>& with,
+                                             const std::vector<int>& without = {}) const;
   /// "back-seat" for relation r.
   std::string relation_name(int relation) const;
 };
 
 /// Assemble the context from a collection and its analysis (same shapes, same order) and build
-/// the best-fit index. @throws UsageError when the two do not match (count or names).
+/// the best-fit index. @throws PreconditionError when the two do not match (count or names).
 CollectionContext make_collection_context(Collection collection, CollectionAnalysis analysis,
                                           const SpatialFeatureOptions& features = {});
 

@@ -1,7 +1,11 @@
 #include "partsynth/explore/similarity.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <Eigen/SVD>
 #include <cmath>
+
+#include "partsynth/core/error.h"
 
 namespace partsynth {
 
@@ -65,6 +69,24 @@ bool is_rigid_plus_scale(const Similarity& T) {
     return false;
   const double orth = (T.rotation.transpose() * T.rotation - Eigen::Matrix3d::Identity()).norm();
   return orth < 1e-9 && std::abs(T.rotation.determinant() - 1.0) < 1e-9;
+}
+
+Similarity similarity_from_matrix(const Eigen::Matrix4d& M, double tolerance) {
+  if ((M.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > tolerance)
+    throw UsageError("'matrix': the bottom row must be 0, 0, 0, 1 (elements 3, 7, 11, 15)");
+  const Eigen::Matrix3d A = M.topLeftCorner<3, 3>();
+  const double det = A.determinant();
+  if (!(det > 0))
+    throw UsageError("'matrix': the 3x3 part must be a rotation times a positive scale (det > 0)");
+  const double scale = std::cbrt(det);
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(A / scale, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Similarity T;
+  T.scale = scale;
+  T.rotation = svd.matrixU() * svd.matrixV().transpose();
+  T.translation = M.topRightCorner<3, 1>();
+  if ((A / scale - T.rotation).cwiseAbs().maxCoeff() > tolerance)
+    throw UsageError("'matrix' is not a similarity (rotation, uniform scale, translation)");
+  return T;
 }
 
 }  // namespace partsynth

@@ -44,6 +44,13 @@ void transform_points(Eigen::MatrixXd& V, const Similarity& T);
 /// The rotation by `angle` (radians) about the unit `axis` (right-hand rule).
 Eigen::Matrix3d axis_angle_rotation(const Eigen::Vector3d& axis, double angle);
 
+/// The similarity of a 4×4 homogeneous matrix (a viewer's gizmo, e.g. three.js Matrix4): the
+/// bottom row must be (0, 0, 0, 1) and the upper 3×3 block a positive uniform scale times a
+/// rotation, each within `tolerance`. Single-precision input is accepted: the rotation is the
+/// nearest orthonormal matrix (polar decomposition via the SVD).
+/// @throws UsageError naming what is wrong (the matrix comes from a script or a viewer).
+Similarity similarity_from_matrix(const Eigen::Matrix4d& M, double tolerance = 1e-4);
+
 /// True when T is rigid plus a positive uniform scale: rotation orthonormal with det +1 (within
 /// 1e-9), scale > 0 and finite, translation finite.
 bool is_rigid_plus_scale(const Similarity& T);

@@ -35,6 +35,10 @@ Eigen::VectorXd Relation::clamp_scores(const Eigen::VectorXd& y) const {
   return out;
 }
 
+Eigen::VectorXd Relation::score_at_fraction(const Eigen::VectorXd& f) const {
+  return score_min + f.cwiseProduct(score_max - score_min);
+}
+
 Eigen::Vector4d Relation::clamp_features(const Eigen::Vector4d& x) const {
   return x.cwiseMax(feature_min).cwiseMin(feature_max);
 }
@@ -89,7 +93,7 @@ Relation fit_relation(int label_a, int label_b, std::vector<RelationEdge> edges,
     sigma[a] = options.standardized ? std::sqrt(r.variance[idx[a]]) : 1.0;
     for (int b = 0; b < m; ++b) S(a, b) = r.covariance(idx[a], idx[b]);
   }
-  // Correlation matrix when standardized (READING-NOTES 1), raw covariance otherwise.
+  // Correlation matrix when standardized (THESIS-NOTES 1), raw covariance otherwise.
   const Eigen::MatrixXd R = sigma.cwiseInverse().asDiagonal() * S * sigma.cwiseInverse().asDiagonal();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(R);
   Eigen::MatrixXd W = eig.eigenvectors().rowwise().reverse();  // descending eigenvalues

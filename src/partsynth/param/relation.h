@@ -38,7 +38,7 @@ struct Relation {
   Eigen::Vector4d variance = Eigen::Vector4d::Zero();  ///< per feature, n−1 (MATLAB var)
   Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();  ///< Table B.1's form, n−1
   std::array<bool, 4> kept{};  ///< variance ≥ min_variance
-  bool standardized = true;    ///< PCA of the correlation matrix (READING-NOTES 1) or raw covariance
+  bool standardized = true;    ///< PCA of the correlation matrix (THESIS-NOTES 1) or raw covariance
 
   std::vector<double> pc_variances;  ///< eigenvalues over the kept features, descending
   Eigen::MatrixXd pc_directions;     ///< 4 × m eigenvectors in the (standardized) kept-feature space
@@ -61,14 +61,18 @@ struct Relation {
   Eigen::Vector4d feature_change(const Eigen::VectorXd& dy) const;
   /// Clamp scores to [score_min, score_max] component-wise.
   Eigen::VectorXd clamp_scores(const Eigen::VectorXd& y) const;
+  /// The scores at fractions of the collection's range: y_i = score_min_i + f_i (score_max_i −
+  /// score_min_i), so 0 is the smallest score of an edge of the collection and 1 the largest (a
+  /// slider position). `f` has num_params entries; fractions outside [0, 1] extrapolate.
+  Eigen::VectorXd score_at_fraction(const Eigen::VectorXd& f) const;
   /// Clamp features to [feature_min, feature_max].
   Eigen::Vector4d clamp_features(const Eigen::Vector4d& x) const;
 };
 
-/// Options of the relation analysis (thesis §4.3.3 and READING-NOTES).
+/// Options of the relation analysis (thesis §4.3.3 and docs/THESIS-NOTES.md).
 struct RelationOptions {
   double min_variance = 0.005;  ///< features with smaller variance are dropped (thesis: 0.005)
-  bool standardized = true;     ///< PCA on standardized features (READING-NOTES note 1)
+  bool standardized = true;     ///< PCA on standardized features (THESIS-NOTES 1)
   double second_pc_ratio = 0.5; ///< use a second PC when λ2 > ratio · λ1 (thesis: 1/2)
 };
 

@@ -25,6 +25,8 @@ enum class ExchangeScale {
 };
 /// "auto", "contact", "anchor", "none".
 const char* exchange_scale_name(ExchangeScale s);
+/// The scale called `name` (one of exchange_scale_name's), or nullopt.
+std::optional<ExchangeScale> parse_exchange_scale(const std::string& name);
 
 /// Settings of an exchange.
 struct ExchangeOptions {
