@@ -55,6 +55,14 @@ int run(int argc, char** argv) {
   } catch (const StoreError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return k_store_error;
+  } catch (const PreconditionError& e) {
+    std::fprintf(stderr, "internal error (a broken precondition, please report it): %s\n",
+                 e.what());
+    return k_internal_error;
+  } catch (const NumericalError& e) {
+    std::fprintf(stderr, "internal error (a numerical failure, please report it): %s\n",
+                 e.what());
+    return k_internal_error;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "internal error: %s\n", e.what());
     return k_internal_error;

@@ -35,11 +35,7 @@ int run_info(const InfoSettings& s) {
   long total_faces = 0, total_vertices = 0, unlabeled_faces = 0;
   nlohmann::json shapes_json = nlohmann::json::array();
   // Parts and adjacencies of the stored analysis, when there is a current one.
-  std::optional<CollectionAnalysis> analysis;
-  try {
-    analysis = load_analysis(db);
-  } catch (const UsageError&) {
-  }
+  const std::optional<CollectionAnalysis> analysis = read_analysis(db).analysis;
   Progress progress("info", static_cast<long>(rows.size()));
   for (size_t si = 0; si < rows.size(); ++si) {
     const auto& row = rows[si];

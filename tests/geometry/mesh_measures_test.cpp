@@ -96,9 +96,9 @@ TEST(MeshMeasures, RejectsBadIndices) {
   const TestMesh m = strip_mesh();
   Eigen::MatrixXi F = m.F;
   F(2, 1) = 12;
-  EXPECT_THROW(face_areas(m.V, F), UsageError);
+  EXPECT_THROW(face_areas(m.V, F), PreconditionError);
   F(2, 1) = -1;
-  EXPECT_THROW(face_components(F), UsageError);
-  EXPECT_THROW(face_adjacency(Eigen::MatrixXi::Zero(2, 4)), UsageError);
-  EXPECT_THROW(face_centroids(Eigen::MatrixXd::Zero(3, 2), m.F), UsageError);
+  EXPECT_THROW(face_components(F), PreconditionError);
+  EXPECT_THROW(face_adjacency(Eigen::MatrixXi::Zero(2, 4)), PreconditionError);
+  EXPECT_THROW(face_centroids(Eigen::MatrixXd::Zero(3, 2), m.F), PreconditionError);
 }

@@ -101,7 +101,7 @@ TEST(ObbOverlap, TouchingBoxesAndMargin) {
   EXPECT_EQ(obb_separating_axis(a, b), 0);
   EXPECT_FALSE(obbs_overlap(a, b, 0.004));  // grows the gap by 2·0.004 only
   EXPECT_TRUE(obbs_overlap(a, b, 0.006));
-  EXPECT_THROW(obbs_overlap(a, b, -1.0), UsageError);
+  EXPECT_THROW(obbs_overlap(a, b, -1.0), PreconditionError);
 }
 
 TEST(ObbOverlap, NearlyParallelBoxesDoNotSeparateByRounding) {

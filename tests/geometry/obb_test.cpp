@@ -68,10 +68,10 @@ TEST(Obb, FromFacesUsesOnlyThoseFacesVertices) {
   EXPECT_FALSE(box.contains(V.row(3).transpose(), 1.0));
   const Obb same = obb_from_points(V, {0, 1, 2});
   EXPECT_NEAR((box.center - same.center).norm(), 0.0, 1e-15);
-  EXPECT_THROW(obb_from_faces(V, F, {2}), UsageError);
-  EXPECT_THROW(obb_from_faces(V, F, {}), UsageError);
-  EXPECT_THROW(obb_from_points(V, {6}), UsageError);
-  EXPECT_THROW(obb_from_points(V, std::vector<int>{}), UsageError);
+  EXPECT_THROW(obb_from_faces(V, F, {2}), PreconditionError);
+  EXPECT_THROW(obb_from_faces(V, F, {}), PreconditionError);
+  EXPECT_THROW(obb_from_points(V, {6}), PreconditionError);
+  EXPECT_THROW(obb_from_points(V, std::vector<int>{}), PreconditionError);
 }
 
 TEST(Obb, BestAlignedAxis) {
@@ -79,11 +79,11 @@ TEST(Obb, BestAlignedAxis) {
   const Obb box = obb_from_points(box_corners(Eigen::Vector3d::Zero(), R, Eigen::Vector3d(3, 2, 1)));
   EXPECT_EQ(box.best_aligned_axis(R.col(2) + 0.1 * R.col(0)), 2);
   EXPECT_EQ(box.best_aligned_axis(-R.col(1)), 1);
-  EXPECT_THROW(box.best_aligned_axis(Eigen::Vector3d::Zero()), UsageError);
+  EXPECT_THROW(box.best_aligned_axis(Eigen::Vector3d::Zero()), PreconditionError);
 }
 
 namespace {
-// READING-NOTES note 7: a near-square flat frame (corners (±1, ±1, ±0.05)) with two extra points
+// THESIS-NOTES 7: a near-square flat frame (corners (±1, ±1, ±0.05)) with two extra points
 // on one diagonal. In-plane covariance [[0.85, 0.05], [0.05, 0.85]]: eigenvalues 0.9 and 0.8
 // (within 15%), so PCA picks the diagonals as axes.
 Eigen::MatrixXd near_square_frame() {

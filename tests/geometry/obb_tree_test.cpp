@@ -167,18 +167,18 @@ TEST(ObbTree, EmptyTreeIntersectsNothing) {
 
 TEST(ObbTree, RejectsBadInput) {
   const Mesh m = uv_sphere(1.0, 8, 4);
-  EXPECT_THROW(ObbTree::build(m.V, m.F, {m.num_faces()}), UsageError);
-  EXPECT_THROW(ObbTree::build(m.V, m.F, {-1}), UsageError);
+  EXPECT_THROW(ObbTree::build(m.V, m.F, {m.num_faces()}), PreconditionError);
+  EXPECT_THROW(ObbTree::build(m.V, m.F, {-1}), PreconditionError);
   Eigen::MatrixXi F = m.F;
   F(0, 0) = m.num_vertices();
-  EXPECT_THROW(ObbTree::build(m.V, F), UsageError);
+  EXPECT_THROW(ObbTree::build(m.V, F), PreconditionError);
   Eigen::MatrixXd V = m.V;
   V(0, 0) = std::nan("");
-  EXPECT_THROW(ObbTree::build(V, m.F), UsageError);
+  EXPECT_THROW(ObbTree::build(V, m.F), PreconditionError);
   const ObbTree t = ObbTree::build(m.V, m.F);
   const Mesh other = uv_sphere(1.0, 10, 4);
-  EXPECT_THROW(trees_intersect(t, t, other.V, other.F, m.V, m.F), UsageError);
-  EXPECT_THROW(for_each_overlapping_leaf_pair(t, t, -0.1, [](int, int) {}), UsageError);
+  EXPECT_THROW(trees_intersect(t, t, other.V, other.F, m.V, m.F), PreconditionError);
+  EXPECT_THROW(for_each_overlapping_leaf_pair(t, t, -0.1, [](int, int) {}), PreconditionError);
 }
 
 TEST(ObbTree, InterpenetratingVersusSeparatedSpheres) {
@@ -240,5 +240,5 @@ TEST(ObbTree, WithinDistanceFindsTheGap) {
   EXPECT_FALSE(trees_intersect(ta, tb, a.V, a.F, b.V, b.F));
   EXPECT_TRUE(trees_within_distance(ta, tb, a.V, a.F, b.V, b.F, 0.1 + 1e-9));
   EXPECT_FALSE(trees_within_distance(ta, tb, a.V, a.F, b.V, b.F, 0.099));
-  EXPECT_THROW(trees_within_distance(ta, tb, a.V, a.F, b.V, b.F, -1.0), UsageError);
+  EXPECT_THROW(trees_within_distance(ta, tb, a.V, a.F, b.V, b.F, -1.0), PreconditionError);
 }

@@ -122,16 +122,16 @@ TEST(Pca3, AxesAmbiguousComparesRelativeEigenvalueGap) {
   EXPECT_TRUE(axes_ambiguous(p, 2, 2));
   p.eigenvalues << 1.0, 0.0, 0.0;
   EXPECT_TRUE(axes_ambiguous(p, 1, 2));  // a rod: its cross-section axes are arbitrary
-  EXPECT_THROW(axes_ambiguous(p, 0, 3), UsageError);
-  EXPECT_THROW(axes_ambiguous(p, 0, 1, -1.0), UsageError);
+  EXPECT_THROW(axes_ambiguous(p, 0, 3), PreconditionError);
+  EXPECT_THROW(axes_ambiguous(p, 0, 1, -1.0), PreconditionError);
 }
 
 TEST(Pca3, RejectsBadInput) {
-  EXPECT_THROW(pca3(Eigen::MatrixXd(0, 3)), UsageError);
-  EXPECT_THROW(pca3(Eigen::MatrixXd::Zero(4, 2)), UsageError);
-  EXPECT_THROW(pca3(Eigen::MatrixXd::Zero(4, 3), std::vector<int>{}), UsageError);
-  EXPECT_THROW(pca3(Eigen::MatrixXd::Zero(4, 3), std::vector<int>{0, 4}), UsageError);
+  EXPECT_THROW(pca3(Eigen::MatrixXd(0, 3)), PreconditionError);
+  EXPECT_THROW(pca3(Eigen::MatrixXd::Zero(4, 2)), PreconditionError);
+  EXPECT_THROW(pca3(Eigen::MatrixXd::Zero(4, 3), std::vector<int>{}), PreconditionError);
+  EXPECT_THROW(pca3(Eigen::MatrixXd::Zero(4, 3), std::vector<int>{0, 4}), PreconditionError);
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(3, 3);
   P(1, 1) = std::nan("");
-  EXPECT_THROW(pca3(P), UsageError);
+  EXPECT_THROW(pca3(P), PreconditionError);
 }

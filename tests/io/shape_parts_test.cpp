@@ -87,7 +87,7 @@ TEST(ShapeParts, CheckWritable) {
   expect_usage(a, "face 3 has label 3 but the label set has 3 labels");
   Shape b = s;
   b.mesh.F(2, 1) = 8;
-  expect_usage(b, "face 2 has vertex index 8");
+  expect_usage(b, "face 2: vertex index 8 out of range [0, ");
   Shape c = s;
   c.mesh.V(1, 1) = std::nan("");
   expect_usage(c, "vertex 1 has a non-finite coordinate");

@@ -8,7 +8,7 @@ namespace partsynth::cli {
 /// Exit codes, distinct per error kind.
 enum ExitCode : int {
   k_ok = 0,
-  k_internal_error = 1,  ///< a bug or an unexpected failure
+  k_internal_error = 1,  ///< a bug or an unexpected failure (PreconditionError, NumericalError, …)
   k_usage_error = 2,     ///< bad command line
   k_input_error = 3,     ///< bad input file or data
   k_store_error = 4,     ///< database cannot be used (version, corruption)

@@ -1,6 +1,7 @@
 #include "server/collection_state.h"
 
 #include "partsynth/core/error.h"
+#include "partsynth/param/analyze_database.h"
 #include "server/collection_json.h"
 #include "server/http_json.h"
 
@@ -9,11 +10,13 @@ namespace partsynth::server {
 CollectionState::CollectionState(std::filesystem::path db_file, SpatialFeatureOptions features)
     : db_file_(std::move(db_file)), features_(std::move(features)) {
   const Database db = open();
-  try {
-    reload_context(db);
-  } catch (const UsageError&) {
+  StoredAnalysis stored = read_analysis(db);
+  if (stored.analysis) {
+    context_ = std::make_shared<const CollectionContext>(
+        make_collection_context(db.load_collection(), std::move(*stored.analysis), features_));
+  } else {
     // Not analyzed, or the shapes changed since: served with analyzed = false.
-    stale_ = db.meta("analysis_settings").has_value();
+    stale_ = stored.status == AnalysisStatus::stale;
   }
 }
 

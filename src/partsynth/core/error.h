@@ -1,5 +1,6 @@
 #pragma once
-/// Typed errors. Entry points validate input and throw these; the CLI maps each type to an exit code.
+/// Typed errors. Entry points validate input and throw these; the CLI maps each type to an exit
+/// code (apps/partsynth/cli.cpp), the server to an HTTP status, the Python module to an exception.
 #include <stdexcept>
 #include <string>
 
@@ -26,6 +27,22 @@ class InputError : public Error {
 
 /// Wrong use of a command or API (unknown option value, missing shape name, …).
 class UsageError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// A function called against its documented precondition (a matrix of the wrong shape, an index
+/// out of range, an empty list where one is required): a bug in the calling code, not something a
+/// user typed or a file held — those are checked before and reported as UsageError / InputError.
+/// The CLI exits 1 ("internal error"), the server answers 500.
+class PreconditionError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// A computation that failed numerically on valid input: a factorization that did not succeed,
+/// a non-finite result from finite values. The CLI exits 1, the server answers 500.
+class NumericalError : public Error {
  public:
   using Error::Error;
 };

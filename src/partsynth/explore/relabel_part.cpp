@@ -14,7 +14,7 @@ PartEdit relabel_part(SessionShape& shape, const CollectionContext& ctx, int p, 
   if (!shape.part_origin[static_cast<size_t>(p)].copy)
     throw UsageError(what + ": only copied parts can be relabeled (thesis §4.4.2); copy it first");
   if (label < 0 || label >= ctx.labels.size())
-    throw UsageError(what + ": label " + std::to_string(label) + " out of range");
+    throw PreconditionError(what + ": label " + std::to_string(label) + " out of range");
   PartEdit out;
   const int old_label = shape.graph.parts[static_cast<size_t>(p)].label;
   if (old_label == label) return out;

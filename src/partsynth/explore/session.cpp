@@ -11,7 +11,7 @@ namespace partsynth {
 
 Session::Session(std::shared_ptr<const CollectionContext> collection, SessionOptions options)
     : ctx_(std::move(collection)), options_(options) {
-  if (!ctx_) throw UsageError("session: no collection");
+  if (!ctx_) throw PreconditionError("session: no collection");
 }
 
 const SessionState& Session::state() const {

@@ -6,17 +6,14 @@
 
 #include <Eigen/Geometry>
 
-#include "partsynth/core/error.h"
+#include "partsynth/core/mesh_shape.h"
 
 namespace partsynth {
 
 Eigen::SparseMatrix<double> cotangent_laplacian(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                                 const CotangentOptions& options) {
-  if (V.cols() != 3 && V.rows() > 0) throw UsageError("cotangent_laplacian: V must be #V by 3");
-  if (F.cols() != 3 && F.rows() > 0) throw UsageError("cotangent_laplacian: F must be #F by 3");
+  require_mesh_shape("cotangent_laplacian", V, F);
   const int nv = static_cast<int>(V.rows());
-  if (F.size() > 0 && (F.minCoeff() < 0 || F.maxCoeff() >= nv))
-    throw UsageError("cotangent_laplacian: face index out of range");
   // Off-diagonal weights accumulated per (i, j), i < j.
   std::vector<Eigen::Triplet<double>> w;
   w.reserve(static_cast<size_t>(F.rows()) * 3);

@@ -21,7 +21,7 @@ struct CotangentOptions {
 /// The #V by #V positive semi-definite cotangent Laplacian: L(i,j) = -w_ij for each mesh edge,
 /// L(i,i) = Σ_j w_ij, so L·1 = 0 and (LΦ)_i = Σ_j w_ij (Φ_i − Φ_j). Edges shared by several faces
 /// (non-manifold) sum the cotangents of every opposite angle; boundary edges have one.
-/// @param V #V by 3, @param F #F by 3 with indices in [0, #V). @throws UsageError otherwise.
+/// @param V #V by 3, @param F #F by 3 with indices in [0, #V). @throws PreconditionError otherwise.
 Eigen::SparseMatrix<double> cotangent_laplacian(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                                 const CotangentOptions& options = {});
 

@@ -9,7 +9,7 @@
 
 #include <Eigen/Geometry>
 
-#include "partsynth/core/error.h"
+#include "partsynth/core/mesh_shape.h"
 
 namespace partsynth {
 namespace {
@@ -24,12 +24,7 @@ struct HalfEdge {
 }  // namespace
 
 DualGraph dual_graph(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
-  if (V.cols() != 3 && V.rows() > 0)
-    throw UsageError("dual_graph: V must be #V by 3, got " + std::to_string(V.cols()) + " columns");
-  if (F.cols() != 3 && F.rows() > 0)
-    throw UsageError("dual_graph: F must be #F by 3, got " + std::to_string(F.cols()) + " columns");
-  if (F.size() > 0 && (F.minCoeff() < 0 || F.maxCoeff() >= V.rows()))
-    throw UsageError("dual_graph: vertex index out of range [0, " + std::to_string(V.rows()) + ")");
+  require_mesh_shape("dual_graph", V, F);
 
   const int nf = static_cast<int>(F.rows());
   DualGraph g;

@@ -43,7 +43,7 @@ struct DualGraph {
 /// first, so the angle still measures the fold. Concave means the vertex of each face opposite
 /// the shared edge lies above (on the normal side of) the other face's plane; edges flatter than
 /// 1e-9 rad or next to a degenerate face are neither concave nor bent (angle 0, concave false).
-/// @throws UsageError on wrong shapes or vertex indices out of range.
+/// @throws PreconditionError on wrong shapes or vertex indices out of range.
 DualGraph dual_graph(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
 
 /// Connected components of the dual graph (faces connected through shared edges).

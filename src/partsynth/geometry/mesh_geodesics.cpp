@@ -5,17 +5,14 @@
 #include <queue>
 #include <utility>
 
-#include "partsynth/core/error.h"
+#include "partsynth/core/mesh_shape.h"
 
 namespace partsynth {
 
 VertexGraph mesh_edge_graph(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                             const std::vector<GraphEdge>& extra) {
-  if (V.cols() != 3 && V.rows() > 0) throw UsageError("mesh_edge_graph: V must be #V by 3");
-  if (F.cols() != 3 && F.rows() > 0) throw UsageError("mesh_edge_graph: F must be #F by 3");
+  require_mesh_shape("mesh_edge_graph", V, F);
   const int nv = static_cast<int>(V.rows());
-  if (F.size() > 0 && (F.minCoeff() < 0 || F.maxCoeff() >= nv))
-    throw UsageError("mesh_edge_graph: face index out of range");
   // Undirected edges as (min, max) pairs; sorted and deduplicated.
   std::vector<std::pair<int, int>> e;
   e.reserve(static_cast<size_t>(F.rows()) * 3 + extra.size());

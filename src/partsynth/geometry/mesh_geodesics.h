@@ -28,7 +28,7 @@ struct VertexGraph {
 /// edges kept once), edge length = Euclidean distance, plus the `extra` edges (e.g. bridges
 /// between components). Vertices used by no face have no edges.
 /// @param V #V by 3, @param F #F by 3 with indices in [0, #V).
-/// @throws UsageError on wrong shapes or indices out of range.
+/// @throws PreconditionError on wrong shapes or indices out of range.
 VertexGraph mesh_edge_graph(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                             const std::vector<GraphEdge>& extra = {});
 

@@ -8,27 +8,15 @@
 
 #include <Eigen/Geometry>
 
-#include "partsynth/core/error.h"
+#include "partsynth/core/mesh_shape.h"
 
 namespace partsynth {
 namespace {
 
-void check_faces(const Eigen::MatrixXi& F, const char* where) {
-  if (F.cols() != 3)
-    throw UsageError(std::string(where) + ": F must be #F by 3, got " + std::to_string(F.cols()) +
-                     " columns");
-  if (F.size() > 0 && F.minCoeff() < 0)
-    throw UsageError(std::string(where) + ": negative vertex index in F");
-}
+void check_faces(const Eigen::MatrixXi& F, const char* where) { require_faces_shape(where, F); }
 
 void check_mesh(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, const char* where) {
-  if (V.cols() != 3)
-    throw UsageError(std::string(where) + ": V must be #V by 3, got " + std::to_string(V.cols()) +
-                     " columns");
-  check_faces(F, where);
-  if (F.size() > 0 && F.maxCoeff() >= V.rows())
-    throw UsageError(std::string(where) + ": vertex index " + std::to_string(F.maxCoeff()) +
-                     " out of range [0, " + std::to_string(V.rows()) + ")");
+  require_mesh_shape(where, V, F);
 }
 
 Eigen::Vector3d corner(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, Eigen::Index f, int k) {
@@ -71,9 +59,7 @@ Eigen::MatrixXd face_centroids(const Eigen::MatrixXd& V, const Eigen::MatrixXi& 
 }
 
 double bounding_box_diagonal(const Eigen::MatrixXd& V) {
-  if (V.cols() != 3)
-    throw UsageError("bounding_box_diagonal: V must be #V by 3, got " + std::to_string(V.cols()) +
-                     " columns");
+  require_vertices_shape("bounding_box_diagonal", V);
   if (V.rows() == 0) return 0.0;
   return (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
 }

@@ -5,19 +5,19 @@
 
 namespace partsynth {
 
-/// Face areas, #F. @throws UsageError on wrong shapes or vertex indices out of range.
+/// Face areas, #F. @throws PreconditionError on wrong shapes or vertex indices out of range.
 Eigen::VectorXd face_areas(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
 
 /// Unit face normals (right-hand rule on F's winding), #F by 3; zero rows for zero-area faces.
-/// @throws UsageError on wrong shapes or vertex indices out of range.
+/// @throws PreconditionError on wrong shapes or vertex indices out of range.
 Eigen::MatrixXd face_normals(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
 
 /// Face centroids (mean of the 3 corners), #F by 3.
-/// @throws UsageError on wrong shapes or vertex indices out of range.
+/// @throws PreconditionError on wrong shapes or vertex indices out of range.
 Eigen::MatrixXd face_centroids(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
 
 /// Length of the diagonal of the axis-aligned bounding box of V's rows; 0 when V is empty.
-/// @throws UsageError when V does not have 3 columns.
+/// @throws PreconditionError when V does not have 3 columns.
 double bounding_box_diagonal(const Eigen::MatrixXd& V);
 
 /// Connected components of faces, two faces being connected when they share a vertex
@@ -29,7 +29,7 @@ struct FaceComponents {
 
 /// Face components over shared vertices (thesis §4.3.1 splits labels into connected regions).
 /// @param F  #F by 3, indices >= 0 (the vertex count is taken as max index + 1).
-/// @throws UsageError on wrong shape or negative indices.
+/// @throws PreconditionError on wrong shape or negative indices.
 FaceComponents face_components(const Eigen::MatrixXi& F);
 
 /// Neighbours of each face across its edges: entry (f, k) is the face across edge
@@ -41,7 +41,7 @@ FaceComponents face_components(const Eigen::MatrixXi& F);
 /// around the cycle, so all k faces remain connected for a breadth-first search, but not every
 /// pair is a direct neighbour and the relation is not symmetric on such edges.
 /// @param F  #F by 3, indices >= 0. @return #F by 3.
-/// @throws UsageError on wrong shape or negative indices.
+/// @throws PreconditionError on wrong shape or negative indices.
 Eigen::MatrixXi face_adjacency(const Eigen::MatrixXi& F);
 
 }  // namespace partsynth

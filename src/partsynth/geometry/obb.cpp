@@ -8,23 +8,22 @@
 #include <Eigen/Geometry>
 
 #include "partsynth/core/error.h"
+#include "partsynth/core/mesh_shape.h"
 
 namespace partsynth {
 namespace {
 
 void check_dir(const Eigen::Vector3d& dir, const char* where) {
   if (!dir.array().isFinite().all() || dir.squaredNorm() == 0.0)
-    throw UsageError(std::string(where) + ": direction must be non-zero and finite");
+    throw PreconditionError(std::string(where) + ": direction must be non-zero and finite");
 }
 
 void check_ids(const Eigen::MatrixXd& V, const std::vector<int>& ids, const char* where) {
-  if (V.cols() != 3)
-    throw UsageError(std::string(where) + ": V must be #V by 3, got " + std::to_string(V.cols()) +
-                     " columns");
-  if (ids.empty()) throw UsageError(std::string(where) + ": empty vertex list");
+  require_vertices_shape(where, V);
+  if (ids.empty()) throw PreconditionError(std::string(where) + ": empty vertex list");
   for (int v : ids)
     if (v < 0 || v >= V.rows())
-      throw UsageError(std::string(where) + ": vertex index " + std::to_string(v) +
+      throw PreconditionError(std::string(where) + ": vertex index " + std::to_string(v) +
                        " out of range [0, " + std::to_string(V.rows()) + ")");
 }
 
@@ -229,15 +228,13 @@ Obb obb_from_points(const Eigen::MatrixXd& V, const std::vector<int>& vertex_ids
 
 Obb obb_from_faces(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                    const std::vector<int>& face_ids, const ObbOptions& options) {
-  if (F.cols() != 3)
-    throw UsageError("obb_from_faces: F must be #F by 3, got " + std::to_string(F.cols()) +
-                     " columns");
-  if (face_ids.empty()) throw UsageError("obb_from_faces: empty face list");
+  require_faces_shape("obb_from_faces", F);
+  if (face_ids.empty()) throw PreconditionError("obb_from_faces: empty face list");
   std::vector<int> verts;
   verts.reserve(face_ids.size() * 3);
   for (int f : face_ids) {
     if (f < 0 || f >= F.rows())
-      throw UsageError("obb_from_faces: face index " + std::to_string(f) + " out of range [0, " +
+      throw PreconditionError("obb_from_faces: face index " + std::to_string(f) + " out of range [0, " +
                        std::to_string(F.rows()) + ")");
     for (int k = 0; k < 3; ++k) verts.push_back(F(f, k));
   }
@@ -252,7 +249,7 @@ Obb obb_in_frame(const Eigen::MatrixXd& V, const std::vector<int>& vertex_ids,
   Obb box;
   fit_extents(V, &vertex_ids, axes, box);
   if (!box.center.array().isFinite().all() || !box.half_extents.array().isFinite().all())
-    throw UsageError("obb_in_frame: points are not finite");
+    throw PreconditionError("obb_in_frame: points are not finite");
   return box;
 }
 

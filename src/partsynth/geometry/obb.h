@@ -11,7 +11,7 @@ namespace partsynth {
 
 /// An oriented bounding box: the points p = center + axes · l with |l_k| <= half_extents[k].
 ///
-/// Near-isotropic parts (READING-NOTES note 7): when two PCA eigenvalues are within ~15% the two
+/// Near-isotropic parts (THESIS-NOTES 7): when two PCA eigenvalues are within ~15% the two
 /// axes can turn freely in their plane and an angle read off one axis is an artefact. The box keeps
 /// the PCA eigenvalues in `variances` so callers can detect this (axes_ambiguous) and use
 /// best_aligned_direction(), which replaces a tied axis by the direction in the tied plane closest
@@ -44,17 +44,17 @@ struct Obb {
   int longest_axis() const;
   /// Index k maximising |axes.col(k) · dir| (thesis §4.3.2: "the OBB axis of each part that is
   /// best aligned with the contact normal"); lowest index on ties. dir need not be unit.
-  /// @throws UsageError when dir is zero or not finite.
+  /// @throws PreconditionError when dir is zero or not finite.
   int best_aligned_axis(const Eigen::Vector3d& dir) const;
   /// True when the variances of axes i and j are tied within rel_tol (see eigenvalues_tied).
-  /// @throws UsageError when i or j is out of range or rel_tol < 0.
+  /// @throws PreconditionError when i or j is out of range or rel_tol < 0.
   bool axes_ambiguous(int i, int j, double rel_tol = 0.15) const;
-  /// The best-aligned axis direction, robust to near-isotropic boxes (READING-NOTES note 7):
+  /// The best-aligned axis direction, robust to near-isotropic boxes (THESIS-NOTES 7):
   /// k = best_aligned_axis(dir); if no other axis is tied with k (axes_ambiguous(k, j, rel_tol)),
   /// returns axes.col(k); otherwise returns the unit projection of dir onto the span of k and the
   /// axes tied with it (dir itself, normalised, when all three are tied), i.e. the axis the box
   /// would have in that direction had PCA picked it. Sign: dot(result, dir) >= 0.
-  /// @throws UsageError when dir is zero or not finite, or rel_tol < 0.
+  /// @throws PreconditionError when dir is zero or not finite, or rel_tol < 0.
   Eigen::Vector3d best_aligned_direction(const Eigen::Vector3d& dir, double rel_tol = 0.15) const;
 };
 
@@ -69,30 +69,30 @@ struct ObbOptions {
   /// default: the thesis uses plain PCA axes. When on, `variances` holds the variance along the
   /// refined axes (re-sorted descending).
   bool refine_tied_axes = false;
-  double tie_rel_tol = 0.15;  ///< READING-NOTES note 7
+  double tie_rel_tol = 0.15;  ///< THESIS-NOTES 7
 };
 
 /// OBB of all rows of `points` by PCA (thesis §4.3.1): axes from pca3, extents from the min/max of
 /// the points in that frame, center = middle of that range.
 /// @param points  #N by 3, N >= 1, finite.
-/// @throws UsageError on an empty or non-finite point set or a wrong column count.
+/// @throws PreconditionError on an empty or non-finite point set or a wrong column count.
 Obb obb_from_points(const Eigen::MatrixXd& points, const ObbOptions& options = {});
 
 /// OBB of the rows `vertex_ids` of V (thesis §4.3.1). Repeated ids weigh the PCA repeatedly.
 /// @param V  #V by 3; @param vertex_ids  non-empty, each in [0, #V).
-/// @throws UsageError on an empty id list, an id out of range, wrong shape, non-finite points.
+/// @throws PreconditionError on an empty id list, an id out of range, wrong shape, non-finite points.
 Obb obb_from_points(const Eigen::MatrixXd& V, const std::vector<int>& vertex_ids,
                     const ObbOptions& options = {});
 
 /// OBB of the faces `face_ids` of (V, F): obb_from_points over the distinct vertices they use.
 /// @param V  #V by 3; @param F  #F by 3; @param face_ids  non-empty, each in [0, #F).
-/// @throws UsageError on an empty list, ids or vertex indices out of range, wrong shapes.
+/// @throws PreconditionError on an empty list, ids or vertex indices out of range, wrong shapes.
 Obb obb_from_faces(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                    const std::vector<int>& face_ids, const ObbOptions& options = {});
 
 /// Box with the given frame fitted to the rows `vertex_ids` of V: center and half extents from the
 /// min/max of the local coordinates; `variances` left 0.
-/// @param axes  orthonormal columns (not checked). @throws UsageError as obb_from_points.
+/// @param axes  orthonormal columns (not checked). @throws PreconditionError as obb_from_points.
 Obb obb_in_frame(const Eigen::MatrixXd& V, const std::vector<int>& vertex_ids,
                  const Eigen::Matrix3d& axes);
 

@@ -11,7 +11,7 @@ constexpr double kParallelEps = 1e-6;
 
 int obb_separating_axis(const Obb& a, const Obb& b, double margin) {
   if (!(margin >= 0.0) || !std::isfinite(margin))
-    throw UsageError("obbs_overlap: margin must be finite and >= 0");
+    throw PreconditionError("obbs_overlap: margin must be finite and >= 0");
   // Everything in a's frame: R = Aᵀ B (b's axes in a's frame), t = Aᵀ (c_b − c_a).
   const Eigen::Matrix3d R = a.axes.transpose() * b.axes;
   const Eigen::Vector3d t = a.axes.transpose() * (b.center - a.center);

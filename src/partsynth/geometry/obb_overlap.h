@@ -17,7 +17,7 @@ int obb_separating_axis(const Obb& a, const Obb& b, double margin = 0.0);
 /// added to every |R_ij| so that near-parallel edge pairs (whose cross product is ~0) cannot
 /// separate by rounding, which makes the test slightly conservative (it may report boxes
 /// separated by < 1e-6 times their size as overlapping, never the reverse).
-/// @throws UsageError when margin < 0 or is not finite.
+/// @throws PreconditionError when margin < 0 or is not finite.
 bool obbs_overlap(const Obb& a, const Obb& b, double margin = 0.0);
 
 }  // namespace partsynth

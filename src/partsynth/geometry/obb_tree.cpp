@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "partsynth/core/error.h"
+#include "partsynth/core/mesh_shape.h"
 #include "partsynth/geometry/obb_overlap.h"
 #include "partsynth/geometry/pca.h"
 #include "partsynth/geometry/point_triangle_distance.h"
@@ -77,7 +78,7 @@ Obb fit_node(const Item* begin, const Item* end, const std::vector<Eigen::Vector
 void check_tree_mesh(const ObbTree& t, const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                      const char* where, const char* which) {
   if (!t.empty() && (V.rows() != t.source_vertex_rows() || F.rows() != t.source_face_rows()))
-    throw UsageError(std::string(where) + ": tree " + which + " was built on a mesh with " +
+    throw PreconditionError(std::string(where) + ": tree " + which + " was built on a mesh with " +
                      std::to_string(t.source_vertex_rows()) + " vertices and " +
                      std::to_string(t.source_face_rows()) + " faces, got " +
                      std::to_string(V.rows()) + " and " + std::to_string(F.rows()));
@@ -85,7 +86,7 @@ void check_tree_mesh(const ObbTree& t, const Eigen::MatrixXd& V, const Eigen::Ma
 
 void check_margin(double margin, const char* where) {
   if (!(margin >= 0.0) || !std::isfinite(margin))
-    throw UsageError(std::string(where) + ": margin must be finite and >= 0");
+    throw PreconditionError(std::string(where) + ": margin must be finite and >= 0");
 }
 
 /// Simultaneous descent; fn(face_a, face_b) returns true to stop. Returns true if stopped.
@@ -133,19 +134,15 @@ ObbTree ObbTree::build(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
 
 ObbTree ObbTree::build(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                        const std::vector<int>& faces) {
-  if (V.cols() != 3)
-    throw UsageError("ObbTree::build: V must be #V by 3, got " + std::to_string(V.cols()) +
-                     " columns");
-  if (F.cols() != 3)
-    throw UsageError("ObbTree::build: F must be #F by 3, got " + std::to_string(F.cols()) +
-                     " columns");
+  require_vertices_shape("ObbTree::build", V);
+  require_faces_shape("ObbTree::build", F);
   ObbTree tree;
   tree.v_rows_ = V.rows();
   tree.f_rows_ = F.rows();
   const size_t n = faces.size();
   if (n == 0) return tree;
   if (n > static_cast<size_t>(std::numeric_limits<int>::max() / 2))
-    throw UsageError("ObbTree::build: too many faces");
+    throw PreconditionError("ObbTree::build: too many faces");
 
   // Compact the used vertices into a contiguous row-major array P (local ids).
   const Eigen::Index nv = V.rows();
@@ -153,12 +150,12 @@ ObbTree ObbTree::build(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   for (size_t i = 0; i < n; ++i) {
     const int f = faces[i];
     if (f < 0 || f >= F.rows())
-      throw UsageError("ObbTree::build: face index " + std::to_string(f) + " out of range [0, " +
+      throw PreconditionError("ObbTree::build: face index " + std::to_string(f) + " out of range [0, " +
                        std::to_string(F.rows()) + ")");
     for (int k = 0; k < 3; ++k) {
       const int v = F(f, k);
       if (v < 0 || v >= nv)
-        throw UsageError("ObbTree::build: face " + std::to_string(f) + " has vertex index " +
+        throw PreconditionError("ObbTree::build: face " + std::to_string(f) + " has vertex index " +
                          std::to_string(v) + " out of range [0, " + std::to_string(nv) + ")");
       corners[3 * i + static_cast<size_t>(k)] = v;
     }
@@ -186,7 +183,7 @@ ObbTree ObbTree::build(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                   uniq.begin());
   }
   for (size_t p = 0; p < P.size(); ++p)
-    if (!P[p].array().isFinite().all()) throw UsageError("ObbTree::build: non-finite vertex coordinates");
+    if (!P[p].array().isFinite().all()) throw PreconditionError("ObbTree::build: non-finite vertex coordinates");
 
   std::vector<Item> items(n);
   for (size_t i = 0; i < n; ++i) {

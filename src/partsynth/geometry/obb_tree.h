@@ -44,11 +44,11 @@ class ObbTree {
   /// @param V  #V by 3, finite at the used vertices; @param F  #F by 3;
   /// @param faces  face ids in [0, #F), any order; repeats become separate leaves; may be empty
   ///               (then the tree is empty and intersects nothing).
-  /// @throws UsageError on wrong shapes, face ids or vertex indices out of range, non-finite
+  /// @throws PreconditionError on wrong shapes, face ids or vertex indices out of range, non-finite
   ///         vertices.
   static ObbTree build(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                        const std::vector<int>& faces);
-  /// Build over all faces of (V, F). @throws UsageError as above.
+  /// Build over all faces of (V, F). @throws PreconditionError as above.
   static ObbTree build(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
 
   bool empty() const { return nodes_.empty(); }
@@ -82,21 +82,21 @@ class ObbTree {
 /// of faces whose triangles intersect or come within 2·margin of each other; they differ only in
 /// which other pairs (whose leaf boxes overlap but triangles do not) appear, and in speed.
 /// Pairs are reported once each, in traversal order. Empty trees report nothing.
-/// @throws UsageError when margin < 0 or not finite.
+/// @throws PreconditionError when margin < 0 or not finite.
 void for_each_overlapping_leaf_pair(const ObbTree& a, const ObbTree& b, double margin,
                                     const std::function<void(int face_a, int face_b)>& fn);
 
 /// True when a triangle of tree `a` over (V_a, F_a) intersects a triangle of tree `b` over
 /// (V_b, F_b) (thesis §4.3.1: OBB-tree descent, then Möller's test on leaf pairs; stops at the
 /// first hit). Touching counts (see tri_tri_intersection).
-/// @throws UsageError when a tree's recorded source row counts differ from the given V/F.
+/// @throws PreconditionError when a tree's recorded source row counts differ from the given V/F.
 bool trees_intersect(const ObbTree& a, const ObbTree& b, const Eigen::MatrixXd& V_a,
                      const Eigen::MatrixXi& F_a, const Eigen::MatrixXd& V_b,
                      const Eigen::MatrixXi& F_b);
 
 /// Call fn(face_a, face_b, result) for every pair of intersecting triangles (all of them, for the
 /// contact center and vectors of thesis §4.3.1 from the intersection points).
-/// @throws UsageError as trees_intersect.
+/// @throws PreconditionError as trees_intersect.
 void for_each_intersecting_face_pair(
     const ObbTree& a, const ObbTree& b, const Eigen::MatrixXd& V_a, const Eigen::MatrixXi& F_a,
     const Eigen::MatrixXd& V_b, const Eigen::MatrixXi& F_b,
@@ -104,7 +104,7 @@ void for_each_intersecting_face_pair(
 
 /// True when some triangle of `a` and some triangle of `b` are at most `gap` (>= 0) apart
 /// (min_distance_between_triangles), for parts that nearly touch; stops at the first hit.
-/// @throws UsageError as trees_intersect, or when gap < 0 or not finite.
+/// @throws PreconditionError as trees_intersect, or when gap < 0 or not finite.
 bool trees_within_distance(const ObbTree& a, const ObbTree& b, const Eigen::MatrixXd& V_a,
                            const Eigen::MatrixXi& F_a, const Eigen::MatrixXd& V_b,
                            const Eigen::MatrixXi& F_b, double gap);

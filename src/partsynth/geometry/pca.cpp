@@ -31,7 +31,7 @@ Eigen::Vector3d canonical_orthogonal(const Eigen::Vector3d& a) {
 
 void check_points(const Eigen::MatrixXd& points, const char* where) {
   if (points.cols() != 3)
-    throw UsageError(std::string(where) + ": points must be #N by 3, got " +
+    throw PreconditionError(std::string(where) + ": points must be #N by 3, got " +
                      std::to_string(points.cols()) + " columns");
 }
 
@@ -72,7 +72,7 @@ Pca3 from_eigen(const Eigen::Vector3d& mean,
 
 void check_moments(const Eigen::Vector3d& mean, const Eigen::Matrix3d& covariance) {
   if (!mean.array().isFinite().all() || !covariance.array().isFinite().all())
-    throw UsageError("pca3: points are not finite");
+    throw PreconditionError("pca3: points are not finite");
 }
 
 }  // namespace
@@ -95,7 +95,7 @@ Pca3 pca3_from_covariance_direct(const Eigen::Vector3d& mean, const Eigen::Matri
 Pca3 pca3(const Eigen::MatrixXd& points) {
   check_points(points, "pca3");
   const Eigen::Index n = points.rows();
-  if (n == 0) throw UsageError("pca3: empty point set");
+  if (n == 0) throw PreconditionError("pca3: empty point set");
   const Eigen::Vector3d mean = points.colwise().mean().transpose();
   const Eigen::MatrixXd d = points.rowwise() - mean.transpose();
   const Eigen::Matrix3d cov = (d.transpose() * d) / static_cast<double>(n);
@@ -104,12 +104,12 @@ Pca3 pca3(const Eigen::MatrixXd& points) {
 
 Pca3 pca3(const Eigen::MatrixXd& points, const std::vector<int>& rows) {
   check_points(points, "pca3");
-  if (rows.empty()) throw UsageError("pca3: empty index list");
+  if (rows.empty()) throw PreconditionError("pca3: empty index list");
   const Eigen::Index nv = points.rows();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int r : rows) {
     if (r < 0 || r >= nv)
-      throw UsageError("pca3: row index " + std::to_string(r) + " out of range [0, " +
+      throw PreconditionError("pca3: row index " + std::to_string(r) + " out of range [0, " +
                        std::to_string(nv) + ")");
     sum += points.row(r).transpose();
   }
@@ -126,8 +126,8 @@ Pca3 pca3(const Eigen::MatrixXd& points, const std::vector<int>& rows) {
 
 bool eigenvalues_tied(const Eigen::Vector3d& eigenvalues, int i, int j, double rel_tol) {
   if (i < 0 || i > 2 || j < 0 || j > 2)
-    throw UsageError("axes_ambiguous: axis index out of range [0, 3)");
-  if (!(rel_tol >= 0.0)) throw UsageError("axes_ambiguous: rel_tol must be >= 0");
+    throw PreconditionError("axes_ambiguous: axis index out of range [0, 3)");
+  if (!(rel_tol >= 0.0)) throw PreconditionError("axes_ambiguous: rel_tol must be >= 0");
   const double li = eigenvalues[i], lj = eigenvalues[j];
   return std::abs(li - lj) <= rel_tol * std::max(li, lj);
 }

@@ -31,12 +31,12 @@ void canonical_axis_sign(Eigen::Vector3d& v);
 
 /// PCA of a point set (thesis §4.3.1: "We use PCA on the points of the part").
 /// @param points  #N by 3, N >= 1, finite.
-/// @throws UsageError when points does not have 3 columns, is empty or is not finite.
+/// @throws PreconditionError when points does not have 3 columns, is empty or is not finite.
 Pca3 pca3(const Eigen::MatrixXd& points);
 
 /// PCA of the rows `rows` of `points` (no copy). Repeated indices count repeatedly.
 /// @param points  #V by 3; @param rows  indices into points, non-empty, each in [0, #V).
-/// @throws UsageError on an empty index list, an index out of range, a wrong column count or
+/// @throws PreconditionError on an empty index list, an index out of range, a wrong column count or
 ///         non-finite coordinates.
 Pca3 pca3(const Eigen::MatrixXd& points, const std::vector<int>& rows);
 
@@ -47,7 +47,7 @@ Pca3 pca3(const Eigen::MatrixXd& points, const std::vector<int>& rows);
 /// λ_k <= 1e-12·λ_0 + 1e-13·|mean|_∞·sqrt(λ_0); all are 0 when λ_0 <= (1e-13·|mean|_∞)².
 /// Uses Eigen::SelfAdjointEigenSolver::compute (iterative; more accurate than computeDirect when
 /// eigenvalues nearly coincide).
-/// @throws UsageError when mean or covariance is not finite.
+/// @throws PreconditionError when mean or covariance is not finite.
 Pca3 pca3_from_covariance(const Eigen::Vector3d& mean, const Eigen::Matrix3d& covariance);
 
 /// Faster variant of pca3_from_covariance (same conventions and thresholds) using Eigen's
@@ -56,19 +56,19 @@ Pca3 pca3_from_covariance(const Eigen::Vector3d& mean, const Eigen::Matrix3d& co
 /// convention, but may deviate by more than rounding inside a near-tied plane. Falls back to the
 /// iterative solver if the closed form returns non-finite values. Used for small OBB-tree nodes,
 /// where any orthonormal frame gives a valid bounding box.
-/// @throws UsageError when mean or covariance is not finite.
+/// @throws PreconditionError when mean or covariance is not finite.
 Pca3 pca3_from_covariance_direct(const Eigen::Vector3d& mean, const Eigen::Matrix3d& covariance);
 
 /// True when eigenvalues i and j of `pca` are within `rel_tol` of each other:
 /// |λ_i − λ_j| <= rel_tol · max(λ_i, λ_j) (two zero eigenvalues are tied). The axes spanning tied
 /// eigenvalues can turn freely in their plane, so anything read off one of them alone (e.g. the
-/// angle θ of thesis §4.3.2) is an artefact; READING-NOTES note 7 suggests rel_tol ≈ 0.15.
+/// angle θ of thesis §4.3.2) is an artefact; THESIS-NOTES 7 suggests rel_tol ≈ 0.15.
 /// @param i, j  in [0, 3); @param rel_tol  >= 0.
-/// @throws UsageError when i or j is out of range or rel_tol < 0.
+/// @throws PreconditionError when i or j is out of range or rel_tol < 0.
 bool axes_ambiguous(const Pca3& pca, int i, int j, double rel_tol = 0.15);
 
 /// Same test on a descending eigenvalue (variance) triple, e.g. Obb::variances.
-/// @throws UsageError when i or j is out of range or rel_tol < 0.
+/// @throws PreconditionError when i or j is out of range or rel_tol < 0.
 bool eigenvalues_tied(const Eigen::Vector3d& eigenvalues, int i, int j, double rel_tol = 0.15);
 
 }  // namespace partsynth

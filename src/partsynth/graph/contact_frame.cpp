@@ -24,7 +24,7 @@ Eigen::Vector3d any_orthogonal(const Eigen::Vector3d& v) {
 
 Contact contact_from_points(const std::vector<Eigen::Vector3d>& points,
                             const Eigen::Vector3d& p_minus_q) {
-  if (points.empty()) throw UsageError("contact_from_points: no contact points");
+  if (points.empty()) throw PreconditionError("contact_from_points: no contact points");
   Contact c;
   c.num_points = static_cast<int>(points.size());
   Eigen::MatrixXd P(points.size(), 3);

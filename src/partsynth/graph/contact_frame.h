@@ -18,7 +18,7 @@ namespace partsynth {
 /// `p_minus_q` (the vector between the part centers) orthogonal to the points' line (or
 /// `p_minus_q` itself for a single point), and the first vector the line direction (or any
 /// orthogonal direction). Never produces NaN.
-/// @param points  at least one point (throws UsageError when empty).
+/// @param points  at least one point (throws PreconditionError when empty).
 /// @param p_minus_q  c_p − c_q of the two parts; any non-zero vector when unknown.
 Contact contact_from_points(const std::vector<Eigen::Vector3d>& points,
                             const Eigen::Vector3d& p_minus_q);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "partsynth/core/error.h"
+#include "partsynth/core/mesh_shape.h"
 #include "partsynth/core/name_check.h"
 #include "partsynth/io/gltf_reader.h"
 #include "partsynth/io/obj_reader.h"
@@ -68,8 +69,7 @@ void finish_mesh_file(MeshFile& file, const std::filesystem::path& path) {
   const Mesh& m = s.mesh;
   const int nf = m.num_faces(), nv = m.num_vertices();
   if (nf == 0) throw InputError(fname, "", "the mesh has no faces");
-  if (m.F.cols() != 3 || m.V.cols() != 3)
-    throw InputError(fname, "", "internal error: mesh matrices must have 3 columns");
+  require_mesh_shape(fname, m.V, m.F);  // the readers build these arrays: a bug otherwise
   for (int v = 0; v < nv; ++v)
     for (int k = 0; k < 3; ++k) {
       const double x = m.V(v, k);

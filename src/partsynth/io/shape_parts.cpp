@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "partsynth/core/error.h"
+#include "partsynth/core/mesh_shape.h"
 #include "partsynth/io/text_scan.h"
 
 namespace partsynth {
@@ -15,19 +16,13 @@ void check_writable(const Shape& shape, const LabelSet& labels) {
   };
   const Mesh& m = shape.mesh;
   const int nf = m.num_faces(), nv = m.num_vertices();
-  if (m.V.cols() != 3 && nv > 0) fail("V must have 3 columns");
-  if (m.F.cols() != 3 && nf > 0) fail("F must have 3 columns");
+  if (const MeshShapeProblem p = mesh_shape_problem(m.V, m.F)) fail(p.text());
   if (nf == 0) fail("it has no faces");
   if (!m.V.array().isFinite().all()) {
     for (int v = 0; v < nv; ++v)
       if (!m.V.row(v).array().isFinite().all())
         fail("vertex " + std::to_string(v) + " has a non-finite coordinate");
   }
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k)
-      if (m.F(f, k) < 0 || m.F(f, k) >= nv)
-        fail("face " + std::to_string(f) + " has vertex index " + std::to_string(m.F(f, k)) +
-             " outside [0, " + std::to_string(nv) + ")");
   if (shape.labels.size() != 0 && shape.labels.size() != nf)
     fail(std::to_string(shape.labels.size()) + " labels for " + std::to_string(nf) + " faces");
   if (shape.components.size() != 0 && shape.components.size() != nf)

@@ -146,8 +146,8 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
   }
   const std::string bad = first_non_finite(rel);
   if (!bad.empty())
-    throw Error("internal error: relation fitting produced a non-finite value at " + bad +
-                " from finite features; nothing was stored");
+    throw NumericalError("relation fitting produced a non-finite value at " + bad +
+                         " from finite features; nothing was stored");
   db.transaction([&] {
     db.put_result(k_relations_stage, "", shash, collection_hash(rows), rel.dump());
     db.set_meta("analysis_settings", shash);
@@ -160,23 +160,30 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
   return report;
 }
 
-CollectionAnalysis load_analysis(const Database& db) {
+StoredAnalysis read_analysis(const Database& db) {
+  StoredAnalysis out;
   const auto rows = db.list_shapes();
-  // The relations record which per-shape settings they were computed with.
-  CollectionAnalysis a;
-  std::optional<std::string> blob;
-  // analyze records the settings hash it used in the meta table.
+  const std::string where = db.path().string();
+  // analyze records the settings hash it used in the meta table; the relations record which
+  // per-shape settings and which shapes they were computed with.
   const auto shash = db.meta("analysis_settings");
-  if (!shash) throw UsageError(db.path().string() + ": not analyzed yet (run `partsynth analyze`)");
-  blob = db.get_result(k_relations_stage, "", *shash, collection_hash(rows));
-  if (!blob)
-    throw UsageError(db.path().string() +
-                     ": the analysis is out of date (shapes changed); run `partsynth analyze`");
+  if (!shash) {
+    out.message = where + ": not analyzed yet (run `partsynth analyze`)";
+    return out;
+  }
+  out.status = AnalysisStatus::stale;
+  const std::optional<std::string> blob =
+      db.get_result(k_relations_stage, "", *shash, collection_hash(rows));
+  if (!blob) {
+    out.message = where + ": the analysis is out of date (shapes changed); run `partsynth analyze`";
+    return out;
+  }
   nlohmann::json rel;
   JsonProblem problem;
   if (!try_parse_bounded_json(*blob, rel, problem))
-    throw StoreError(db.path().string() + ": stored relations are not valid JSON: " +
-                     problem.message + " (run `partsynth analyze`)");
+    throw StoreError(where + ": stored relations are not valid JSON: " + problem.message +
+                     " (run `partsynth analyze`)");
+  CollectionAnalysis a;
   a.standardized = rel.at("standardized");
   for (const auto& r : rel.at("relations")) a.relations.push_back(relation_from_json(r));
   a.shape_names.reserve(rows.size());
@@ -184,11 +191,22 @@ CollectionAnalysis load_analysis(const Database& db) {
   a.features.resize(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
     a.shape_names.push_back(rows[i].name);
-    auto g = db.get_result(k_graph_stage, rows[i].name, *shash, rows[i].content_hash);
-    if (!g) throw UsageError(db.path().string() + ": shape " + rows[i].name + " not analyzed");
+    const auto g = db.get_result(k_graph_stage, rows[i].name, *shash, rows[i].content_hash);
+    if (!g) {
+      out.message = where + ": shape " + rows[i].name + " not analyzed (run `partsynth analyze`)";
+      return out;
+    }
     parse_shape_result(*g, a.graphs[i], a.features[i]);
   }
-  return a;
+  out.status = AnalysisStatus::current;
+  out.analysis = std::move(a);
+  return out;
+}
+
+CollectionAnalysis load_analysis(const Database& db) {
+  StoredAnalysis stored = read_analysis(db);
+  if (!stored.analysis) throw UsageError(stored.message);
+  return std::move(*stored.analysis);
 }
 
 }  // namespace partsynth

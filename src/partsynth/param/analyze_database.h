@@ -1,6 +1,7 @@
 #pragma once
 /// `analyze` over a collection database: per-shape graphs and features (cached by content hash and
 /// settings), then the relations of the whole collection (thesis §4.3), stored transactionally.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,14 +22,33 @@ struct AnalyzeReport {
 /// their labeled faces only and reported. Interrupting leaves finished batches stored.
 /// A non-finite value is never stored (JSON cannot hold it and every later read would fail):
 /// a shape whose graph or features come out NaN or infinite is an InputError naming the shape
-/// and the value's JSON pointer; a non-finite relation is an internal Error. Either way the
+/// and the value's JSON pointer; a non-finite relation is a NumericalError. Either way the
 /// batch with the bad value and the relations are not written.
 AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options,
                                Progress* progress = nullptr);
 
-/// Load the stored analysis (graphs, features, relations) of a database.
-/// @throws UsageError when the database has not been analyzed (or is stale: shapes changed since),
-/// StoreError when a stored result cannot be read.
+/// Whether a database has a stored analysis its shapes match.
+enum class AnalysisStatus {
+  current,       ///< analyzed, and the shapes are those analyzed
+  not_analyzed,  ///< `analyze` never ran
+  stale,         ///< analyzed, but shapes changed since (added, removed or edited)
+};
+
+/// The stored analysis of a database, when there is a current one.
+struct StoredAnalysis {
+  AnalysisStatus status = AnalysisStatus::not_analyzed;
+  std::optional<CollectionAnalysis> analysis;  ///< set exactly when status is current
+  std::string message;  ///< for a status other than current: "DB: not analyzed yet (run …)"
+};
+
+/// Read the stored analysis (graphs, features, relations) of a database; a database that is not
+/// analyzed or stale is a status, not an error.
+/// @throws StoreError when a stored result cannot be read.
+StoredAnalysis read_analysis(const Database& db);
+
+/// The stored analysis of a database that must have one (the commands that explore or synthesize).
+/// @throws UsageError with read_analysis's message when the database has not been analyzed or is
+/// stale (the user must run `partsynth analyze` first), StoreError when a result cannot be read.
 CollectionAnalysis load_analysis(const Database& db);
 
 /// Stage names in the result table.

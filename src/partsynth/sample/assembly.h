@@ -16,7 +16,7 @@ class ShapeAssembler {
   explicit ShapeAssembler(const LabelSet& labels) : labels_(labels) {}
 
   /// Append part `component_name` labelled `label` made of `shells`; returns its component id.
-  /// Throws UsageError when `label` is not in the label set.
+  /// Throws PreconditionError when `label` is not in the label set.
   int add_part(const std::string& component_name, const std::string& label,
                const std::vector<Mesh>& shells);
   /// Single-shell overload.

@@ -40,7 +40,7 @@ const std::vector<std::string>& label_names(Family f) {
     case Family::airplanes:
       return airplane_label_names();
   }
-  throw UsageError("sample: unknown family");
+  throw PreconditionError("sample: unknown family");
 }
 
 void check_index(int index) {
@@ -141,7 +141,7 @@ Shape generate_shape(Family family, uint64_t seed, int index, int resolution,
     case Family::airplanes:
       return build_airplane(draw_airplane(rng), resolution, labels, name);
   }
-  throw UsageError("sample: unknown family");
+  throw PreconditionError("sample: unknown family");
 }
 
 Shape generate_messy_shape(Family family, uint64_t seed, int index, int resolution,
@@ -165,7 +165,7 @@ std::map<std::string, double> design_parameters(Family family, uint64_t seed, in
     case Family::airplanes:
       return airplane_parameters(draw_airplane(rng));
   }
-  throw UsageError("sample: unknown family");
+  throw PreconditionError("sample: unknown family");
 }
 
 }  // namespace partsynth::sample

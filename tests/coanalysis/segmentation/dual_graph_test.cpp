@@ -120,7 +120,7 @@ TEST(DualGraph, DegenerateFacesAndBoundariesAreSafe) {
 TEST(DualGraph, RejectsOutOfRangeIndices) {
   Mesh m = folded_pair(0.0);
   m.F(1, 2) = 9;
-  EXPECT_THROW(dual_graph(m.V, m.F), UsageError);
+  EXPECT_THROW(dual_graph(m.V, m.F), PreconditionError);
 }
 
 }  // namespace

@@ -9,8 +9,8 @@ namespace partsynth {
 
 Eigen::VectorXd draw_target(const Relation& relation, sample::Rng& rng, int bins) {
   if (relation.num_params < 1 || relation.scores.rows() < 1)
-    throw UsageError("draw_target: the relation has no parameters or no edges");
-  if (bins < 1) throw UsageError("draw_target: bins must be >= 1");
+    throw PreconditionError("draw_target: the relation has no parameters or no edges");
+  if (bins < 1) throw PreconditionError("draw_target: bins must be >= 1");
   const int rows = static_cast<int>(relation.scores.rows());
   const int row = std::min(rows - 1, rng.integer(0, rows - 1));
   Eigen::VectorXd y(relation.num_params);

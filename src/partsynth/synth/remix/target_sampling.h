@@ -13,7 +13,7 @@ namespace partsynth {
 /// is drawn uniformly) and y is uniform inside that cell. Cells are `bins` equal intervals of
 /// [score_min, score_max] per parameter (a grid of bins² cells for two parameters, the joint
 /// density), so targets follow the collection and never leave its score range.
-/// @throws UsageError when the relation has no parameters or no edges, or bins < 1.
+/// @throws PreconditionError when the relation has no parameters or no edges, or bins < 1.
 Eigen::VectorXd draw_target(const Relation& relation, sample::Rng& rng, int bins = 20);
 
 }  // namespace partsynth
