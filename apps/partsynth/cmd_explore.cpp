@@ -9,6 +9,7 @@
 #include "partsynth/commands.h"
 #include "partsynth/session_context.h"
 #include "partsynth/core/error.h"
+#include "partsynth/core/parse_number.h"
 #include "partsynth/explore/explore_json.h"
 #include "partsynth/explore/session.h"
 
@@ -32,14 +33,8 @@ Eigen::VectorXd parse_values(const std::string& text) {
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    size_t used = 0;
     double x = 0;
-    try {
-      x = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != item.size())
+    if (!parse_double(item, x))
       throw UsageError("--set: '" + item + "' is not a number (expected a or a,b)");
     v.push_back(x);
   }

@@ -10,6 +10,7 @@
 #include "partsynth/coanalysis/segmentation/segmentation_registry.h"
 #include "partsynth/coanalysis/segmentation/segmentation_store.h"
 #include "partsynth/core/error.h"
+#include "partsynth/core/parse_number.h"
 
 namespace partsynth::cli {
 namespace {
@@ -29,14 +30,9 @@ int run_segment(const SegmentSettings& s) {
   if (s.segments == "auto") {
     key.n_segments = 0;
   } else {
-    try {
-      size_t used = 0;
-      key.n_segments = std::stoi(s.segments, &used);
-      if (used != s.segments.size()) throw std::invalid_argument(s.segments);
-    } catch (const std::exception&) {
+    if (!parse_int(s.segments, key.n_segments))
       throw UsageError("--segments must be a positive integer or 'auto', got '" + s.segments +
                        "'");
-    }
     if (key.n_segments < 1)
       throw UsageError("--segments must be >= 1, got " + s.segments);
   }

@@ -7,8 +7,15 @@
 
 #include "partsynth/coanalysis/features/compute_features.h"
 #include "partsynth/core/error.h"
+#include "partsynth/core/parse_number.h"
 
 namespace partsynth::cli {
+
+std::string feature_name_list() {
+  std::string list;
+  for (const auto& k : feature_names()) list += (list.empty() ? "" : ", ") + k;
+  return list;
+}
 
 std::map<std::string, double> parse_weights_option(const std::string& text,
                                                    std::map<std::string, double> defaults) {
@@ -21,19 +28,12 @@ std::map<std::string, double> parse_weights_option(const std::string& text,
     if (eq == std::string::npos) throw UsageError("--weights: expected NAME=VALUE, got '" + item + "'");
     const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
     const auto& known = feature_names();
-    if (std::find(known.begin(), known.end(), name) == known.end()) {
-      std::string list;
-      for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
-      throw UsageError("--weights: unknown feature '" + name + "' (known: " + list + ")");
-    }
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      throw UsageError("--weights: unknown feature '" + name + "' (known: " + feature_name_list() +
+                       ")");
     double v = 0;
-    try {
-      size_t used = 0;
-      v = std::stod(value, &used);
-      if (used != value.size()) throw std::invalid_argument(value);
-    } catch (const std::exception&) {
+    if (!parse_double(value, v))
       throw UsageError("--weights: '" + value + "' is not a number (feature " + name + ")");
-    }
     if (!(v >= 0) || !std::isfinite(v)) throw UsageError("--weights: " + name + " must be >= 0");
     w[name] = v;
   }

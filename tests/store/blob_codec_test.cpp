@@ -50,6 +50,19 @@ TEST(BlobCodec, StringArraysRoundTripAwkwardNames) {
   EXPECT_EQ(decode_string_array("[]"), std::vector<std::string>{});
 }
 
+TEST(BlobCodec, StringArrayTextIsTheTextEarlierVersionsStored) {
+  // Byte for byte what the hand-written encoder before nlohmann_json wrote for these names:
+  // databases on disk hold this text, and put_shape compares it to see whether a shape changed.
+  const std::vector<std::string> names{"seat",     "q\"uote",  "back\\slash",
+                                       "new\nline", "tab\there", std::string("ctl\x01", 4),
+                                       "ünïcødé ✓"};
+  const std::string stored =
+      "[\"seat\",\"q\\\"uote\",\"back\\\\slash\",\"new\\nline\",\"tab\\there\","
+      "\"ctl\\u0001\",\"ünïcødé ✓\"]";
+  EXPECT_EQ(encode_string_array(names), stored);
+  EXPECT_EQ(decode_string_array(stored), names);
+}
+
 TEST(BlobCodec, StringArrayParserAcceptsJsonAndRejectsGarbage) {
   EXPECT_EQ(decode_string_array(" [ \"a\" , \"\\u00e9\\ud83d\\ude00\\/\" ] "),
             (std::vector<std::string>{"a", "é😀/"}));

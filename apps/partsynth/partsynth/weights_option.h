@@ -10,6 +10,9 @@ namespace partsynth::cli {
 /// default). Empty items are skipped.
 /// @throws UsageError naming --weights for a missing '=', an unknown feature name (the list of
 ///         known names is given), a value that is not a number, or a negative / non-finite one.
+/// The feature names for help texts: "agd, gc, cf, sdf, sc, normal, base" (feature_names()).
+std::string feature_name_list();
+
 std::map<std::string, double> parse_weights_option(const std::string& text,
                                                    std::map<std::string, double> defaults = {});
 

@@ -2,6 +2,7 @@
 
 #include "partsynth/core/error.h"
 #include "partsynth/explore/contact_from_obbs.h"
+#include "partsynth/geometry/sub_mesh.h"
 
 namespace partsynth {
 
@@ -24,7 +25,7 @@ PartEdit copy_part(SessionShape& shape, const CollectionContext& ctx, int p, int
   const PartNode& src = shape.graph.parts[static_cast<size_t>(p)];
   const int new_label = label.value_or(src.label);
   if (new_label < 0 || new_label >= ctx.labels.size())
-    throw UsageError("copy part: label " + std::to_string(new_label) + " out of range");
+    throw PreconditionError("copy part: label " + std::to_string(new_label) + " out of range");
   const int lq = shape.graph.parts[static_cast<size_t>(q)].label;
   const std::string what = "copying part " + part_description(shape, ctx, p) + " onto part " +
                            part_description(shape, ctx, q);
@@ -43,27 +44,10 @@ PartEdit copy_part(SessionShape& shape, const CollectionContext& ctx, int p, int
 
   // The copy's geometry: p's faces with their own vertices, transformed.
   const SessionGeometry& geo = *shape.geometry;
-  std::vector<int> vmap(static_cast<size_t>(geo.mesh.num_vertices()), -1);
-  Mesh m;
-  m.F.resize(static_cast<Eigen::Index>(src.faces.size()), 3);
-  std::vector<int> verts;
+  Mesh m = sub_mesh(geo.mesh, src.faces);
   std::vector<FaceSource> prov;
   prov.reserve(src.faces.size());
-  for (size_t i = 0; i < src.faces.size(); ++i) {
-    const int f = src.faces[i];
-    for (int k = 0; k < 3; ++k) {
-      int& v = vmap[static_cast<size_t>(geo.mesh.F(f, k))];
-      if (v < 0) {
-        v = static_cast<int>(verts.size());
-        verts.push_back(geo.mesh.F(f, k));
-      }
-      m.F(static_cast<Eigen::Index>(i), k) = v;
-    }
-    prov.push_back(geo.provenance[static_cast<size_t>(f)]);
-  }
-  m.V.resize(static_cast<Eigen::Index>(verts.size()), 3);
-  for (size_t i = 0; i < verts.size(); ++i)
-    m.V.row(static_cast<Eigen::Index>(i)) = geo.mesh.V.row(verts[i]);
+  for (const int f : src.faces) prov.push_back(geo.provenance[static_cast<size_t>(f)]);
   transform_points(m.V, T);
 
   PartOrigin origin = shape.part_origin[static_cast<size_t>(p)];

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "partsynth/core/error.h"
+#include "partsynth/geometry/sub_mesh.h"
 
 namespace partsynth {
 
@@ -32,36 +33,26 @@ std::vector<int> remove_parts(SessionShape& shape, std::vector<int> parts) {
 
   // Geometry: keep the faces of kept parts (and faces in no part), drop unused vertices.
   const SessionGeometry& old = *shape.geometry;
-  const int nf = old.mesh.num_faces(), nv = old.mesh.num_vertices();
-  std::vector<int> face_map(static_cast<size_t>(nf), -1), vert_map(static_cast<size_t>(nv), -1);
-  int kf = 0;
-  for (int f = 0; f < nf; ++f) {
+  std::vector<int> kept, face_map(static_cast<size_t>(old.mesh.num_faces()), -1);
+  for (int f = 0; f < old.mesh.num_faces(); ++f) {
     const int p = old.part_of_face[f];
-    if (p < 0 || map[static_cast<size_t>(p)] >= 0) face_map[static_cast<size_t>(f)] = kf++;
+    if (p >= 0 && map[static_cast<size_t>(p)] < 0) continue;
+    face_map[static_cast<size_t>(f)] = static_cast<int>(kept.size());
+    kept.push_back(f);
   }
+  const int kf = static_cast<int>(kept.size());
   auto geo = std::make_shared<SessionGeometry>();
-  geo->mesh.F.resize(kf, 3);
+  geo->mesh = sub_mesh(old.mesh, kept);
   geo->labels.resize(kf);
   geo->part_of_face.resize(kf);
   geo->provenance.resize(static_cast<size_t>(kf));
-  int kv = 0;
-  for (int f = 0; f < nf; ++f) {
-    const int g = face_map[static_cast<size_t>(f)];
-    if (g < 0) continue;
-    for (int k = 0; k < 3; ++k) {
-      int& v = vert_map[static_cast<size_t>(old.mesh.F(f, k))];
-      if (v < 0) v = kv++;
-      geo->mesh.F(g, k) = v;
-    }
+  for (int g = 0; g < kf; ++g) {
+    const int f = kept[static_cast<size_t>(g)];
     geo->labels[g] = old.labels[f];
     const int p = old.part_of_face[f];
     geo->part_of_face[g] = p < 0 ? -1 : map[static_cast<size_t>(p)];
     geo->provenance[static_cast<size_t>(g)] = old.provenance[static_cast<size_t>(f)];
   }
-  geo->mesh.V.resize(kv, 3);
-  for (int v = 0; v < nv; ++v)
-    if (vert_map[static_cast<size_t>(v)] >= 0)
-      geo->mesh.V.row(vert_map[static_cast<size_t>(v)]) = old.mesh.V.row(v);
 
   // Graph and per-part data.
   ShapeGraph& g = shape.graph;

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "partsynth/core/error.h"
+#include "partsynth/core/parse_number.h"
 
 namespace partsynth {
 
@@ -144,11 +145,11 @@ std::vector<int> resolve_parts(const SessionShape& shape, const CollectionContex
                                const std::string& ref) {
   if (!ref.empty() &&
       std::all_of(ref.begin(), ref.end(), [](unsigned char c) { return std::isdigit(c); })) {
-    const long v = std::stol(ref);
-    if (v >= shape.num_parts())
+    const std::optional<long> v = to_int<long>(ref);  // nullopt: too large for a long
+    if (!v || *v >= shape.num_parts())
       throw UsageError("part " + ref + " out of range (the shape has " +
                        std::to_string(shape.num_parts()) + " parts)");
-    return {static_cast<int>(v)};
+    return {static_cast<int>(*v)};
   }
   const int label = ctx.label_index(ref);
   std::vector<int> out;

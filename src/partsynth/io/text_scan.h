@@ -7,6 +7,8 @@
 #include <string_view>
 #include <system_error>
 
+#include "partsynth/core/parse_number.h"
+
 namespace partsynth::text {
 
 /// True for the blanks that separate tokens inside a line (not '\n').
@@ -80,25 +82,9 @@ inline std::string_view strip_comment(std::string_view s) {
   return h ? s.substr(0, static_cast<size_t>(static_cast<const char*>(h) - s.data())) : s;
 }
 
-/// Parse the whole token as an integer (leading '+' allowed). False when not an integer or out of
-/// range.
-template <class Int>
-inline bool parse_int(std::string_view s, Int& out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return false;
-  auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
-
-/// Parse the whole token as a double (leading '+' allowed; "nan"/"inf" parse and are
-/// reported by the caller as non-finite). False when not a number.
-inline bool parse_double(std::string_view s, double& out) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return false;
-  auto r = std::from_chars(s.data(), s.data() + s.size(), out);
-  if (r.ec == std::errc::result_out_of_range) return false;
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
+// Whole-token number parsing, shared with the command line: core/parse_number.h.
+using partsynth::parse_double;
+using partsynth::parse_int;
 
 /// A token quoted for messages, shortened to 40 characters.
 inline std::string quoted(std::string_view tok) {

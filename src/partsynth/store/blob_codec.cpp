@@ -2,8 +2,10 @@
 
 #include <bit>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "partsynth/core/bounded_json.h"
 
 namespace partsynth {
 namespace {
@@ -44,141 +46,6 @@ RowMajor decode_row_major(std::string_view bytes, int rows, int cols) {
   return R;
 }
 
-void append_utf8(std::string& out, uint32_t cp) {
-  if (cp < 0x80) {
-    out += static_cast<char>(cp);
-  } else if (cp < 0x800) {
-    out += static_cast<char>(0xC0 | (cp >> 6));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else if (cp < 0x10000) {
-    out += static_cast<char>(0xE0 | (cp >> 12));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  } else {
-    out += static_cast<char>(0xF0 | (cp >> 18));
-    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (cp & 0x3F));
-  }
-}
-
-/// Minimal parser for a JSON array of strings.
-class StringArrayParser {
- public:
-  explicit StringArrayParser(std::string_view s) : s_(s) {}
-
-  std::optional<std::vector<std::string>> parse() {
-    std::vector<std::string> out;
-    skip_ws();
-    if (!eat('[')) return std::nullopt;
-    skip_ws();
-    if (eat(']')) return finish(std::move(out));
-    for (;;) {
-      skip_ws();
-      std::string item;
-      if (!string(item)) return std::nullopt;
-      out.push_back(std::move(item));
-      skip_ws();
-      if (eat(']')) return finish(std::move(out));
-      if (!eat(',')) return std::nullopt;
-    }
-  }
-
- private:
-  std::optional<std::vector<std::string>> finish(std::vector<std::string> out) {
-    skip_ws();
-    if (i_ != s_.size()) return std::nullopt;
-    return out;
-  }
-  void skip_ws() {
-    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\n' || s_[i_] == '\t' || s_[i_] == '\r'))
-      ++i_;
-  }
-  bool eat(char c) {
-    if (i_ < s_.size() && s_[i_] == c) {
-      ++i_;
-      return true;
-    }
-    return false;
-  }
-  bool hex4(uint32_t& v) {
-    if (i_ + 4 > s_.size()) return false;
-    v = 0;
-    for (int k = 0; k < 4; ++k) {
-      char c = s_[i_++];
-      v <<= 4;
-      if (c >= '0' && c <= '9')
-        v |= static_cast<uint32_t>(c - '0');
-      else if (c >= 'a' && c <= 'f')
-        v |= static_cast<uint32_t>(c - 'a' + 10);
-      else if (c >= 'A' && c <= 'F')
-        v |= static_cast<uint32_t>(c - 'A' + 10);
-      else
-        return false;
-    }
-    return true;
-  }
-  bool string(std::string& out) {
-    if (!eat('"')) return false;
-    while (i_ < s_.size()) {
-      char c = s_[i_++];
-      if (c == '"') return true;
-      if (static_cast<unsigned char>(c) < 0x20) return false;
-      if (c != '\\') {
-        out += c;
-        continue;
-      }
-      if (i_ >= s_.size()) return false;
-      char e = s_[i_++];
-      switch (e) {
-        case '"':
-          out += '"';
-          break;
-        case '\\':
-          out += '\\';
-          break;
-        case '/':
-          out += '/';
-          break;
-        case 'b':
-          out += '\b';
-          break;
-        case 'f':
-          out += '\f';
-          break;
-        case 'n':
-          out += '\n';
-          break;
-        case 'r':
-          out += '\r';
-          break;
-        case 't':
-          out += '\t';
-          break;
-        case 'u': {
-          uint32_t cp = 0;
-          if (!hex4(cp)) return false;
-          if (cp >= 0xD800 && cp < 0xDC00) {  // high surrogate: a low one must follow
-            uint32_t lo = 0;
-            if (!eat('\\') || !eat('u') || !hex4(lo) || lo < 0xDC00 || lo >= 0xE000) return false;
-            cp = 0x10000 + ((cp - 0xD800) << 10) + (lo - 0xDC00);
-          } else if (cp >= 0xDC00 && cp < 0xE000) {
-            return false;
-          }
-          append_utf8(out, cp);
-          break;
-        }
-        default:
-          return false;
-      }
-    }
-    return false;  // unterminated
-  }
-
-  std::string_view s_;
-  size_t i_ = 0;
-};
-
 }  // namespace
 
 std::string encode_vertices(const Eigen::MatrixXd& V) {
@@ -212,45 +79,21 @@ Eigen::VectorXi decode_int32_vector(std::string_view bytes, int n) {
 }
 
 std::string encode_string_array(const std::vector<std::string>& names) {
-  std::string out = "[";
-  for (size_t k = 0; k < names.size(); ++k) {
-    if (k) out += ',';
-    out += '"';
-    for (char c : names[k]) {
-      switch (c) {
-        case '"':
-          out += "\\\"";
-          break;
-        case '\\':
-          out += "\\\\";
-          break;
-        case '\n':
-          out += "\\n";
-          break;
-        case '\r':
-          out += "\\r";
-          break;
-        case '\t':
-          out += "\\t";
-          break;
-        default:
-          if (static_cast<unsigned char>(c) < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-            out += buf;
-          } else {
-            out += c;
-          }
-      }
-    }
-    out += '"';
-  }
-  out += ']';
-  return out;
+  // Compact, UTF-8 passed through, control characters as \u00XX: the text earlier versions wrote.
+  return nlohmann::json(names).dump(-1, ' ', false, nlohmann::json::error_handler_t::strict);
 }
 
-std::optional<std::vector<std::string>> decode_string_array(std::string_view json) {
-  return StringArrayParser(json).parse();
+std::optional<std::vector<std::string>> decode_string_array(std::string_view text) {
+  nlohmann::json doc;
+  JsonProblem problem;
+  if (!try_parse_bounded_json(text, doc, problem) || !doc.is_array()) return std::nullopt;
+  std::vector<std::string> out;
+  out.reserve(doc.size());
+  for (const nlohmann::json& item : doc) {
+    if (!item.is_string()) return std::nullopt;
+    out.push_back(item.get<std::string>());
+  }
+  return out;
 }
 
 }  // namespace partsynth

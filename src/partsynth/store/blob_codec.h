@@ -28,8 +28,10 @@ Eigen::MatrixXi decode_int32(std::string_view bytes, int rows, int cols);
 /// Inverse of encode_int32 for vectors. Precondition: bytes.size() == n*4.
 Eigen::VectorXi decode_int32_vector(std::string_view bytes, int n);
 
-/// The names as a JSON array of strings (UTF-8 passed through; quotes, backslashes and control
-/// characters escaped), e.g. ["seat","leg \"a\""].
+/// The names as a compact JSON array of strings (nlohmann_json; UTF-8 passed through; quotes,
+/// backslashes and control characters escaped), e.g. ["seat","leg \"a\""].
+/// @throws nlohmann::json::type_error when a name is not valid UTF-8 (names are checked before:
+/// core/name_check.h).
 std::string encode_string_array(const std::vector<std::string>& names);
 
 /// Parse a JSON array of strings written by encode_string_array (any valid JSON string array is

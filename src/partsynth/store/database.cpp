@@ -3,12 +3,15 @@
 #include <sqlite3.h>
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string_view>
 #include <system_error>
 #include <unordered_map>
 
 #include "partsynth/core/content_hash.h"
 #include "partsynth/core/error.h"
+#include "partsynth/core/mesh_shape.h"
+#include "partsynth/core/parse_number.h"
 #include "partsynth/store/blob_codec.h"
 #include "partsynth/store/sqlite.h"
 
@@ -137,15 +140,8 @@ void validate(const Connection& c) {
     check_probe(c,
                 query_text(c.get(), "SELECT value FROM meta WHERE key='schema_version'", meta_text),
                 "read meta");
-  std::optional<int64_t> meta_version;
-  if (meta_text) {
-    try {
-      size_t used = 0;
-      const int64_t v = std::stoll(*meta_text, &used);
-      if (used == meta_text->size()) meta_version = v;
-    } catch (const std::exception&) {
-    }
-  }
+  const std::optional<int64_t> meta_version =
+      meta_text ? to_int<int64_t>(*meta_text) : std::nullopt;
   if (app == 0 && !meta_version) not_partsynth(c);
   if (meta_text && !meta_version)
     c.fail_plain("corrupt partsynth database: meta schema_version is '" + *meta_text + "'");
@@ -468,14 +464,11 @@ namespace {
 /// Throw InputError for a shape that is inconsistent in itself or with `num_labels`.
 void validate_shape(const Shape& s, int64_t num_labels) {
   const Mesh& m = s.mesh;
-  const int nf = m.num_faces(), nv = m.num_vertices();
+  const int nf = m.num_faces();
   auto bad = [&](const std::string& element, const std::string& problem) {
     throw InputError(s.name, element, problem);
   };
-  if (nv > 0 && m.V.cols() != 3)
-    bad("vertices", "V has " + std::to_string(m.V.cols()) + " columns, expected 3");
-  if (nf > 0 && m.F.cols() != 3)
-    bad("faces", "F has " + std::to_string(m.F.cols()) + " columns, expected 3");
+  if (const MeshShapeProblem p = mesh_shape_problem(m.V, m.F)) bad(p.element, p.problem);
   if (s.labels.size() != nf)
     bad("labels",
         std::to_string(s.labels.size()) + " entries for " + std::to_string(nf) + " faces");
@@ -483,13 +476,6 @@ void validate_shape(const Shape& s, int64_t num_labels) {
     bad("components",
         std::to_string(s.components.size()) + " entries for " + std::to_string(nf) + " faces");
   if (nf == 0) return;
-  if (m.F.minCoeff() < 0 || m.F.maxCoeff() >= nv)
-    for (int f = 0; f < nf; ++f)
-      for (int k = 0; k < 3; ++k)
-        if (m.F(f, k) < 0 || m.F(f, k) >= nv)
-          bad("face " + std::to_string(f), "vertex index " + std::to_string(m.F(f, k)) +
-                                               " out of range (" + std::to_string(nv) +
-                                               " vertices)");
   if (s.labels.minCoeff() < -1 || s.labels.maxCoeff() >= num_labels)
     for (int f = 0; f < nf; ++f)
       if (s.labels[f] < -1 || s.labels[f] >= num_labels)
@@ -510,7 +496,12 @@ bool Database::put_shape(const Shape& shape) {
   Transaction t(impl_->conn);
   validate_shape(shape, impl_->label_count());
   const std::string hash = to_hex(shape_content_hash(shape));
-  const std::string names = encode_string_array(shape.component_names);
+  std::string names;
+  try {
+    names = encode_string_array(shape.component_names);
+  } catch (const nlohmann::json::type_error&) {
+    throw InputError(shape.name, "component names", "a name is not valid UTF-8");
+  }
   {
     Statement& q = impl_->stmt(
         "SELECT content_hash, source_path, component_names FROM shapes WHERE name = ?1");

@@ -11,6 +11,7 @@
 #include "partsynth/core/error.h"
 #include "partsynth/explore/edit_parameters.h"
 #include "partsynth/explore/session_parts.h"
+#include "partsynth/geometry/sub_mesh.h"
 #include "partsynth/graph/spatial_features.h"
 #include "partsynth/synth/surface_gap.h"
 
@@ -28,24 +29,8 @@ DonorPart extract_part(const CollectionContext& ctx, int shape, int part) {
   const PartNode& node =
       ctx.analysis.graphs[static_cast<size_t>(shape)].parts[static_cast<size_t>(part)];
   DonorPart d;
-  std::vector<int> vmap(static_cast<size_t>(s.mesh.num_vertices()), -1);
-  std::vector<int> verts;
-  d.mesh.F.resize(static_cast<Eigen::Index>(node.faces.size()), 3);
-  for (size_t i = 0; i < node.faces.size(); ++i) {
-    const int f = node.faces[i];
-    for (int k = 0; k < 3; ++k) {
-      int& v = vmap[static_cast<size_t>(s.mesh.F(f, k))];
-      if (v < 0) {
-        v = static_cast<int>(verts.size());
-        verts.push_back(s.mesh.F(f, k));
-      }
-      d.mesh.F(static_cast<Eigen::Index>(i), k) = v;
-    }
-    d.provenance.push_back({shape, part, f});
-  }
-  d.mesh.V.resize(static_cast<Eigen::Index>(verts.size()), 3);
-  for (size_t i = 0; i < verts.size(); ++i)
-    d.mesh.V.row(static_cast<Eigen::Index>(i)) = s.mesh.V.row(verts[i]);
+  d.mesh = sub_mesh(s.mesh, node.faces);
+  for (const int f : node.faces) d.provenance.push_back({shape, part, f});
   return d;
 }
 
@@ -102,6 +87,13 @@ const char* exchange_scale_name(ExchangeScale s) {
       return "none";
   }
   return "?";
+}
+
+std::optional<ExchangeScale> parse_exchange_scale(const std::string& name) {
+  for (const ExchangeScale s : {ExchangeScale::automatic, ExchangeScale::contact_diameter,
+                                ExchangeScale::anchor_size, ExchangeScale::none})
+    if (name == exchange_scale_name(s)) return s;
+  return std::nullopt;
 }
 
 ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& shape,
