@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-#include "partsynth/io/little_endian.h"
+#include "partsynth/core/byte_order.h"
 
 namespace partsynth::server {
 

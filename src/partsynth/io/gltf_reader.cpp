@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "partsynth/core/bounded_json.h"
+#include "partsynth/core/byte_order.h"
 #include "partsynth/core/error.h"
 #include "partsynth/core/log.h"
 #include "partsynth/io/file_bytes.h"
@@ -51,10 +52,7 @@ json parse_extras(const std::string& s) {
 }
 
 uint32_t get_u32_le(std::string_view d, size_t at) {
-  const auto b = [&](size_t k) {
-    return static_cast<uint32_t>(static_cast<unsigned char>(d[at + k]));
-  };
-  return b(0) | b(1) << 8 | b(2) << 16 | b(3) << 24;
+  return load_le<uint32_t>(reinterpret_cast<const unsigned char*>(d.data()) + at);
 }
 
 /// The glTF JSON of a .gltf text or of a GLB's first chunk (empty when the GLB is too short to

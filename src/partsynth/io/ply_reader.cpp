@@ -7,6 +7,7 @@
 #include <cstring>
 #include <vector>
 
+#include "partsynth/core/byte_order.h"
 #include "partsynth/core/error.h"
 #include "partsynth/io/face_components.h"
 #include "partsynth/io/file_bytes.h"
@@ -347,14 +348,7 @@ class BinaryBody {
   T get() {
     if (static_cast<size_t>(e_ - p_) < sizeof(T))
       fail("unexpected end of file (binary data truncated)");
-    T v;
-    if constexpr (BigEndian && sizeof(T) > 1) {
-      unsigned char b[sizeof(T)];
-      for (size_t i = 0; i < sizeof(T); ++i) b[i] = p_[sizeof(T) - 1 - i];
-      std::memcpy(&v, b, sizeof(T));
-    } else {
-      std::memcpy(&v, p_, sizeof(T));
-    }
+    const T v = load_bytes<T>(p_, BigEndian ? std::endian::big : std::endian::little);
     p_ += sizeof(T);
     return v;
   }

@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "partsynth/core/byte_order.h"
 #include "partsynth/core/error.h"
 #include "partsynth/io/face_components.h"
 #include "partsynth/io/file_bytes.h"
@@ -70,19 +71,6 @@ class Welder {
   std::vector<int> F_;
 };
 
-float get_float_le(const unsigned char* p) {
-  uint32_t u = static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
-               static_cast<uint32_t>(p[2]) << 16 | static_cast<uint32_t>(p[3]) << 24;
-  float f;
-  std::memcpy(&f, &u, sizeof f);
-  return f;
-}
-
-uint32_t get_u32_le(const unsigned char* p) {
-  return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
-         static_cast<uint32_t>(p[2]) << 16 | static_cast<uint32_t>(p[3]) << 24;
-}
-
 MeshFile parse_binary(std::string_view data, const std::string& fname, uint32_t n) {
   if (n == 0) throw InputError(fname, "header", "the mesh has no faces (0 facets)");
   if (n > static_cast<uint32_t>(INT_MAX)) throw InputError(fname, "header", "mesh too large");
@@ -96,7 +84,7 @@ MeshFile parse_binary(std::string_view data, const std::string& fname, uint32_t 
     for (int k = 0; k < 3; ++k) {
       Point pt;
       for (int c = 0; c < 3; ++c) {
-        const float x = get_float_le(p + 12 + 12 * k + 4 * c);
+        const float x = load_le<float>(p + 12 + 12 * k + 4 * c);
         if (!std::isfinite(x))
           throw InputError(fname, "facet " + std::to_string(i),
                            "non-finite coordinate (" + std::to_string(x) + ")");
@@ -255,15 +243,15 @@ MeshFile parse_stl(std::string_view data, const std::filesystem::path& path) {
       data.size() >= 84 &&
       (data.size() - 84) % 50 == 0 &&
       (data.size() - 84) / 50 ==
-          get_u32_le(reinterpret_cast<const unsigned char*>(data.data()) + 80);
+          load_le<uint32_t>(reinterpret_cast<const unsigned char*>(data.data()) + 80);
   std::string_view head = text::trim(data.substr(0, 512));
   if (sized_binary) {
     out = parse_binary(data, fname,
-                       get_u32_le(reinterpret_cast<const unsigned char*>(data.data()) + 80));
+                       load_le<uint32_t>(reinterpret_cast<const unsigned char*>(data.data()) + 80));
   } else if (head.substr(0, 5) == "solid") {
     out = AsciiStl(fname, data).parse();
   } else if (data.size() >= 84) {
-    const uint32_t n = get_u32_le(reinterpret_cast<const unsigned char*>(data.data()) + 80);
+    const uint32_t n = load_le<uint32_t>(reinterpret_cast<const unsigned char*>(data.data()) + 80);
     throw InputError(fname, "header",
                      "binary STL says " + std::to_string(n) + " facets (" +
                          std::to_string(84 + 50ull * n) + " bytes) but the file has " +

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "partsynth/io/atomic_write.h"
-#include "partsynth/io/little_endian.h"
+#include "partsynth/core/byte_order.h"
 #include "partsynth/io/shape_parts.h"
 
 namespace partsynth {

@@ -6,23 +6,13 @@
 #include <nlohmann/json.hpp>
 
 #include "partsynth/core/bounded_json.h"
+#include "partsynth/core/byte_order.h"
 
 namespace partsynth {
 namespace {
 
 static_assert(sizeof(double) == 8 && sizeof(int) == 4,
               "the store assumes 8-byte doubles, 4-byte ints");
-static_assert(std::endian::native == std::endian::little || std::endian::native == std::endian::big,
-              "mixed-endian platforms are not supported");
-
-constexpr bool k_swap = std::endian::native == std::endian::big;
-
-/// Reverse the byte order of every `width`-byte element of buf (big-endian hosts only).
-void swap_elements(char* buf, size_t n_bytes, size_t width) {
-  for (size_t at = 0; at + width <= n_bytes; at += width)
-    for (size_t i = 0; i < width / 2; ++i) std::swap(buf[at + i], buf[at + width - 1 - i]);
-}
-
 using RowMajorXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using RowMajorXi = Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
@@ -32,7 +22,7 @@ std::string encode_row_major(const Dense& M) {
   const RowMajor R = M;
   std::string out(sizeof(Scalar) * static_cast<size_t>(R.size()), '\0');
   if (!out.empty()) std::memcpy(out.data(), R.data(), out.size());
-  if constexpr (k_swap) swap_elements(out.data(), out.size(), sizeof(Scalar));
+  swap_to_little_endian(out.data(), out.size(), sizeof(Scalar));
   return out;
 }
 
@@ -42,7 +32,7 @@ RowMajor decode_row_major(std::string_view bytes, int rows, int cols) {
   RowMajor R(rows, cols);
   const size_t n = sizeof(Scalar) * static_cast<size_t>(R.size());
   if (n > 0 && bytes.size() >= n) std::memcpy(R.data(), bytes.data(), n);  // blobs may be unaligned
-  if constexpr (k_swap) swap_elements(reinterpret_cast<char*>(R.data()), n, sizeof(Scalar));
+  swap_to_little_endian(reinterpret_cast<char*>(R.data()), n, sizeof(Scalar));
   return R;
 }
 
@@ -66,7 +56,7 @@ Eigen::MatrixXi decode_int32(std::string_view bytes, int rows, int cols) {
 std::string encode_int32(const Eigen::VectorXi& v) {
   std::string out(sizeof(int) * static_cast<size_t>(v.size()), '\0');
   if (!out.empty()) std::memcpy(out.data(), v.data(), out.size());
-  if constexpr (k_swap) swap_elements(out.data(), out.size(), sizeof(int));
+  swap_to_little_endian(out.data(), out.size(), sizeof(int));
   return out;
 }
 
@@ -74,7 +64,7 @@ Eigen::VectorXi decode_int32_vector(std::string_view bytes, int n) {
   Eigen::VectorXi v(n);
   const size_t size = sizeof(int) * static_cast<size_t>(n);
   if (size > 0 && bytes.size() >= size) std::memcpy(v.data(), bytes.data(), size);
-  if constexpr (k_swap) swap_elements(reinterpret_cast<char*>(v.data()), size, sizeof(int));
+  swap_to_little_endian(reinterpret_cast<char*>(v.data()), size, sizeof(int));
   return v;
 }
 
