@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "partsynth/explore/analyze_collection.h"
+#include "partsynth/param/analyze_collection.h"
 #include "partsynth/explore/collection_context.h"
 #include "partsynth/explore/edit_parameters.h"
 #include "partsynth/explore/session.h"

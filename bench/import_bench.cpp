@@ -5,7 +5,7 @@
 #include "bench_support.h"
 #include "partsynth/store/database.h"
 #include "partsynth/store/import_collection.h"
-#include "partsynth/collection_folder.h"
+#include "partsynth/io/write_sample_folder.h"
 
 using namespace partsynth;
 
@@ -43,7 +43,7 @@ void BM_ImportRealChairs(benchmark::State& state) {
 void BM_ImportSampleChairs400(benchmark::State& state) {
   static const auto folder = [] {
     auto dir = bench::scratch("chairs400");
-    cli::write_collection_folder(dir, bench::sample_chairs(400), true);
+    write_sample_folder(dir, bench::sample_chairs(400), true);
     return dir;
   }();
   import_folder(state, folder, {});

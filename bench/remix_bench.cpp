@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "partsynth/explore/analyze_collection.h"
+#include "partsynth/param/analyze_collection.h"
 #include "partsynth/explore/collection_context.h"
 #include "partsynth/io/collection_reader.h"
 #include "partsynth/sample/generate.h"

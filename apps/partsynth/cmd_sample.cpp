@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "partsynth/cli.h"
-#include "partsynth/collection_folder.h"
+#include "partsynth/io/write_sample_folder.h"
 #include "partsynth/commands.h"
 #include "partsynth/core/error.h"
 #include "partsynth/core/progress.h"
@@ -53,7 +53,7 @@ int run_sample(const SampleSettings& s) {
   }
   Collection c = sample::generate_collection(*family, opt);
   Progress progress("write", static_cast<long>(c.shapes.size()));
-  write_collection_folder(s.out, c, s.force, &progress);
+  write_sample_folder(s.out, c, s.force, &progress);
   progress.done();
   long faces = 0;
   for (const Shape& sh : c.shapes) faces += sh.num_faces();

@@ -1,4 +1,4 @@
-// `sample -o FOLDER` (apps/partsynth/collection_folder.cpp): the folder a user names, with or
+// `sample -o FOLDER` (io/write_sample_folder.cpp): the folder a user names, with or
 // without a trailing slash, and the paths that name no folder.
 #include <filesystem>
 #include <fstream>

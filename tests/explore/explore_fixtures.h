@@ -6,7 +6,7 @@
 #include <mutex>
 #include <utility>
 
-#include "partsynth/explore/analyze_collection.h"
+#include "partsynth/param/analyze_collection.h"
 #include "partsynth/explore/collection_context.h"
 #include "partsynth/sample/generate.h"
 

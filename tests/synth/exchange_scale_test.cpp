@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "partsynth/core/error.h"
-#include "partsynth/explore/analyze_collection.h"
+#include "partsynth/param/analyze_collection.h"
 #include "partsynth/explore/session.h"
 #include "partsynth/synth/exchange_part.h"
 #include "partsynth/synth/export_session_shape.h"

@@ -1,4 +1,4 @@
-#include "partsynth/explore/analyze_collection.h"
+#include "partsynth/param/analyze_collection.h"
 
 #include <tbb/parallel_for.h>
 

@@ -1,21 +1,18 @@
-#include "partsynth/collection_folder.h"
+#include "partsynth/io/write_sample_folder.h"
 
 #include <fstream>
 
 #include <nlohmann/json.hpp>
 
-#include "partsynth/core/error.h"
 #include "partsynth/io/atomic_folder.h"
 #include "partsynth/io/seg_file.h"
 #include "partsynth/io/write_obj.h"
 
-namespace partsynth::cli {
+namespace partsynth {
 namespace fs = std::filesystem;
 
-fs::path folder_path(const fs::path& given) { return new_folder_path(given); }
-
-void write_collection_folder(const fs::path& given, const Collection& c, bool force,
-                             Progress* progress) {
+void write_sample_folder(const fs::path& given, const Collection& c, bool force,
+                         Progress* progress) {
   write_folder_atomically(given, force, [&](const fs::path& tmp) {
     fs::create_directories(tmp / "shapes");
     fs::create_directories(tmp / "gt");
@@ -24,18 +21,18 @@ void write_collection_folder(const fs::path& given, const Collection& c, bool fo
     manifest["generator"] = "partsynth sample";
     manifest["labels"] = nlohmann::json::array();
     for (int i = 0; i < c.labels.size(); ++i)
-      manifest["labels"].push_back({{"name", c.labels.names[i]},
-                                    {"color", c.labels.colors[i]}});
+      manifest["labels"].push_back({{"name", c.labels.names[i]}, {"color", c.labels.colors[i]}});
     manifest["shapes"] = nlohmann::json::array();
     for (const Shape& s : c.shapes) {
       write_obj(tmp / "shapes" / (s.name + ".obj"), s, c.labels);
       write_seg(tmp / "gt" / (s.name + ".seg"), s.labels);
-      manifest["shapes"].push_back(
-          {{"name", s.name}, {"mesh", "shapes/" + s.name + ".obj"}, {"labels", "gt/" + s.name + ".seg"}});
+      manifest["shapes"].push_back({{"name", s.name},
+                                    {"mesh", "shapes/" + s.name + ".obj"},
+                                    {"labels", "gt/" + s.name + ".seg"}});
       if (progress) progress->tick();
     }
     std::ofstream(tmp / "manifest.json") << manifest.dump(1) << "\n";
   });
 }
 
-}  // namespace partsynth::cli
+}  // namespace partsynth

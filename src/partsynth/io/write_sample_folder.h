@@ -1,0 +1,21 @@
+#pragma once
+/// Writing a generated collection (`partsynth sample -o DIR`) as a folder that `partsynth import`
+/// reads back: manifest.json, shapes/<name>.obj (one group per part) and gt/<name>.seg (label
+/// index per face) — the COSEG layout of docs/SAMPLE.md. `export --all` writes the general
+/// layout (write_collection.h).
+#include <filesystem>
+
+#include "partsynth/core/collection.h"
+#include "partsynth/core/progress.h"
+
+namespace partsynth {
+
+/// Write `c` to the folder `dir` names (new_folder_path: "chairs/" and "chairs" are the same)
+/// atomically: everything goes to a sibling temporary folder that is renamed to `dir` at the end,
+/// so an interrupted or failing write leaves no partial collection. Ticks `progress` per shape.
+/// @throws UsageError when `dir` names no folder of its own, exists and `force` is false, or its
+/// parent folder does not exist.
+void write_sample_folder(const std::filesystem::path& dir, const Collection& c, bool force,
+                         Progress* progress = nullptr);
+
+}  // namespace partsynth
