@@ -78,7 +78,7 @@ void add_analyze_command(CLI::App& root, const GlobalOptions&, Action& action) {
                   "Features with a smaller variance are dropped (thesis: 0.005)")
       ->capture_default_str();
   cmd->add_flag("--raw", s->raw,
-                "PCA on the raw covariance instead of standardized features (READING-NOTES 1)");
+                "PCA on the raw covariance instead of standardized features (THESIS-NOTES 1)");
   cmd->add_flag("--no-symmetry", [s](int64_t) { s->options.graph.detect_symmetry = false; },
                 "Skip symmetry detection");
   cmd->add_flag("--json", s->json, "Report as JSON");

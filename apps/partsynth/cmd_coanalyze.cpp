@@ -17,6 +17,7 @@
 #include "partsynth/coanalysis/coanalyze.h"
 #include "partsynth/coanalysis/segmentation/segmentation_registry.h"
 #include "partsynth/core/error.h"
+#include "partsynth/core/parse_number.h"
 #include "partsynth/store/database.h"
 
 namespace partsynth::cli {
@@ -31,20 +32,14 @@ struct CoanalyzeSettings {
   bool json = false;
 };
 
-/// `--clusters N` or `--clusters auto` (the eigengap estimate, as --auto-clusters).
+/// `--clusters N` or `--clusters auto` (the eigengap estimate).
 void parse_clusters_option(const std::string& text, CoanalysisOptions& o) {
   if (text == "auto") {
     o.auto_clusters = true;
     return;
   }
-  size_t used = 0;
   int k = 0;
-  try {
-    k = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || k < 1)
+  if (!parse_int(text, k) || k < 1)
     throw UsageError("--clusters: expected a count >= 1 or 'auto', got '" + text + "'");
   o.clusters = k;
 }
@@ -112,8 +107,6 @@ void add_coanalyze_command(CLI::App& root, const GlobalOptions&, Action& action)
       ->capture_default_str();
   cmd->add_option("--clusters", s->clusters, "Number of labels, or 'auto' (eigengap estimate)")
       ->capture_default_str();
-  cmd->add_flag("--auto-clusters", s->options.auto_clusters,
-                "Estimate the number of labels from the eigengap");
   cmd->add_flag("--refine,!--no-refine", s->options.refine,
                 "Refine the labels with a per-label feature model and graph cuts (default on, never "
                 "with --cluster passthrough; "
@@ -123,8 +116,8 @@ void add_coanalyze_command(CLI::App& root, const GlobalOptions&, Action& action)
   cmd->add_option("--iterations", s->options.refinement.iterations,
                   "Refinement: model/graph-cut rounds")->capture_default_str();
   cmd->add_option("--weights", s->weights,
-                  "Feature weights NAME=VALUE,... (agd, gc, cf, sdf, sc, normal, base; 0 = off); "
-                  "defaults: gc=0, cf=0, every other feature 1");
+                  "Feature weights NAME=VALUE,... (" + feature_name_list() +
+                      "; 0 = off); defaults: gc=0, cf=0, every other feature 1");
   cmd->add_option("--up", s->up, "Up axis of the shapes: x, y, z, -x, -y, -z")->capture_default_str();
   cmd->add_flag("--keep-names", s->options.keep_names,
                 "Name new labels after the stored labels they overlap most");

@@ -138,7 +138,7 @@ class Database:
                 progress: Progress = None) -> dict[str, Any]: ...
     def segmentation(self, key: Optional[str] = None) -> dict[str, npt.NDArray[np.int32]]: ...
     def coanalyze(self, segment: str = "auto", segments: int = 8, cluster: str = "histogram",
-                  clusters: Union[int, Literal["auto"]] = 3, auto_clusters: bool = False,
+                  clusters: Union[int, Literal["auto"]] = 3,
                   refine: bool = True, smoothness: Optional[float] = None,
                   iterations: Optional[int] = None, weights: Optional[Mapping[str, float]] = None,
                   up: str = "y", keep_names: bool = False,

@@ -125,7 +125,7 @@ py::dict segmentation(DatabaseHandle& h, const std::optional<std::string>& key_t
 }
 
 py::dict coanalyze(DatabaseHandle& h, const std::string& segment_method, int segments,
-                   const std::string& cluster, const Count& clusters, bool auto_clusters,
+                   const std::string& cluster, const Count& clusters,
                    bool refine, std::optional<double> smoothness, std::optional<int> iterations,
                    const Weights& weights, const std::string& up, bool keep_names,
                    const py::object& progress) {
@@ -133,7 +133,6 @@ py::dict coanalyze(DatabaseHandle& h, const std::string& segment_method, int seg
   o.segmentation = segment_method;
   o.segments = segments;
   o.clustering = cluster;
-  o.auto_clusters = auto_clusters;
   if (const auto* text = std::get_if<std::string>(&clusters)) {
     if (*text != "auto")
       throw UsageError("clusters: expected a count >= 1 or 'auto', got '" + *text + "'");
@@ -275,7 +274,7 @@ the Shape Context cluster index. progress(stage, done, total) per shape.)doc");
   db.def("coanalyze", &coanalyze, py::arg("segment") = CoanalysisOptions().segmentation,
          py::arg("segments") = CoanalysisOptions().segments,
          py::arg("cluster") = CoanalysisOptions().clustering,
-         py::arg("clusters") = Count(CoanalysisOptions().clusters), py::arg("auto_clusters") = false,
+         py::arg("clusters") = Count(CoanalysisOptions().clusters),
          py::arg("refine") = CoanalysisOptions().refine, py::arg("smoothness") = py::none(),
          py::arg("iterations") = py::none(), py::arg("weights") = py::none(), py::arg("up") = "y",
          py::arg("keep_names") = false, py::arg("progress") = py::none(),

@@ -66,7 +66,7 @@ TEST(SpatialFeatures, TiltedBoxOnSeatGivesKnownFeatures) {
 TEST(SpatialFeatures, NearIsotropicAxesUseTheNormalsProjection) {
   // A square frame (two equal extents): PCA may pick any axes in that plane; the direction best
   // aligned with a normal inside that plane must then be the normal itself (θ = 0), not a
-  // diagonal artefact (READING-NOTES 7).
+  // diagonal artefact (THESIS-NOTES 7).
   Obb square;
   square.axes = rotation_z(0.7);  // "diagonal" axes in the x–y plane
   square.half_extents = Eigen::Vector3d(0.5, 0.5, 0.02);

@@ -1,5 +1,5 @@
 // The relations found on the sample families and the real chairs have the designed structure
-// (thesis Tables B.2/B.3, READING-NOTES 9).
+// (thesis Tables B.2/B.3, THESIS-NOTES 9).
 #include <gtest/gtest.h>
 
 #include "partsynth/graph/build_shape_graph.h"
@@ -48,7 +48,7 @@ TEST(SampleStructure, ChairLegSeatDistanceAndScaleLoadOnTheFirstComponent) {
   const double corr = r.covariance(k_horizontal, k_scale) /
                       std::sqrt(r.variance[k_horizontal] * r.variance[k_scale]);
   EXPECT_GT(std::abs(corr), 0.7);
-  // Four legs per four-legged chair count separately (READING-NOTES 2).
+  // Four legs per four-legged chair count separately (THESIS-NOTES 2).
   EXPECT_GE(r.edges_per_shape_max, 4);
   EXPECT_EQ(r.edges_per_shape_min, 1);
 }
@@ -78,17 +78,17 @@ TEST(SampleStructure, RealChairsBackSeatAndLegsSeatRelations) {
   const Collection c = partsynth::testing::coseg_chairs();
   const CollectionAnalysis a = analyze(c);
   const Relation& legs = relation(a, c.labels, "legs", "seat");
-  EXPECT_EQ(legs.edges.size(), 72u);  // READING-NOTES 9: 72 legs–seat edges
+  EXPECT_EQ(legs.edges.size(), 72u);  // THESIS-NOTES 9: 72 legs–seat edges
   EXPECT_TRUE(legs.kept[k_horizontal]);
   EXPECT_TRUE(legs.kept[k_scale]);
   // Horizontal distance and scale have the largest variances of this relation.
   EXPECT_GT(legs.variance[k_scale], legs.variance[k_vertical]);
   EXPECT_GT(legs.variance[k_horizontal], legs.variance[k_vertical]);
-  EXPECT_EQ(legs.mode, ParameterMode::two_pcs);  // standardized (READING-NOTES 1)
+  EXPECT_EQ(legs.mode, ParameterMode::two_pcs);  // standardized (THESIS-NOTES 1)
   const Relation& back = relation(a, c.labels, "back", "seat");
   EXPECT_EQ(back.edges.size(), 21u);  // 0.off and 22.off have no back
   EXPECT_NE(back.mode, ParameterMode::none);
-  // Raw covariance PCA chooses one component for legs–seat (READING-NOTES 1).
+  // Raw covariance PCA chooses one component for legs–seat (THESIS-NOTES 1).
   RelationOptions raw;
   raw.standardized = false;
   const auto raw_rel = fit_relations(a.graphs, a.features, raw);

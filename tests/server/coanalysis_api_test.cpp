@@ -186,7 +186,8 @@ TEST(CoanalysisApi, CoanalyzeJobRefusesBadFieldsNamingThem) {
       {{{"clusters", -1}}, "'clusters'"},
       {{{"clusters", 100000}}, "'clusters'"},
       {{{"refine", "yes"}}, "'refine'"},
-      {{{"auto_clusters", 1}}, "'auto_clusters'"},
+      {{{"clusters", "many"}}, "'clusters'"},
+      {{{"auto_clusters", true}}, "'auto_clusters'"},  // not a field: "clusters": "auto" is
       {{{"weights", {{"agd", -1}}}}, "'weights.agd'"},
       {{{"weights", {{"sdf", "high"}}}}, "'weights.sdf'"},
       {{{"weights", {{"color", 1}}}}, "'weights'"},

@@ -77,13 +77,13 @@ std::map<std::string, double> parse_feature_weights(const json& weights, const s
 CoanalysisOptions parse_coanalysis_request(const json& body, const Eigen::Vector3d& up) {
   if (!body.is_object()) throw HttpError(400, "the body must be a JSON object");
   static const std::set<std::string> fields{"kind",    "segment",  "segments",
-                                            "cluster", "clusters", "auto_clusters",
+                                            "cluster", "clusters",
                                             "refine",  "weights",  "keep_names"};
   for (auto it = body.begin(); it != body.end(); ++it)
     if (!fields.count(it.key()))
       throw HttpError(400, "unknown field '" + it.key() +
                                "' (fields: kind, segment, segments, cluster, clusters, "
-                               "auto_clusters, refine, weights, keep_names)");
+                               "refine, weights, keep_names)");
   CoanalysisOptions o;
   o.features.up = up;
   if (body.contains("segment"))
@@ -91,8 +91,13 @@ CoanalysisOptions parse_coanalysis_request(const json& body, const Eigen::Vector
   if (body.contains("segments")) o.segments = count_field(body, "segments", 1);
   if (body.contains("cluster"))
     o.clustering = name_field(body, "cluster", clustering_algorithm_names());
-  if (body.contains("clusters")) o.clusters = count_field(body, "clusters", 1);
-  if (body.contains("auto_clusters")) o.auto_clusters = bool_field(body, "auto_clusters");
+  if (body.contains("clusters")) {
+    // A count, or "auto": the eigengap estimate (`coanalyze --clusters auto`).
+    if (body["clusters"] == "auto")
+      o.auto_clusters = true;
+    else
+      o.clusters = count_field(body, "clusters", 1);
+  }
   if (body.contains("refine")) o.refine = bool_field(body, "refine");
   if (body.contains("keep_names")) o.keep_names = bool_field(body, "keep_names");
   // Given weights replace the defaults (coanalysis_feature_weights()) feature by feature.

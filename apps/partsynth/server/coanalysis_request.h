@@ -1,6 +1,6 @@
 #pragma once
 /// The body of a co-analysis job request (docs/API.md "Co-analysis"): POST /api/jobs
-/// {"kind": "coanalyze", "segment", "segments", "cluster", "clusters", "auto_clusters",
+/// {"kind": "coanalyze", "segment", "segments", "cluster", "clusters",
 /// "refine", "weights"} checked field by field into the options of the co-analysis stage
 /// (thesis §4.2, CoanalysisOptions), so that a bad request is refused before a job starts.
 #include <Eigen/Core>

@@ -53,7 +53,7 @@ json options_json() {
   for (const std::string& n : clustering_algorithm_names()) {
     const auto algo = make_clustering_algorithm(n);
     json params = json::array();
-    if (n != "passthrough") params = {"clusters", "auto_clusters"};
+    if (n != "passthrough") params = {"clusters"};
     clustering.push_back(
         {{"name", n}, {"requires_features", algo->requires_features()}, {"parameters", params}});
   }
@@ -65,7 +65,6 @@ json options_json() {
             {"segments", defaults.segments},
             {"cluster", defaults.clustering},
             {"clusters", defaults.clusters},
-            {"auto_clusters", defaults.auto_clusters},
             {"refine", defaults.refine},
             {"keep_names", defaults.keep_names},
             {"weights", weights}}},

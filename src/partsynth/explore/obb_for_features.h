@@ -31,7 +31,7 @@ struct FeatureMove {
 ///    (Obb::best_aligned_direction); the moving box turns by Δθ = target[2] − θ about
 ///    u_anchor × u_moving through `contact_center` (skipped when the axes are parallel, as in the
 ///    thesis). When the best-aligned axis of the turned box is not the turned axis (near-isotropic
-///    boxes, READING-NOTES 7) the angle is corrected by a secant solve so θ hits its target.
+///    boxes, THESIS-NOTES 7) the angle is corrected by a secant solve so θ hits its target.
 /// 3. Translation (eq. 4.8): the center of the moving box is placed so that
 ///    d = c_p − c_q = D′ (target[0]·up + target[1]·h), h the horizontal direction of the base d.
 ///    The features are normalised by the merged-box diameter D′ of the moved pair, which depends on

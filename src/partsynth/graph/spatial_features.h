@@ -15,7 +15,7 @@ const char* feature_name(int feature);
 struct SpatialFeatureOptions {
   Eigen::Vector3d up = Eigen::Vector3d::UnitY();  ///< shapes are upright along this axis
   /// Two PCA eigenvalues within this relative distance make their axes interchangeable
-  /// (READING-NOTES 7); the axis "best aligned with the contact normal" is then taken inside
+  /// (THESIS-NOTES 7); the axis "best aligned with the contact normal" is then taken inside
   /// their common plane (Obb::best_aligned_direction).
   double isotropy_tolerance = 0.15;
 };
@@ -31,11 +31,11 @@ double relative_scale_from_bounded(double s, bool p_first);
 /// Diameter of the box obtained by merging the OBBs of two parts (thesis §4.3.2): the bounding box
 /// of both OBBs' corners in the frame of the larger OBB (by diameter; b's on ties). This is
 /// orientation-invariant, as §4.3.2's "we do not assume globally aligned shapes" needs
-/// (READING-NOTES 8), symmetric in the two parts, and equals the axis-aligned merged box when the
+/// (THESIS-NOTES 8), symmetric in the two parts, and equals the axis-aligned merged box when the
 /// larger part is axis-aligned.
 double merged_box_diameter(const Obb& a, const Obb& b);
 
-/// The angle θ = arccos |u_p · u_q| ∈ [0, π/2] (READING-NOTES 3).
+/// The angle θ = arccos |u_p · u_q| ∈ [0, π/2] (THESIS-NOTES 3).
 double axis_angle(const Eigen::Vector3d& u_p, const Eigen::Vector3d& u_q);
 
 /// Feature vector x = (d_y, d_xz, θ, s) of the pair (p, q), p first in label order (thesis §4.3.2).

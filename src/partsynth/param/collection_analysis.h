@@ -43,7 +43,7 @@ struct CollectionAnalysis {
 };
 
 /// Fit one relation per label pair that is adjacent somewhere (thesis §4.3.3). Every
-/// bottom-level edge counts (READING-NOTES 2); |A^i_lk| counts include the shapes without
+/// bottom-level edge counts (THESIS-NOTES 2); |A^i_lk| counts include the shapes without
 /// such an edge (zeros), for eq. 4.12.
 std::vector<Relation> fit_relations(const std::vector<ShapeGraph>& graphs,
                                     const std::vector<std::vector<Eigen::Vector4d>>& features,
