@@ -10,7 +10,7 @@ CMAKE_FLAGS ?=
 CMAKE_CONFIGURE = cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPARTSYNTH_WERROR=$(WERROR)
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps deps-demo configure configure-demo build build-demo test demo bench sanitize fuzz clean
+.PHONY: all deps deps-demo configure configure-demo build build-demo test demo bench sanitize fuzz lint clean
 
 all: build
 
@@ -60,6 +60,11 @@ fuzz: build
 	@command -v clang++-14 >/dev/null && dpkg -s libfuzzer-14-dev >/dev/null 2>&1 || \
 	  (apt-get update && apt-get install -y clang-14 libfuzzer-14-dev)
 	@BUILD=$(BUILD) JOBS=$(JOBS) FUZZ_SECONDS=$(FUZZ_SECONDS) bash tools/fuzz.sh
+
+# clang-format, clang-tidy (naming, bugprone, performance) and ESLint: tools/lint.sh reports, it
+# changes nothing. LINT_CHANGED=1 checks only the files changed against main.
+lint:
+	@BUILD=$(BUILD) bash tools/lint.sh
 
 clean:
 	rm -rf $(BUILD) $(SANITIZE_BUILD)
