@@ -8,10 +8,10 @@
 #include <random>
 #include <vector>
 
-#include "partsynth/param/analyze_collection.h"
 #include "partsynth/explore/collection_context.h"
 #include "partsynth/explore/edit_parameters.h"
 #include "partsynth/explore/session.h"
+#include "partsynth/param/analyze_collection.h"
 #include "partsynth/sample/generate.h"
 #include "partsynth/synth/exchange_part.h"
 

@@ -3,9 +3,9 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_support.h"
+#include "partsynth/io/write_sample_folder.h"
 #include "partsynth/store/database.h"
 #include "partsynth/store/import_collection.h"
-#include "partsynth/io/write_sample_folder.h"
 
 using namespace partsynth;
 

@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <memory>
 
-#include "partsynth/param/analyze_collection.h"
 #include "partsynth/explore/collection_context.h"
 #include "partsynth/io/collection_reader.h"
+#include "partsynth/param/analyze_collection.h"
 #include "partsynth/sample/generate.h"
 #include "partsynth/synth/remix/remix.h"
 

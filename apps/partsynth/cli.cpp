@@ -60,8 +60,7 @@ int run(int argc, char** argv) {
                  e.what());
     return k_internal_error;
   } catch (const NumericalError& e) {
-    std::fprintf(stderr, "internal error (a numerical failure, please report it): %s\n",
-                 e.what());
+    std::fprintf(stderr, "internal error (a numerical failure, please report it): %s\n", e.what());
     return k_internal_error;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "internal error: %s\n", e.what());

@@ -9,16 +9,16 @@
 #include <nlohmann/json.hpp>
 
 #include "partsynth/cli.h"
-#include "partsynth/commands.h"
-#include "partsynth/preparation_output.h"
-#include "partsynth/up_axis.h"
-#include "partsynth/weights_option.h"
 #include "partsynth/coanalysis/clustering/make_clustering_algorithm.h"
 #include "partsynth/coanalysis/coanalyze.h"
 #include "partsynth/coanalysis/segmentation/segmentation_registry.h"
+#include "partsynth/commands.h"
 #include "partsynth/core/error.h"
 #include "partsynth/core/parse_number.h"
+#include "partsynth/preparation_output.h"
 #include "partsynth/store/database.h"
+#include "partsynth/up_axis.h"
+#include "partsynth/weights_option.h"
 
 namespace partsynth::cli {
 namespace {

@@ -7,11 +7,11 @@
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
-#include "partsynth/session_context.h"
 #include "partsynth/core/error.h"
 #include "partsynth/core/parse_number.h"
 #include "partsynth/explore/explore_json.h"
 #include "partsynth/explore/session.h"
+#include "partsynth/session_context.h"
 
 namespace partsynth::cli {
 namespace {

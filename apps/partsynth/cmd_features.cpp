@@ -115,9 +115,9 @@ void add_features_command(CLI::App& root, const GlobalOptions&, Action& action) 
                   "conformal factor, SDF, Shape Context, normal orientation, base distance; "
                   "cached in the database");
   cmd->add_option("db", s->db, "Collection database")->required();
-  cmd->add_option("--weights", s->weights,
-                  "Feature weights NAME=W,… (" + feature_name_list() +
-                      "; missing = 1, 0 = skip the feature)");
+  cmd->add_option(
+      "--weights", s->weights,
+      "Feature weights NAME=W,… (" + feature_name_list() + "; missing = 1, 0 = skip the feature)");
   cmd->add_option("--up", s->up, "Up axis of the shapes: x, y, z, -x, -y, -z")->capture_default_str();
   cmd->add_option("--sdf-rays", s->options.sdf_rays, "SDF rays per face")->capture_default_str();
   cmd->add_option("--samples", s->options.geodesic_samples,

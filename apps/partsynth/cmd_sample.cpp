@@ -5,10 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include "partsynth/cli.h"
-#include "partsynth/io/write_sample_folder.h"
 #include "partsynth/commands.h"
 #include "partsynth/core/error.h"
 #include "partsynth/core/progress.h"
+#include "partsynth/io/write_sample_folder.h"
 #include "partsynth/sample/generate.h"
 
 namespace partsynth::cli {

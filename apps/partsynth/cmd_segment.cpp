@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "partsynth/cli.h"
-#include "partsynth/commands.h"
 #include "partsynth/coanalysis/segmentation/segmentation_registry.h"
 #include "partsynth/coanalysis/segmentation/segmentation_store.h"
+#include "partsynth/commands.h"
 #include "partsynth/core/error.h"
 #include "partsynth/core/parse_number.h"
 
@@ -31,8 +31,7 @@ int run_segment(const SegmentSettings& s) {
     key.n_segments = 0;
   } else {
     if (!parse_int(s.segments, key.n_segments))
-      throw UsageError("--segments must be a positive integer or 'auto', got '" + s.segments +
-                       "'");
+      throw UsageError("--segments must be a positive integer or 'auto', got '" + s.segments + "'");
     if (key.n_segments < 1)
       throw UsageError("--segments must be >= 1, got " + s.segments);
   }

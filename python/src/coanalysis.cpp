@@ -125,8 +125,8 @@ py::dict segmentation(DatabaseHandle& h, const std::optional<std::string>& key_t
 }
 
 py::dict coanalyze(DatabaseHandle& h, const std::string& segment_method, int segments,
-                   const std::string& cluster, const Count& clusters,
-                   bool refine, std::optional<double> smoothness, std::optional<int> iterations,
+                   const std::string& cluster, const Count& clusters, bool refine,
+                   std::optional<double> smoothness, std::optional<int> iterations,
                    const Weights& weights, const std::string& up, bool keep_names,
                    const py::object& progress) {
   CoanalysisOptions o;

@@ -6,8 +6,8 @@
 #include <mutex>
 #include <utility>
 
-#include "partsynth/param/analyze_collection.h"
 #include "partsynth/explore/collection_context.h"
+#include "partsynth/param/analyze_collection.h"
 #include "partsynth/sample/generate.h"
 
 namespace partsynth::testing {

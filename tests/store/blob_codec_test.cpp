@@ -53,7 +53,7 @@ TEST(BlobCodec, StringArraysRoundTripAwkwardNames) {
 TEST(BlobCodec, StringArrayTextIsTheTextEarlierVersionsStored) {
   // Byte for byte what the hand-written encoder before nlohmann_json wrote for these names:
   // databases on disk hold this text, and put_shape compares it to see whether a shape changed.
-  const std::vector<std::string> names{"seat",     "q\"uote",  "back\\slash",
+  const std::vector<std::string> names{"seat",      "q\"uote",   "back\\slash",
                                        "new\nline", "tab\there", std::string("ctl\x01", 4),
                                        "ünïcødé ✓"};
   const std::string stored =

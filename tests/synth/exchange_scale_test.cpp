@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "partsynth/core/error.h"
-#include "partsynth/param/analyze_collection.h"
 #include "partsynth/explore/session.h"
+#include "partsynth/param/analyze_collection.h"
 #include "partsynth/synth/exchange_part.h"
 #include "partsynth/synth/export_session_shape.h"
 #include "real_data.h"

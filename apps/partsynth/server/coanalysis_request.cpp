@@ -76,9 +76,8 @@ std::map<std::string, double> parse_feature_weights(const json& weights, const s
 
 CoanalysisOptions parse_coanalysis_request(const json& body, const Eigen::Vector3d& up) {
   if (!body.is_object()) throw HttpError(400, "the body must be a JSON object");
-  static const std::set<std::string> fields{"kind",    "segment",  "segments",
-                                            "cluster", "clusters",
-                                            "refine",  "weights",  "keep_names"};
+  static const std::set<std::string> fields{"kind",     "segment", "segments", "cluster",
+                                            "clusters", "refine",  "weights",  "keep_names"};
   for (auto it = body.begin(); it != body.end(); ++it)
     if (!fields.count(it.key()))
       throw HttpError(400, "unknown field '" + it.key() +

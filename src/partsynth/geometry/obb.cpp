@@ -24,7 +24,7 @@ void check_ids(const Eigen::MatrixXd& V, const std::vector<int>& ids, const char
   for (int v : ids)
     if (v < 0 || v >= V.rows())
       throw PreconditionError(std::string(where) + ": vertex index " + std::to_string(v) +
-                       " out of range [0, " + std::to_string(V.rows()) + ")");
+                              " out of range [0, " + std::to_string(V.rows()) + ")");
 }
 
 /// Center and half extents of the points in the frame `axes` (no validation).
@@ -234,8 +234,8 @@ Obb obb_from_faces(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   verts.reserve(face_ids.size() * 3);
   for (int f : face_ids) {
     if (f < 0 || f >= F.rows())
-      throw PreconditionError("obb_from_faces: face index " + std::to_string(f) + " out of range [0, " +
-                       std::to_string(F.rows()) + ")");
+      throw PreconditionError("obb_from_faces: face index " + std::to_string(f) +
+                              " out of range [0, " + std::to_string(F.rows()) + ")");
     for (int k = 0; k < 3; ++k) verts.push_back(F(f, k));
   }
   std::sort(verts.begin(), verts.end());

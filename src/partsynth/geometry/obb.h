@@ -80,7 +80,8 @@ Obb obb_from_points(const Eigen::MatrixXd& points, const ObbOptions& options = {
 
 /// OBB of the rows `vertex_ids` of V (thesis §4.3.1). Repeated ids weigh the PCA repeatedly.
 /// @param V  #V by 3; @param vertex_ids  non-empty, each in [0, #V).
-/// @throws PreconditionError on an empty id list, an id out of range, wrong shape, non-finite points.
+/// @throws PreconditionError on an empty id list, an id out of range, wrong shape, non-finite
+/// points.
 Obb obb_from_points(const Eigen::MatrixXd& V, const std::vector<int>& vertex_ids,
                     const ObbOptions& options = {});
 

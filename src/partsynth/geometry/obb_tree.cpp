@@ -79,9 +79,9 @@ void check_tree_mesh(const ObbTree& t, const Eigen::MatrixXd& V, const Eigen::Ma
                      const char* where, const char* which) {
   if (!t.empty() && (V.rows() != t.source_vertex_rows() || F.rows() != t.source_face_rows()))
     throw PreconditionError(std::string(where) + ": tree " + which + " was built on a mesh with " +
-                     std::to_string(t.source_vertex_rows()) + " vertices and " +
-                     std::to_string(t.source_face_rows()) + " faces, got " +
-                     std::to_string(V.rows()) + " and " + std::to_string(F.rows()));
+                            std::to_string(t.source_vertex_rows()) + " vertices and " +
+                            std::to_string(t.source_face_rows()) + " faces, got " +
+                            std::to_string(V.rows()) + " and " + std::to_string(F.rows()));
 }
 
 void check_margin(double margin, const char* where) {
@@ -150,13 +150,14 @@ ObbTree ObbTree::build(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   for (size_t i = 0; i < n; ++i) {
     const int f = faces[i];
     if (f < 0 || f >= F.rows())
-      throw PreconditionError("ObbTree::build: face index " + std::to_string(f) + " out of range [0, " +
-                       std::to_string(F.rows()) + ")");
+      throw PreconditionError("ObbTree::build: face index " + std::to_string(f) +
+                              " out of range [0, " + std::to_string(F.rows()) + ")");
     for (int k = 0; k < 3; ++k) {
       const int v = F(f, k);
       if (v < 0 || v >= nv)
         throw PreconditionError("ObbTree::build: face " + std::to_string(f) + " has vertex index " +
-                         std::to_string(v) + " out of range [0, " + std::to_string(nv) + ")");
+                                std::to_string(v) + " out of range [0, " + std::to_string(nv) +
+                                ")");
       corners[3 * i + static_cast<size_t>(k)] = v;
     }
   }
@@ -183,7 +184,8 @@ ObbTree ObbTree::build(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                   uniq.begin());
   }
   for (size_t p = 0; p < P.size(); ++p)
-    if (!P[p].array().isFinite().all()) throw PreconditionError("ObbTree::build: non-finite vertex coordinates");
+    if (!P[p].array().isFinite().all())
+      throw PreconditionError("ObbTree::build: non-finite vertex coordinates");
 
   std::vector<Item> items(n);
   for (size_t i = 0; i < n; ++i) {

@@ -32,7 +32,7 @@ Eigen::Vector3d canonical_orthogonal(const Eigen::Vector3d& a) {
 void check_points(const Eigen::MatrixXd& points, const char* where) {
   if (points.cols() != 3)
     throw PreconditionError(std::string(where) + ": points must be #N by 3, got " +
-                     std::to_string(points.cols()) + " columns");
+                            std::to_string(points.cols()) + " columns");
 }
 
 /// Conventions of Pca3 applied to an eigen-decomposition (ascending, as Eigen returns it).
@@ -110,7 +110,7 @@ Pca3 pca3(const Eigen::MatrixXd& points, const std::vector<int>& rows) {
   for (int r : rows) {
     if (r < 0 || r >= nv)
       throw PreconditionError("pca3: row index " + std::to_string(r) + " out of range [0, " +
-                       std::to_string(nv) + ")");
+                              std::to_string(nv) + ")");
     sum += points.row(r).transpose();
   }
   const double n = static_cast<double>(rows.size());

@@ -41,12 +41,12 @@ Pca3 pca3(const Eigen::MatrixXd& points);
 Pca3 pca3(const Eigen::MatrixXd& points, const std::vector<int>& rows);
 
 /// PCA from precomputed moments (thesis §4.3.1; used by the OBB tree, which accumulates moments
-/// itself, and for contact vectors from intersection points): eigen-decomposition of `covariance` (symmetric 3 by 3, population
-/// covariance) with the conventions of Pca3. `mean` is copied into the result and sets the scale
-/// below which eigenvalues count as rounding noise: an eigenvalue λ_k (k = 1, 2) is set to 0 when
-/// λ_k <= 1e-12·λ_0 + 1e-13·|mean|_∞·sqrt(λ_0); all are 0 when λ_0 <= (1e-13·|mean|_∞)².
-/// Uses Eigen::SelfAdjointEigenSolver::compute (iterative; more accurate than computeDirect when
-/// eigenvalues nearly coincide).
+/// itself, and for contact vectors from intersection points): eigen-decomposition of `covariance`
+/// (symmetric 3 by 3, population covariance) with the conventions of Pca3. `mean` is copied into
+/// the result and sets the scale below which eigenvalues count as rounding noise: an eigenvalue λ_k
+/// (k = 1, 2) is set to 0 when λ_k <= 1e-12·λ_0 + 1e-13·|mean|_∞·sqrt(λ_0); all are 0 when λ_0 <=
+/// (1e-13·|mean|_∞)². Uses Eigen::SelfAdjointEigenSolver::compute (iterative; more accurate than
+/// computeDirect when eigenvalues nearly coincide).
 /// @throws PreconditionError when mean or covariance is not finite.
 Pca3 pca3_from_covariance(const Eigen::Vector3d& mean, const Eigen::Matrix3d& covariance);
 

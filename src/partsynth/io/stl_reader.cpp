@@ -240,8 +240,7 @@ MeshFile parse_stl(std::string_view data, const std::filesystem::path& path) {
   const std::string fname = path.string();
   MeshFile out;
   const bool sized_binary =
-      data.size() >= 84 &&
-      (data.size() - 84) % 50 == 0 &&
+      data.size() >= 84 && (data.size() - 84) % 50 == 0 &&
       (data.size() - 84) / 50 ==
           load_le<uint32_t>(reinterpret_cast<const unsigned char*>(data.data()) + 80);
   std::string_view head = text::trim(data.substr(0, 512));

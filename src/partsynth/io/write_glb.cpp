@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "partsynth/io/atomic_write.h"
 #include "partsynth/core/byte_order.h"
+#include "partsynth/io/atomic_write.h"
 #include "partsynth/io/shape_parts.h"
 
 namespace partsynth {

@@ -7,8 +7,8 @@
 #include <vector>
 #include <array>
 
-#include "partsynth/io/atomic_write.h"
 #include "partsynth/core/byte_order.h"
+#include "partsynth/io/atomic_write.h"
 #include "partsynth/io/mesh_text.h"
 #include "partsynth/io/shape_parts.h"
 #include "partsynth/io/text_scan.h"

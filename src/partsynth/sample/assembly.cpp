@@ -7,7 +7,8 @@ namespace partsynth::sample {
 int ShapeAssembler::add_part(const std::string& component_name, const std::string& label,
                              const std::vector<Mesh>& shells) {
   const auto l = labels_.find(label);
-  if (!l) throw PreconditionError("sample: label '" + label + "' is not in the collection's label set");
+  if (!l)
+    throw PreconditionError("sample: label '" + label + "' is not in the collection's label set");
   const int component = static_cast<int>(names_.size());
   names_.push_back(component_name);
   for (const auto& s : shells) {
