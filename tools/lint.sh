@@ -8,8 +8,17 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${BUILD:-build}
-fmt=$(command -v clang-format-14 || command -v clang-format || true)
-tidy=$(command -v clang-tidy-14 || command -v clang-tidy || true)
+find_tools() {
+  fmt=$(command -v clang-format-14 || command -v clang-format || true)
+  tidy=$(command -v clang-tidy-14 || command -v clang-tidy || true)
+}
+find_tools
+if [ -z "$fmt" ] || [ -z "$tidy" ]; then
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  $SUDO apt-get update -qq && $SUDO apt-get install -y -qq --no-install-recommends clang-format clang-tidy
+  find_tools
+fi
 if [ -z "$fmt" ] || [ -z "$tidy" ]; then
   echo "lint: clang-format and clang-tidy are needed (apt-get install clang-format clang-tidy)" >&2
   exit 2
