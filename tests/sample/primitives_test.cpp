@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "partsynth/core/error.h"
 #include "partsynth/sample/rng.h"
 #include "sample_checks.h"
 
@@ -47,10 +48,10 @@ TEST(Loft, ClosesRingsWithFansAndPolesAndOrientsOutward) {
 
 TEST(Loft, RejectsMalformedInput) {
   Ring tri{{0, 0, 0}, {1, 0, 0}, {0, 0, 1}}, quad{{0, 1, 0}, {1, 1, 0}, {1, 1, 1}, {0, 1, 1}};
-  EXPECT_THROW(loft({tri}), std::invalid_argument);
-  EXPECT_THROW(loft({tri, quad}), std::invalid_argument);
-  EXPECT_THROW(loft({{Vector3d::Zero()}, {Vector3d::UnitY()}}), std::invalid_argument);
-  EXPECT_THROW(lathe({Vector2d(1, 0), Vector2d(0, 1), Vector2d(1, 2)}, 8), std::invalid_argument);
+  EXPECT_THROW(loft({tri}), PreconditionError);
+  EXPECT_THROW(loft({tri, quad}), PreconditionError);
+  EXPECT_THROW(loft({{Vector3d::Zero()}, {Vector3d::UnitY()}}), PreconditionError);
+  EXPECT_THROW(lathe({Vector2d(1, 0), Vector2d(0, 1), Vector2d(1, 2)}, 8), PreconditionError);
 }
 
 TEST(Primitives, FrustumAndLatheHaveTheExpectedVolume) {

@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 #include <string>
+
+#include "partsynth/core/error.h"
 
 namespace partsynth::sample {
 
@@ -26,19 +27,19 @@ double spow(double v, double e) { return std::copysign(std::pow(std::abs(v), e),
 
 Mesh loft(const std::vector<Ring>& rings) {
   const int nr = static_cast<int>(rings.size());
-  if (nr < 2) throw std::invalid_argument("loft: need at least two rings");
+  if (nr < 2) throw PreconditionError("loft: need at least two rings");
   const bool pole_start = rings.front().size() == 1;
   const bool pole_end = rings.back().size() == 1;
   const int first = pole_start ? 1 : 0;
   const int last = pole_end ? nr - 2 : nr - 1;
-  if (last < first) throw std::invalid_argument("loft: no ring between the poles");
+  if (last < first) throw PreconditionError("loft: no ring between the poles");
   const int k = static_cast<int>(rings[first].size());
-  if (k < 3) throw std::invalid_argument("loft: rings need at least 3 points");
+  if (k < 3) throw PreconditionError("loft: rings need at least 3 points");
   for (int r = first; r <= last; ++r)
     if (static_cast<int>(rings[r].size()) != k)
-      throw std::invalid_argument("loft: ring " + std::to_string(r) + " has " +
-                                  std::to_string(rings[r].size()) + " points, expected " +
-                                  std::to_string(k));
+      throw PreconditionError("loft: ring " + std::to_string(r) + " has " +
+                              std::to_string(rings[r].size()) + " points, expected " +
+                              std::to_string(k));
 
   const int n_ring_verts = (last - first + 1) * k;
   Mesh m;
@@ -97,8 +98,8 @@ void deform(Mesh& mesh, const std::function<Vector3d(const Vector3d&)>& f) {
 
 Mesh lathe(const std::vector<Vector2d>& profile, int segments,
            const std::function<double(double, int)>& radial_scale) {
-  if (profile.size() < 2) throw std::invalid_argument("lathe: need at least two profile points");
-  if (segments < 3) throw std::invalid_argument("lathe: need at least 3 segments");
+  if (profile.size() < 2) throw PreconditionError("lathe: need at least two profile points");
+  if (segments < 3) throw PreconditionError("lathe: need at least 3 segments");
   std::vector<Ring> rings;
   rings.reserve(profile.size());
   const int n = static_cast<int>(profile.size());
@@ -106,8 +107,8 @@ Mesh lathe(const std::vector<Vector2d>& profile, int segments,
     const double r = profile[i].x(), y = profile[i].y();
     if (r <= 0) {
       if (i != 0 && i != n - 1)
-        throw std::invalid_argument("lathe: zero radius inside the profile (ring " +
-                                    std::to_string(i) + ")");
+        throw PreconditionError("lathe: zero radius inside the profile (ring " + std::to_string(i) +
+                                ")");
       rings.push_back({Vector3d(0, y, 0)});
       continue;
     }
@@ -147,7 +148,7 @@ Ring rounded_rect(double ax, double az, double rho, double y, int q, double scal
 Mesh rounded_box(const Vector3d& half, double corner_radius, double bevel, int segments,
                  int height_segments, bool bevel_bottom) {
   const double hx = half.x(), hy = half.y(), hz = half.z();
-  if (!(hx > 0 && hy > 0 && hz > 0)) throw std::invalid_argument("rounded_box: non-positive size");
+  if (!(hx > 0 && hy > 0 && hz > 0)) throw PreconditionError("rounded_box: non-positive size");
   const double rc = std::clamp(corner_radius, 1e-3 * std::min(hx, hz), 0.95 * std::min(hx, hz));
   const double rb = std::clamp(bevel, 0.0, std::min(0.8 * rc, (bevel_bottom ? 0.8 : 1.6) * hy));
   const int q = std::max(1, segments / 4);
@@ -182,7 +183,7 @@ Mesh rounded_box(const Vector3d& half, double corner_radius, double bevel, int s
 }
 
 Mesh superellipsoid(const Vector3d& radii, double e_lat, double e_lon, int segments) {
-  if (segments < 3) throw std::invalid_argument("superellipsoid: need at least 3 segments");
+  if (segments < 3) throw PreconditionError("superellipsoid: need at least 3 segments");
   const int nl = std::max(3, segments / 2);
   std::vector<Ring> rings;
   rings.push_back({Vector3d(0, -radii.y(), 0)});
@@ -229,13 +230,13 @@ std::vector<Vector3d> arc(const Vector3d& center, const Vector3d& u, const Vecto
 
 Mesh tube(const std::vector<Vector3d>& path, double radius, int segments) {
   const int n = static_cast<int>(path.size());
-  if (n < 2) throw std::invalid_argument("tube: need at least two path points");
-  if (segments < 3) throw std::invalid_argument("tube: need at least 3 segments");
-  if (!(radius > 0)) throw std::invalid_argument("tube: non-positive radius");
+  if (n < 2) throw PreconditionError("tube: need at least two path points");
+  if (segments < 3) throw PreconditionError("tube: need at least 3 segments");
+  if (!(radius > 0)) throw PreconditionError("tube: non-positive radius");
   std::vector<Vector3d> tangent(n);
   for (int i = 0; i < n; ++i) {
     const Vector3d d = path[std::min(i + 1, n - 1)] - path[std::max(i - 1, 0)];
-    if (d.norm() <= 0) throw std::invalid_argument("tube: repeated path point");
+    if (d.norm() <= 0) throw PreconditionError("tube: repeated path point");
     tangent[i] = d.normalized();
   }
   // Initial normal: perpendicular to the first tangent, built from the least aligned axis.

@@ -21,7 +21,7 @@ using Ring = std::vector<Eigen::Vector3d>;
 /// same number (>= 3) of points; the first/last ring may instead be a single point (a pole). A
 /// non-pole end ring is closed by a fan around its centroid, so end rings must be star-shaped about
 /// their centroid. The result is re-oriented so that its signed volume is positive.
-/// Throws std::invalid_argument on malformed input.
+/// Throws PreconditionError on malformed input.
 Mesh loft(const std::vector<Ring>& rings);
 
 /// Signed volume (divergence theorem); positive for a closed, outward-oriented mesh.
