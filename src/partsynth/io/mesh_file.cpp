@@ -69,7 +69,7 @@ void finish_mesh_file(MeshFile& file, const std::filesystem::path& path) {
   const Mesh& m = s.mesh;
   const int nf = m.num_faces(), nv = m.num_vertices();
   if (nf == 0) throw InputError(fname, "", "the mesh has no faces");
-  require_mesh_shape(fname, m.V, m.F);  // the readers build these arrays: a bug otherwise
+  require_vertices_shape(fname, m.V);  // the readers build V with 3 columns: a bug otherwise
   for (int v = 0; v < nv; ++v)
     for (int k = 0; k < 3; ++k) {
       const double x = m.V(v, k);
@@ -83,12 +83,8 @@ void finish_mesh_file(MeshFile& file, const std::filesystem::path& path) {
                          "coordinate " + text + " is outside the accepted range [-1e12, 1e12]");
       }
     }
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k)
-      if (m.F(f, k) < 0 || m.F(f, k) >= nv)
-        throw InputError(fname, "face " + std::to_string(f),
-                         "vertex index " + std::to_string(m.F(f, k)) + " out of range [0, " +
-                             std::to_string(nv) + ")");
+  if (const MeshShapeProblem p = faces_shape_problem(m.F, nv))
+    throw InputError(fname, p.element, p.problem);
   if (s.labels.size() == 0) s.labels = Eigen::VectorXi::Constant(nf, -1);
   if (s.labels.size() != nf)
     throw InputError(fname, "",
