@@ -34,11 +34,7 @@ int run_info(const InfoSettings& s) {
   long total_faces = 0, total_vertices = 0, unlabeled_faces = 0;
   nlohmann::json shapes_json = nlohmann::json::array();
   // Parts and adjacencies of the stored analysis, when there is a current one.
-  std::optional<CollectionAnalysis> analysis;
-  try {
-    analysis = load_analysis(db);
-  } catch (const UsageError&) {
-  }
+  const std::optional<CollectionAnalysis> analysis = read_analysis(db).analysis;
   // Labels and components only (Database::list_shape_labels): no mesh is read when the database
   // is analyzed. Without an analysis the parts per label are computed as `analyze` makes them —
   // intersecting same-label parts merged (thesis §4.3.1) — which needs each shape's geometry.

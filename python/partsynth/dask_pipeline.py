@@ -345,7 +345,6 @@ def argument_parser():
     c.add_argument("--segments", type=int, help="Segments per shape")
     c.add_argument("--cluster", help="Clustering method: " + ", ".join(partsynth.clustering_methods))
     c.add_argument("--clusters", type=parse_clusters_arg, help="Number of labels, or 'auto' (eigengap)")
-    c.add_argument("--auto-clusters", action="store_const", const=True, help="As --clusters auto")
     c.add_argument("--refine", dest="refine", action="store_const", const=True,
                    help="Refine the labels (the default)")
     c.add_argument("--no-refine", dest="refine", action="store_const", const=False,
@@ -377,7 +376,7 @@ def options_from(args):
     """The library options from the parsed arguments: only those given, so every other keeps
     the C++ default (Database.coanalyze / Database.analyze keyword names)."""
     if args.command == "coanalyze":
-        names = ["segment", "segments", "cluster", "clusters", "auto_clusters", "refine",
+        names = ["segment", "segments", "cluster", "clusters", "refine",
                  "smoothness", "iterations", "up", "keep_names"]
     else:
         names = ["up", "gap", "min_variance", "raw", "symmetry"]

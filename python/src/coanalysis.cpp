@@ -114,14 +114,13 @@ py::dict segmentation(DatabaseHandle& h, const std::optional<std::string>& key_t
 }
 
 py::dict coanalyze(DatabaseHandle& h, const std::string& segment_method, int segments,
-                   const std::string& cluster, const Count& clusters, bool auto_clusters,
-                   bool refine, std::optional<double> smoothness, std::optional<int> iterations,
+                   const std::string& cluster, const Count& clusters, bool refine,
+                   std::optional<double> smoothness, std::optional<int> iterations,
                    const Weights& weights, const std::string& up, bool keep_names,
                    const py::object& progress) {
   const CoanalysisOptions o = coanalysis_options(py::dict(
       py::arg("segment") = segment_method, py::arg("segments") = segments,
-      py::arg("cluster") = cluster, py::arg("clusters") = clusters,
-      py::arg("auto_clusters") = auto_clusters, py::arg("refine") = refine,
+      py::arg("cluster") = cluster, py::arg("clusters") = clusters, py::arg("refine") = refine,
       py::arg("smoothness") = smoothness, py::arg("iterations") = iterations,
       py::arg("weights") = weights, py::arg("up") = up, py::arg("keep_names") = keep_names));
   CoanalyzeReport r;
@@ -249,7 +248,7 @@ the Shape Context cluster index. progress(stage, done, total) per shape.)doc");
   db.def("coanalyze", &coanalyze, py::arg("segment") = CoanalysisOptions().segmentation,
          py::arg("segments") = CoanalysisOptions().segments,
          py::arg("cluster") = CoanalysisOptions().clustering,
-         py::arg("clusters") = Count(CoanalysisOptions().clusters), py::arg("auto_clusters") = false,
+         py::arg("clusters") = Count(CoanalysisOptions().clusters),
          py::arg("refine") = CoanalysisOptions().refine, py::arg("smoothness") = py::none(),
          py::arg("iterations") = py::none(), py::arg("weights") = py::none(), py::arg("up") = "y",
          py::arg("keep_names") = false, py::arg("progress") = py::none(),

@@ -49,14 +49,13 @@ FeatureOptions feature_options(const std::optional<std::map<std::string, double>
 
 CoanalysisOptions coanalysis_options(const py::dict& options) {
   check_names(options,
-              {"segment", "segments", "cluster", "clusters", "auto_clusters", "refine",
+              {"segment", "segments", "cluster", "clusters", "refine",
                "smoothness", "iterations", "weights", "up", "keep_names"},
               "coanalysis");
   CoanalysisOptions o;
   if (const auto v = get<std::string>(options, "segment")) o.segmentation = *v;
   if (const auto v = get<int>(options, "segments")) o.segments = *v;
   if (const auto v = get<std::string>(options, "cluster")) o.clustering = *v;
-  if (const auto v = get<bool>(options, "auto_clusters")) o.auto_clusters = *v;
   if (options.contains("clusters") && !options["clusters"].is_none()) {
     const py::object c = options["clusters"];
     if (py::isinstance<py::str>(c)) {

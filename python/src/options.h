@@ -19,7 +19,7 @@ FeatureOptions feature_options(const std::optional<std::map<std::string, double>
                                const std::map<std::string, double>& defaults, const std::string& up);
 
 /// CoanalysisOptions from {segment, segments, cluster, clusters (a count or "auto"),
-/// auto_clusters, refine, smoothness, iterations, weights, up, keep_names}; a missing or None
+/// refine, smoothness, iterations, weights, up, keep_names}; a missing or None
 /// entry keeps the default. @throws UsageError for an unknown name or a bad value.
 CoanalysisOptions coanalysis_options(const pybind11::dict& options);
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "partsynth/core/error.h"
+#include "partsynth/core/mesh_shape.h"
 #include "partsynth/core/name_check.h"
 #include "partsynth/io/gltf_reader.h"
 #include "partsynth/io/obj_reader.h"
@@ -67,16 +68,11 @@ void finish_mesh_file(MeshFile& file, const std::filesystem::path& path) {
   const Mesh& m = s.mesh;
   const int nf = m.num_faces(), nv = m.num_vertices();
   if (nf == 0) throw InputError(fname, "", "the mesh has no faces");
-  if (m.F.cols() != 3 || m.V.cols() != 3)
-    throw InputError(fname, "", "internal error: mesh matrices must have 3 columns");
+  require_vertices_shape(fname, m.V);  // the readers build V with 3 columns: a bug otherwise
   if (const int v = first_vertex_out_of_range(m.V); v >= 0)
     throw InputError(fname, "vertex " + std::to_string(v), coordinate_range_problem(m.V, v));
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k)
-      if (m.F(f, k) < 0 || m.F(f, k) >= nv)
-        throw InputError(fname, "face " + std::to_string(f),
-                         "vertex index " + std::to_string(m.F(f, k)) + " out of range [0, " +
-                             std::to_string(nv) + ")");
+  if (const MeshShapeProblem p = faces_shape_problem(m.F, nv))
+    throw InputError(fname, p.element, p.problem);
   if (s.labels.size() == 0) s.labels = Eigen::VectorXi::Constant(nf, -1);
   if (s.labels.size() != nf)
     throw InputError(fname, "",

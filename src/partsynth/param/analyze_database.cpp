@@ -102,8 +102,8 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
   }
   const std::string bad = first_non_finite(rel);
   if (!bad.empty())
-    throw Error("internal error: relation fitting produced a non-finite value at " + bad +
-                " from finite features; nothing was stored");
+    throw NumericalError("relation fitting produced a non-finite value at " + bad +
+                         " from finite features; nothing was stored");
   db.transaction([&] {
     db.put_result(k_relations_stage, "", shash, collection_hash(rows), rel.dump());
     db.set_meta("analysis_settings", shash);
@@ -118,39 +118,51 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
 
 namespace {
 
-/// The relations of the current analysis and the shapes' rows; `shash` receives the per-shape
-/// settings hash the graphs were stored with.
-CollectionAnalysis read_relations(const Database& db, const std::vector<Database::ShapeRow>& rows,
-                                  std::string& shash) {
-  CollectionAnalysis a;
-  // analyze records the settings hash it used in the meta table.
+/// The relations of the current analysis (StoredAnalysis::analysis without the graphs), or the
+/// reason there is none (status and message). `shash` receives the per-shape settings hash the
+/// graphs were stored with.
+StoredAnalysis read_relations(const Database& db, const std::vector<Database::ShapeRow>& rows,
+                              std::string& shash) {
+  StoredAnalysis out;
+  const std::string where = db.path().string();
+  // analyze records the settings hash it used in the meta table; the relations record which
+  // per-shape settings and which shapes they were computed with.
   const auto stored_hash = db.meta("analysis_settings");
-  if (!stored_hash)
-    throw UsageError(db.path().string() + ": not analyzed yet (run `partsynth analyze`)");
+  if (!stored_hash) {
+    out.message = where + ": not analyzed yet (run `partsynth analyze`)";
+    return out;
+  }
   shash = *stored_hash;
+  out.status = AnalysisStatus::stale;
   const std::optional<std::string> blob =
       db.get_result(k_relations_stage, "", shash, collection_hash(rows));
-  if (!blob)
-    throw UsageError(db.path().string() +
-                     ": the analysis is out of date (shapes changed); run `partsynth analyze`");
+  if (!blob) {
+    out.message = where + ": the analysis is out of date (shapes changed); run `partsynth analyze`";
+    return out;
+  }
   nlohmann::json rel;
   JsonProblem problem;
   if (!try_parse_bounded_json(*blob, rel, problem))
-    throw StoreError(db.path().string() + ": stored relations are not valid JSON: " +
-                     problem.message + " (run `partsynth analyze`)");
+    throw StoreError(where + ": stored relations are not valid JSON: " + problem.message +
+                     " (run `partsynth analyze`)");
+  CollectionAnalysis a;
   a.standardized = rel.at("standardized");
   for (const auto& r : rel.at("relations")) a.relations.push_back(relation_from_json(r));
   a.shape_names.reserve(rows.size());
   for (const auto& r : rows) a.shape_names.push_back(r.name);
-  return a;
+  out.status = AnalysisStatus::current;
+  out.analysis = std::move(a);
+  return out;
 }
 
 }  // namespace
 
-CollectionAnalysis load_analysis(const Database& db) {
+StoredAnalysis read_analysis(const Database& db) {
   const auto rows = db.list_shapes();
   std::string shash;
-  CollectionAnalysis a = read_relations(db, rows, shash);
+  StoredAnalysis out = read_relations(db, rows, shash);
+  if (!out.analysis) return out;
+  CollectionAnalysis& a = *out.analysis;
   a.graphs.resize(rows.size());
   a.features.resize(rows.size());
   // Read on this thread (a Database is not thread-safe), parsed in parallel: at 10,000 shapes
@@ -158,7 +170,13 @@ CollectionAnalysis load_analysis(const Database& db) {
   std::vector<std::string> blobs(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) {
     auto g = db.get_result(k_graph_stage, rows[i].name, shash, rows[i].content_hash);
-    if (!g) throw UsageError(db.path().string() + ": shape " + rows[i].name + " not analyzed");
+    if (!g) {
+      out.status = AnalysisStatus::stale;
+      out.message = db.path().string() + ": shape " + rows[i].name +
+                    " not analyzed (run `partsynth analyze`)";
+      out.analysis.reset();
+      return out;
+    }
     blobs[i] = std::move(*g);
   }
   tbb::parallel_for(size_t(0), rows.size(), [&](size_t i) {
@@ -167,12 +185,20 @@ CollectionAnalysis load_analysis(const Database& db) {
     a.features[i] = std::move(sa.features);
     std::string().swap(blobs[i]);
   });
-  return a;
+  return out;
+}
+
+CollectionAnalysis load_analysis(const Database& db) {
+  StoredAnalysis stored = read_analysis(db);
+  if (!stored.analysis) throw UsageError(stored.message);
+  return std::move(*stored.analysis);
 }
 
 CollectionAnalysis load_relations(const Database& db) {
   std::string shash;
-  return read_relations(db, db.list_shapes(), shash);
+  StoredAnalysis stored = read_relations(db, db.list_shapes(), shash);
+  if (!stored.analysis) throw UsageError(stored.message);
+  return std::move(*stored.analysis);
 }
 
 }  // namespace partsynth
