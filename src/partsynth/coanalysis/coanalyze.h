@@ -61,7 +61,7 @@ struct CoanalysisOptions {
   /// chairs (docs/BENCHMARKS.md "Co-analysis"): a normal weight above 1 is what lets a stool's
   /// seat (horizontal, but at the top like a back) be labeled seat; with the smoothed label
   /// model (LabelModelOptions::kernel_bins) accuracy with refinement is 0.959 at 2, 0.94–0.966
-  /// over 1.75–2.5; 1.25 falls back to 0.88; Shape Context at 0.5 0.88 (session 3).
+  /// over 1.75–2.5; 1.25 falls back to 0.88; Shape Context at 0.5 0.88 (measured with an earlier SDF).
   std::map<std::string, double> refinement_weights{
       {"agd", 0}, {"gc", 0}, {"cf", 0}, {"sc", 0}, {"normal", 2.0}};
   /// Name each new label after the stored label it overlaps most (by area, one-to-one), when the

@@ -12,7 +12,7 @@ namespace partsynth {
 
 struct SmoothnessOptions {
   /// λ, the overall weight against the data term. 10 is tuned on the COSEG chairs together
-  /// with the label model's pseudo-count 0.05 (accuracy with refinement with the session-3 SDF:
+  /// with the label model's pseudo-count 0.05 (accuracy with refinement with an earlier SDF:
   /// 0.95–0.96 for λ = 7–10, 0.94–0.95 at 14; λ = 80 over-smooths whole parts away;
   /// docs/BENCHMARKS.md "Co-analysis").
   double smoothness = 10.0;

@@ -18,8 +18,8 @@ struct LabelModelOptions {
   /// a likelihood ratio of (1 + c)/c (21 : 1 at 0.05). The cap keeps a single feature from
   /// vetoing the others: with c = 0.001 the distance from the base alone labels the seat of a
   /// stool (the shape's top) as "back" whatever its normals say. 0.05 is tuned on the COSEG
-  /// chairs (0.04–0.06 gave 0.95–0.96 with refinement with the session-3 SDF, 0.91–0.95 with the
-  /// current one; 0.001 gives 0.88; docs/BENCHMARKS.md).
+  /// chairs (0.04–0.06 gave 0.95–0.96 with refinement with an earlier SDF, 0.91–0.95 with the
+  /// current one; 0.001 gives 0.88; docs/BENCHMARKS.md "Co-analysis").
   double pseudo_count = 0.05;
   /// Standard deviation, in bins, of the Gaussian kernel that smooths each label's normalized
   /// histogram of a continuous column (categorical columns stay raw; 0 = no smoothing): bin i

@@ -8,6 +8,7 @@
 #include "partsynth/coanalysis/segmentation/segment_postprocess.h"
 #include "partsynth/geometry/mesh_measures.h"
 #include "partsynth/geometry/point_kd_tree.h"
+#include "partsynth/geometry/sub_mesh.h"
 
 namespace partsynth {
 namespace {
@@ -77,24 +78,6 @@ class AutoSegmentation : public SegmentationAlgorithm {
   }
 
  private:
-  /// The faces `faces` of `m` as a mesh of their own (vertices renumbered in order of use).
-  static Mesh sub_mesh(const Mesh& m, const std::vector<int>& faces) {
-    std::vector<int> id(static_cast<size_t>(m.num_vertices()), -1);
-    Mesh out;
-    out.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
-    int nv = 0;
-    for (size_t i = 0; i < faces.size(); ++i)
-      for (int c = 0; c < 3; ++c) {
-        int& v = id[static_cast<size_t>(m.F(faces[i], c))];
-        if (v < 0) v = nv++;
-        out.F(static_cast<Eigen::Index>(i), c) = v;
-      }
-    out.V.resize(nv, 3);
-    for (int v = 0; v < m.num_vertices(); ++v)
-      if (id[static_cast<size_t>(v)] >= 0) out.V.row(id[static_cast<size_t>(v)]) = m.V.row(v);
-    return out;
-  }
-
   AutoSegmentationOptions options_;
   std::unique_ptr<SegmentationAlgorithm> ncuts_;
 };

@@ -1,5 +1,6 @@
 #include "partsynth/coanalysis/segmentation/segmentation_store.h"
 
+#include <optional>
 #include <set>
 
 #include <tbb/parallel_for.h>
@@ -7,6 +8,7 @@
 #include "partsynth/coanalysis/segmentation/segmentation_registry.h"
 #include "partsynth/core/content_hash.h"
 #include "partsynth/core/error.h"
+#include "partsynth/core/parse_number.h"
 #include "partsynth/store/blob_codec.h"
 
 namespace partsynth {
@@ -54,13 +56,10 @@ SegmentationKey SegmentationKey::parse(const std::string& text) {
   if (n == "auto") {
     k.n_segments = 0;
   } else {
-    try {
-      size_t used = 0;
-      k.n_segments = std::stoi(n, &used);
-      if (used != n.size() || k.n_segments < 1) throw std::invalid_argument(n);
-    } catch (const std::exception&) {
+    const std::optional<int> count = to_int<int>(n);
+    if (!count || *count < 1)
       throw UsageError("segmentation key '" + text + "': N must be a positive integer or auto");
-    }
+    k.n_segments = *count;
   }
   return k;
 }

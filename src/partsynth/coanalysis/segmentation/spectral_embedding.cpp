@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
@@ -32,7 +31,7 @@ class LdltShiftSolve {
     const SpMat M = A_ - sigma * I;
     ldlt_.compute(M);
     if (ldlt_.info() != Eigen::Success)
-      throw std::runtime_error("normalized Laplacian: LDLT factorization failed");
+      throw NumericalError("normalized Laplacian: LDLT factorization failed");
   }
   void perform_op(const double* x_in, double* y_out) const {
     Eigen::Map<const Eigen::VectorXd> x(x_in, A_.rows());
