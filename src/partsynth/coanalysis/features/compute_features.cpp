@@ -191,9 +191,16 @@ Eigen::MatrixXd fit_shape_context_centers(const std::vector<FaceFeatures>& featu
   if (total == 0 || bins == 0) return Eigen::MatrixXd(0, bins);
   ShapeContextSample sample(total, options.sc_sample_rows, options.seed);
   for (const FaceFeatures& f : features) sample.add(f.sc_histograms);
+  return fit_shape_context_centers(sample, options);
+}
+
+Eigen::MatrixXd fit_shape_context_centers(const ShapeContextSample& sample,
+                                          const FeatureOptions& options) {
+  const Eigen::MatrixXd X = sample.rows();
+  if (X.rows() == 0) return Eigen::MatrixXd(0, X.cols());
   KMeansOptions ko;
   ko.seed = options.seed;
-  return kmeans(sample.rows(), std::max(1, options.sc_clusters), ko).centers;
+  return kmeans(X, std::max(1, options.sc_clusters), ko).centers;
 }
 
 void apply_shape_context_centers(FaceFeatures& f, const Eigen::MatrixXd& centers,

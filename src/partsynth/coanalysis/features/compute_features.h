@@ -112,6 +112,9 @@ class ShapeContextSample {
 /// options.sc_sample_rows rows (ShapeContextSample); 0 rows when none.
 Eigen::MatrixXd fit_shape_context_centers(const std::vector<FaceFeatures>& features,
                                           const FeatureOptions& options);
+/// The same from the rows a ShapeContextSample took (0 rows when it took none).
+Eigen::MatrixXd fit_shape_context_centers(const ShapeContextSample& sample,
+                                          const FeatureOptions& options);
 /// Set every shape's "sc" column to the nearest of `centers` for its histograms (0 when it has
 /// none), and clear sc_histograms unless keep_histograms.
 void apply_shape_context_centers(std::vector<FaceFeatures>& features,

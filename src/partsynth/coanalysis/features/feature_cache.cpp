@@ -11,7 +11,6 @@
 
 #include "partsynth/coanalysis/features/compute_features.h"
 #include "partsynth/coanalysis/features/feature_cache_entry.h"
-#include "partsynth/coanalysis/kmeans.h"
 #include "partsynth/coanalysis/preparation/prepare_shape.h"
 #include "partsynth/core/content_hash.h"
 #include "partsynth/core/error.h"
@@ -240,11 +239,7 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
     for (size_t i = start; i < end; ++i) use_histograms(out[i]);
   }
   if (sc && !centers) {
-    KMeansOptions ko;
-    ko.seed = options.seed;
-    const Eigen::MatrixXd X = sample.rows();
-    centers = X.rows() > 0 ? kmeans(X, std::max(1, options.sc_clusters), ko).centers
-                           : Eigen::MatrixXd(0, X.cols());
+    centers = fit_shape_context_centers(sample, options);
     rep.quantization_computed = true;
     db.put_result("features", "", settings, collection_hash, encode_matrix(*centers));
     // Every shape's histograms are stored now: read them back one batch at a time.
