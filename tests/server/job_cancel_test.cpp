@@ -59,7 +59,7 @@ json poll_job(httplib::Client& c, const std::string& id, const std::function<boo
   while (Clock::now() < deadline) {
     status = body_json(c.Get(("/api/jobs/" + id).c_str()));
     if (status["state"] != "running" || done(status)) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   return status;
 }
@@ -74,19 +74,23 @@ long progress_count(const json& status) {
 }
 
 TEST(JobCancel, AnalyzeStopsMidLoopAndWritesNothing) {
-  // 80 shapes: more than analyze_database's batch of 32, whose results it commits per batch.
+  // 160 shapes: several of analyze_database's batches of 32, whose results it commits per batch.
+  // The loop takes 0.2-0.4 s on an idle 2-core machine, so the job's status is read every
+  // millisecond (not every 100 ms) to see it past its first batch while it still runs.
   const auto dir = testing::scratch_dir();
-  const auto db = dir / "eighty.psdb";
-  ASSERT_EQ(cli::run({"--quiet", "sample", "--family", "chairs", "--count", "80", "--seed", "3",
+  const auto db = dir / "shapes.psdb";
+  ASSERT_EQ(cli::run({"--quiet", "sample", "--family", "chairs", "--count", "160", "--seed", "3",
                       "-o", (dir / "chairs").string()}),
             0);
   ASSERT_EQ(cli::run({"--quiet", "import", (dir / "chairs").string(), "-o", db.string()}), 0);
   const std::string before = database_dump(db);
-  TestServer srv(db);
+  TestServer srv(db, [](server::ServerOptions& o) {
+    o.progress_interval = std::chrono::milliseconds(1);
+  });
   auto& c = srv.client();
   const std::string id = body_json(post_json(c, "/api/jobs", {{"kind", "analyze"}}))["job"];
   // Wait until the loop is past its first batch (its results written inside the job).
-  const json mid = poll_job(c, id, [](const json& s) { return progress_count(s) >= 40; });
+  const json mid = poll_job(c, id, [](const json& s) { return progress_count(s) > 32; });
   ASSERT_EQ(mid["state"], "running") << "the job ended before it could be cancelled: " << mid;
   const auto asked = Clock::now();
   const auto cancel = c.Delete(("/api/jobs/" + id).c_str());

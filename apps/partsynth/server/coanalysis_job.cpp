@@ -51,7 +51,7 @@ void run_coanalysis_job(ServerState& state, const CoanalysisOptions& options,
       progress.report(range.from + (range.to - range.from) * f,
                       std::string(range.what) + ": " + std::to_string(std::min(count, total)) +
                           "/" + std::to_string(total));
-    });
+    }, state.progress_interval);
   };
   steps.end = [&](const std::string&) { watch.reset(); };
   CoanalyzeReport r;

@@ -37,7 +37,7 @@ void analyze_job(ServerState& state, JobProgress& progress) {
                       count < total ? "analyzing shapes: " + std::to_string(count) + "/" +
                                           std::to_string(total)
                                     : "fitting the relations");
-    });
+    }, state.progress_interval);
     report = analyze_database(db, options, &counter);
     watch.stop();
     progress.check_cancelled();  // a cancel while the relations were fitted: the last chance

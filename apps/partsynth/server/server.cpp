@@ -58,7 +58,8 @@ ServerState::ServerState(const ServerOptions& o)
     : collection(o.db, o.features),
       files(o.web_dir.empty() ? default_web_dir() : o.web_dir,
             o.node_modules_dir.empty() ? default_node_modules_dir() : o.node_modules_dir),
-      uploads(o.upload_read_time) {}
+      uploads(o.upload_read_time),
+      progress_interval(o.progress_interval) {}
 
 namespace {
 

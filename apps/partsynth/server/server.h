@@ -40,6 +40,8 @@ struct ServerOptions {
   size_t threads = 96;
   /// Longest time an uploaded mesh file may take to read (UploadReader).
   std::chrono::milliseconds upload_read_time{20000};
+  /// How often a running job's per-shape counter is read into its status (GET /api/jobs/{id}).
+  std::chrono::milliseconds progress_interval{100};
 };
 
 /// The viewer folder and the node_modules holding three.js: those of the source tree this binary
@@ -63,6 +65,7 @@ struct ServerState {
   StaticFiles files;
   UploadReader uploads;
   RemixStore remixes;  ///< the remix jobs' outputs (GLBs, thumbnails, remix.json)
+  std::chrono::milliseconds progress_interval;  ///< ServerOptions::progress_interval
   JobRunner jobs;  ///< last: its destructor waits for a job that still uses the others
 };
 
