@@ -68,7 +68,13 @@ void BM_CoanalysisRealChairs(benchmark::State& state) {
   state.counters["features_s"] = features_s;
   state.counters["peak_rss_MiB"] = bench::peak_rss_mib();
 }
-BENCHMARK(BM_CoanalysisRealChairs)->Arg(0)->Arg(1)->ArgName("refine")->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_CoanalysisRealChairs)
+    ->Arg(0)
+    ->Arg(1)
+    ->ArgName("refine")
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 /// Clustering and refinement alone (features and segments computed once beforehand): the part a
 /// user re-runs while tuning k, weights and smoothness.

@@ -218,7 +218,11 @@ void BM_Exchange10kFaceBack(benchmark::State& state) {
   state.counters["donor_part_faces"] = static_cast<double>(faces);
   state.counters["shape_faces"] = shape.mesh().num_faces();
 }
-BENCHMARK(BM_Exchange10kFaceBack)->ArgName("quality")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Exchange10kFaceBack)
+    ->ArgName("quality")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

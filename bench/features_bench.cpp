@@ -13,9 +13,9 @@
 // ratio on 1 thread (steadier on a loaded machine).
 #include <algorithm>
 #include <chrono>
-#include <ctime>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -144,21 +144,27 @@ void summary(const Mesh& mesh, const std::string& name, int cgal_runs) {
   peer::CgalMesh sm = peer::to_cgal(mesh, face_of);
   std::vector<double> theirs;
   double c_cgal = 0, c1 = 0;
-  const double t_cgal =
-      median_seconds(cgal_runs, [&] { theirs = peer::cgal_sdf(sm, 25, 120); }, &c_cgal);
+  const double t_cgal = median_seconds(
+      cgal_runs, [&] { theirs = peer::cgal_sdf(sm, 25, 120); }, &c_cgal);
   Eigen::VectorXd ours;
   double t1 = 0, t2 = 0;
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-    t1 = median_seconds(5, [&] { ours = sdf_feature(mesh, {25, 120}); }, &c1);
+    t1 = median_seconds(
+        5,
+        [&] {
+          ours = sdf_feature(mesh, {25, 120});
+        },
+        &c1);
   }
   t2 = median_seconds(5, [&] { ours = sdf_feature(mesh, {25, 120}); });
   const auto [r_post, r_raw] = correlations(mesh, sm, face_of, theirs);
-  std::printf("SDF %-26s %6d faces: CGAL %.3f s | ours 1 thread %.4f s (%.1fx) | 2 threads %.4f s "
-              "(%.1fx) | CPU time CGAL %.3f s, ours 1 thread %.4f s (%.1fx) | Pearson r vs CGAL: "
-              "postprocessed %.3f, raw %.3f\n",
-              name.c_str(), mesh.num_faces(), t_cgal, t1, t_cgal / t1, t2, t_cgal / t2, c_cgal, c1,
-              c_cgal / c1, r_post, r_raw);
+  std::printf(
+      "SDF %-26s %6d faces: CGAL %.3f s | ours 1 thread %.4f s (%.1fx) | 2 threads %.4f s "
+      "(%.1fx) | CPU time CGAL %.3f s, ours 1 thread %.4f s (%.1fx) | Pearson r vs CGAL: "
+      "postprocessed %.3f, raw %.3f\n",
+      name.c_str(), mesh.num_faces(), t_cgal, t1, t_cgal / t1, t2, t_cgal / t2, c_cgal, c1,
+      c_cgal / c1, r_post, r_raw);
 }
 
 /// Our SDF against CGAL's on every COSEG chair (see the file comment).
@@ -199,8 +205,14 @@ void BM_SdfOurs(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(sdf_feature(m, {25, 120}));
   state.counters["faces"] = m.num_faces();
 }
-BENCHMARK(BM_SdfOurs)->ArgNames({"kfaces", "threads"})->Args({10, 1})->Args({10, 2})->Args({50, 1})->Args({50, 2})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SdfOurs)
+    ->ArgNames({"kfaces", "threads"})
+    ->Args({10, 1})
+    ->Args({10, 2})
+    ->Args({50, 1})
+    ->Args({50, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_SdfCgal(benchmark::State& state) {
   const Mesh& m = state.range(0) == 10 ? meshes().m10k : meshes().m50k;
@@ -209,8 +221,13 @@ void BM_SdfCgal(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(peer::cgal_sdf(sm, 25, 120));
   state.counters["faces"] = m.num_faces();
 }
-BENCHMARK(BM_SdfCgal)->ArgNames({"kfaces"})->Arg(10)->Arg(50)->Iterations(1)
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SdfCgal)
+    ->ArgNames({"kfaces"})
+    ->Arg(10)
+    ->Arg(50)
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_AllFeatures(benchmark::State& state) {
   const Mesh& m = meshes().m10k;
@@ -223,7 +240,12 @@ void BM_AllFeatures(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(compute_collection_features(shapes, {}));
   state.counters["faces"] = m.num_faces();
 }
-BENCHMARK(BM_AllFeatures)->ArgNames({"threads"})->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AllFeatures)
+    ->ArgNames({"threads"})
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 /// One feature at a time on the 10k mesh, 2 threads (where the time goes).
 void BM_OneFeature(benchmark::State& state) {

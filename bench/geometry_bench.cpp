@@ -39,7 +39,8 @@ SphereMesh uv_sphere(double r, int slices, int stacks, const Eigen::Vector3d& c)
       m.F.row(f++) << ring(i, j), ring(i + 1, j), ring(i + 1, j + 1);
       m.F.row(f++) << ring(i, j), ring(i + 1, j + 1), ring(i, j + 1);
     }
-  for (int j = 0; j < slices; ++j) m.F.row(f++) << ring(rings - 1, j), south, ring(rings - 1, j + 1);
+  for (int j = 0; j < slices; ++j)
+    m.F.row(f++) << ring(rings - 1, j), south, ring(rings - 1, j + 1);
   return m;
 }
 

@@ -21,7 +21,8 @@ using namespace partsynth;
 
 std::shared_ptr<const CollectionContext> context_of(Collection c) {
   CollectionAnalysis a = analyze_collection(c);
-  return std::make_shared<const CollectionContext>(make_collection_context(std::move(c), std::move(a)));
+  return std::make_shared<const CollectionContext>(
+      make_collection_context(std::move(c), std::move(a)));
 }
 
 void run(benchmark::State& state, const std::shared_ptr<const CollectionContext>& ctx, int count) {

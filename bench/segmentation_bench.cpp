@@ -19,7 +19,8 @@ partsynth::Shape bulgy_shape(int nu, int nv) {
   s.mesh.V.resize(nverts, 3);
   for (int j = 1; j < nv; ++j) {
     const double t = double(j) / nv;  // 0..1 along the axis
-    const double r = std::sin(std::numbers::pi * t) * (0.6 + 0.4 * std::abs(std::sin(4 * std::numbers::pi * t)));
+    const double r =
+        std::sin(std::numbers::pi * t) * (0.6 + 0.4 * std::abs(std::sin(4 * std::numbers::pi * t)));
     for (int i = 0; i < nu; ++i) {
       const double a = 2 * std::numbers::pi * i / nu;
       s.mesh.V.row((j - 1) * nu + i) << r * std::cos(a), r * std::sin(a), 4 * t;
@@ -41,7 +42,8 @@ partsynth::Shape bulgy_shape(int nu, int nv) {
     f.emplace_back(north, (nv - 2) * nu + i, (nv - 2) * nu + (i + 1) % nu);
   }
   s.mesh.F.resize(static_cast<Eigen::Index>(f.size()), 3);
-  for (size_t k = 0; k < f.size(); ++k) s.mesh.F.row(static_cast<Eigen::Index>(k)) = f[k].transpose();
+  for (size_t k = 0; k < f.size(); ++k)
+    s.mesh.F.row(static_cast<Eigen::Index>(k)) = f[k].transpose();
   s.labels = Eigen::VectorXi::Constant(s.mesh.F.rows(), -1);
   s.components = Eigen::VectorXi::Zero(s.mesh.F.rows());
   return s;

@@ -38,8 +38,9 @@ constexpr const char* k_token = "fuzz-access-token-0123456789";
 /// One JSON request's bytes, as a client writes them.
 std::string request(const std::string& method, const std::string& path, const std::string& body) {
   return method + " " + path + " HTTP/1.1\r\nHost: 127.0.0.1:8080\r\nAuthorization: Bearer " +
-         k_token + "\r\nContent-Type: application/json\r\nContent-Length: " +
-         std::to_string(body.size()) + "\r\n\r\n" + body;
+         k_token +
+         "\r\nContent-Type: application/json\r\nContent-Length: " + std::to_string(body.size()) +
+         "\r\n\r\n" + body;
 }
 
 /// The JSON body of a raw answer ("" when there is none).

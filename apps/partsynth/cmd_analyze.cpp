@@ -6,9 +6,9 @@
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
-#include "partsynth/up_axis.h"
 #include "partsynth/core/error.h"
 #include "partsynth/param/analyze_database.h"
+#include "partsynth/up_axis.h"
 
 namespace partsynth::cli {
 namespace {
@@ -37,7 +37,8 @@ int run_analyze(AnalyzeSettings s) {
   const CollectionAnalysis a = load_analysis(db);
   const LabelSet labels = db.labels();
   long edges = 0, parts = 0;
-  for (const auto& g : a.graphs) edges += static_cast<long>(g.adjacency.size()), parts += static_cast<long>(g.parts.size());
+  for (const auto& g : a.graphs)
+    edges += static_cast<long>(g.adjacency.size()), parts += static_cast<long>(g.parts.size());
   if (s.json) {
     nlohmann::json rel = nlohmann::json::array();
     for (const Relation& r : a.relations)
@@ -51,10 +52,11 @@ int run_analyze(AnalyzeSettings s) {
     std::printf("%s\n", j.dump(2).c_str());
     return k_ok;
   }
-  std::printf("%s: %zu shapes analyzed (%d computed, %d unchanged): %ld parts, %ld adjacency edges, "
-              "%zu relations\n",
-              s.db.string().c_str(), a.graphs.size(), report.computed, report.reused, parts, edges,
-              a.relations.size());
+  std::printf(
+      "%s: %zu shapes analyzed (%d computed, %d unchanged): %ld parts, %ld adjacency edges, "
+      "%zu relations\n",
+      s.db.string().c_str(), a.graphs.size(), report.computed, report.reused, parts, edges,
+      a.relations.size());
   const size_t shown = s.verbose ? report.notes.size() : std::min<size_t>(report.notes.size(), 8);
   for (size_t i = 0; i < shown; ++i) std::fprintf(stderr, "note: %s\n", report.notes[i].c_str());
   if (shown < report.notes.size())
@@ -67,10 +69,12 @@ int run_analyze(AnalyzeSettings s) {
 void add_analyze_command(CLI::App& root, const GlobalOptions&, Action& action) {
   auto s = std::make_shared<AnalyzeSettings>();
   CLI::App* cmd = root.add_subcommand(
-      "analyze", "Parameterization (thesis §4.3): part graphs, contacts, symmetries, spatial "
-                 "features and relation PCA");
+      "analyze",
+      "Parameterization (thesis §4.3): part graphs, contacts, symmetries, spatial "
+      "features and relation PCA");
   cmd->add_option("db", s->db, "Collection database")->required();
-  cmd->add_option("--up", s->up, "Up axis of the shapes: x, y, z, -x, -y, -z")->capture_default_str();
+  cmd->add_option("--up", s->up, "Up axis of the shapes: x, y, z, -x, -y, -z")
+      ->capture_default_str();
   cmd->add_option("--gap", s->options.graph.gap_fraction,
                   "Parts closer than this fraction of the shape diagonal are adjacent")
       ->capture_default_str();
@@ -79,8 +83,9 @@ void add_analyze_command(CLI::App& root, const GlobalOptions&, Action& action) {
       ->capture_default_str();
   cmd->add_flag("--raw", s->raw,
                 "PCA on the raw covariance instead of standardized features (THESIS-NOTES 1)");
-  cmd->add_flag("--no-symmetry", [s](int64_t) { s->options.graph.detect_symmetry = false; },
-                "Skip symmetry detection");
+  cmd->add_flag(
+      "--no-symmetry", [s](int64_t) { s->options.graph.detect_symmetry = false; },
+      "Skip symmetry detection");
   cmd->add_flag("--json", s->json, "Report as JSON");
   cmd->add_flag("-v,--verbose", s->verbose, "Print every note");
   cmd->callback([s, &action] { action = [s] { return run_analyze(*s); }; });

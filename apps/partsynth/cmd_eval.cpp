@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "partsynth/cli.h"
-#include "partsynth/commands.h"
 #include "partsynth/coanalysis/clustering/collection_segments.h"
 #include "partsynth/coanalysis/evaluation/evaluate_segmentations.h"
 #include "partsynth/coanalysis/evaluation/labeling_accuracy.h"
+#include "partsynth/commands.h"
 #include "partsynth/core/error.h"
 #include "partsynth/io/ground_truth_labels.h"
 #include "partsynth/store/database.h"
@@ -48,7 +48,8 @@ int run_labeling_eval(const EvalSettings& s, const Database& db) {
   std::vector<std::vector<int>> predicted;
   for (const Shape& shape : c.shapes)
     predicted.emplace_back(shape.labels.data(), shape.labels.data() + shape.labels.size());
-  const LabelingAccuracy acc = labeling_accuracy(collection_face_areas(c.shapes), predicted, gt.labels);
+  const LabelingAccuracy acc =
+      labeling_accuracy(collection_face_areas(c.shapes), predicted, gt.labels);
   const auto pred_name = [&](size_t p) {
     return p < c.labels.names.size() ? c.labels.names[p] : std::to_string(p);
   };
@@ -58,10 +59,17 @@ int run_labeling_eval(const EvalSettings& s, const Database& db) {
       per.push_back({{"shape", c.shapes[i].name}, {"accuracy", acc.per_shape[i]}});
     nlohmann::json match = nlohmann::json::object();
     for (size_t p = 0; p < acc.matching.size(); ++p)
-      match[pred_name(p)] = acc.matching[p] >= 0 ? nlohmann::json(true_names[static_cast<size_t>(acc.matching[p])]) : nlohmann::json(nullptr);
-    std::printf("%s\n", nlohmann::json({{"database", s.db.string()}, {"ground_truth", s.gt.string()},
-                                         {"measure", "labeling accuracy"}, {"overall", acc.overall},
-                                         {"matching", match}, {"shapes", per}}).dump(2).c_str());
+      match[pred_name(p)] = acc.matching[p] >= 0
+                                ? nlohmann::json(true_names[static_cast<size_t>(acc.matching[p])])
+                                : nlohmann::json(nullptr);
+    std::printf("%s\n", nlohmann::json({{"database", s.db.string()},
+                                        {"ground_truth", s.gt.string()},
+                                        {"measure", "labeling accuracy"},
+                                        {"overall", acc.overall},
+                                        {"matching", match},
+                                        {"shapes", per}})
+                            .dump(2)
+                            .c_str());
     return k_ok;
   }
   for (size_t i = 0; i < c.shapes.size(); ++i)
@@ -69,7 +77,8 @@ int run_labeling_eval(const EvalSettings& s, const Database& db) {
   std::string match;
   for (size_t p = 0; p < acc.matching.size(); ++p)
     match += (match.empty() ? "" : ", ") + pred_name(p) + "=" +
-             (acc.matching[p] >= 0 ? true_names[static_cast<size_t>(acc.matching[p])] : std::string("(none)"));
+             (acc.matching[p] >= 0 ? true_names[static_cast<size_t>(acc.matching[p])]
+                                   : std::string("(none)"));
   std::printf("labeling accuracy over %zu shapes: %.2f%% (matching %s)\n", c.shapes.size(),
               100 * acc.overall, match.c_str());
   return k_ok;
@@ -79,20 +88,31 @@ int run_labeling_eval(const EvalSettings& s, const Database& db) {
 int run_segmentation_eval(const EvalSettings& s, const Database& db) {
   const SegmentationEvaluation ev = evaluate_stored_segmentations(db, s.gt);
   const auto row = [](const SegmentationScores& x) {
-    return nlohmann::json{{"rand_index", x.rand_index}, {"hamming", x.hamming},
-                          {"cut_discrepancy", x.cut_discrepancy}, {"gce", x.gce}, {"lce", x.lce}};
+    return nlohmann::json{{"rand_index", x.rand_index},
+                          {"hamming", x.hamming},
+                          {"cut_discrepancy", x.cut_discrepancy},
+                          {"gce", x.gce},
+                          {"lce", x.lce}};
   };
   if (s.json) {
     nlohmann::json shapes = nlohmann::json::array(), cats = nlohmann::json::array();
     for (const auto& x : ev.shapes)
-      shapes.push_back({{"shape", x.shape}, {"category", x.category}, {"segments", x.segments},
-                        {"references", x.references}, {"scores", row(x.scores)}});
+      shapes.push_back({{"shape", x.shape},
+                        {"category", x.category},
+                        {"segments", x.segments},
+                        {"references", x.references},
+                        {"scores", row(x.scores)}});
     for (const auto& x : ev.categories)
       cats.push_back({{"category", x.category}, {"shapes", x.shapes}, {"scores", row(x.mean)}});
-    std::printf("%s\n", nlohmann::json({{"database", s.db.string()}, {"ground_truth", s.gt.string()},
-                                         {"measure", "segmentation"}, {"overall", row(ev.overall)},
-                                         {"categories", cats}, {"shapes", shapes},
-                                         {"notes", ev.notes}}).dump(2).c_str());
+    std::printf("%s\n", nlohmann::json({{"database", s.db.string()},
+                                        {"ground_truth", s.gt.string()},
+                                        {"measure", "segmentation"},
+                                        {"overall", row(ev.overall)},
+                                        {"categories", cats},
+                                        {"shapes", shapes},
+                                        {"notes", ev.notes}})
+                            .dump(2)
+                            .c_str());
     return k_ok;
   }
   std::printf("%-12s %6s %8s %8s %8s %8s\n", "category", "shapes", "1-RI", "hamming", "CD", "GCE");
@@ -100,7 +120,8 @@ int run_segmentation_eval(const EvalSettings& s, const Database& db) {
     std::printf("%-12s %6d %8.4f %8.4f %8.4f %8.4f\n", x.category.c_str(), x.shapes,
                 x.mean.rand_index, x.mean.hamming, x.mean.cut_discrepancy, x.mean.gce);
   std::printf("%-12s %6zu %8.4f %8.4f %8.4f %8.4f\n", "overall", ev.shapes.size(),
-              ev.overall.rand_index, ev.overall.hamming, ev.overall.cut_discrepancy, ev.overall.gce);
+              ev.overall.rand_index, ev.overall.hamming, ev.overall.cut_discrepancy,
+              ev.overall.gce);
   for (const auto& n : ev.notes) std::fprintf(stderr, "note: %s\n", n.c_str());
   return k_ok;
 }
@@ -117,8 +138,9 @@ int run_eval(const EvalSettings& s) {
 void add_eval_command(CLI::App& root, const GlobalOptions&, Action& action) {
   auto s = std::make_shared<EvalSettings>();
   CLI::App* cmd = root.add_subcommand(
-      "eval", "Evaluate against ground truth: labeling accuracy (COSEG: DIR/<shape>.seg) or the "
-              "segmentation benchmark scores (PSB: DIR/<id>/<id>_<k>.seg)");
+      "eval",
+      "Evaluate against ground truth: labeling accuracy (COSEG: DIR/<shape>.seg) or the "
+      "segmentation benchmark scores (PSB: DIR/<id>/<id>_<k>.seg)");
   cmd->add_option("db", s->db, "Collection database")->required();
   cmd->add_option("--gt", s->gt, "Ground-truth folder")->required();
   cmd->add_option("--label-names", s->label_names,

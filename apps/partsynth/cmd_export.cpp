@@ -40,12 +40,10 @@ nlohmann::json provenance(const Database& db, const Shape& shape) {
     if (const auto v = db.meta(key)) settings[key] = *v;
   for (const char* field : {"shapenet_model_id", "shapenet_synset", "partnet_category"})
     if (const auto v = db.meta(shape_meta_key(shape.name, field))) shape_meta[field] = *v;
-  nlohmann::json p = {{"partsynth_version", PARTSYNTH_VERSION},
-                      {"source_commit", PARTSYNTH_SOURCE_COMMIT},
-                      {"database", db.path().filename().string()},
-                      {"shape", shape.name},
-                      {"source_path", shape.source_path},
-                      {"database_meta", settings}};
+  nlohmann::json p = {
+      {"partsynth_version", PARTSYNTH_VERSION},    {"source_commit", PARTSYNTH_SOURCE_COMMIT},
+      {"database", db.path().filename().string()}, {"shape", shape.name},
+      {"source_path", shape.source_path},          {"database_meta", settings}};
   if (!shape_meta.empty()) p["shape_meta"] = shape_meta;
   return {{"partsynth_export", p}};
 }
@@ -90,8 +88,9 @@ int run_export(const ExportSettings& s) {
 void add_export_command(CLI::App& root, const GlobalOptions&, Action& action) {
   auto s = std::make_shared<ExportSettings>();
   CLI::App* cmd = root.add_subcommand(
-      "export", "Write a shape of the database as OBJ (+ .mtl), PLY, GLB or OFF (+ .seg), or the "
-                "whole collection as a folder that import reads back");
+      "export",
+      "Write a shape of the database as OBJ (+ .mtl), PLY, GLB or OFF (+ .seg), or the "
+      "whole collection as a folder that import reads back");
   cmd->add_option("db", s->db, "Collection database")->required();
   cmd->add_option("-s,--shape", s->shape, "Shape name");
   cmd->add_flag("--all", s->all,
@@ -99,7 +98,8 @@ void add_export_command(CLI::App& root, const GlobalOptions&, Action& action) {
                 "manifest.json");
   cmd->add_option("--format", s->format, "With --all: off, obj, ply (default) or glb");
   cmd->add_flag("--force", s->force, "With --all: replace the output folder when it exists");
-  cmd->add_option("-o,--output", s->out, "Output file (.obj, .ply, .glb, .off) or, with --all, folder")
+  cmd->add_option("-o,--output", s->out,
+                  "Output file (.obj, .ply, .glb, .off) or, with --all, folder")
       ->required();
   cmd->callback([s, &action] { action = [s] { return run_export(*s); }; });
 }

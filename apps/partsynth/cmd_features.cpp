@@ -73,7 +73,8 @@ int run_features(FeaturesSettings s) {
     Progress progress("features", static_cast<long>(db.list_shapes().size()));
     features = load_or_compute_features(db, s.options, &progress, &report);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   long faces = 0;
   for (const FaceFeatures& f : features) faces += f.num_faces();
   const std::vector<Summary> sum = summarize(features);
@@ -84,22 +85,28 @@ int run_features(FeaturesSettings s) {
       if (x.categories > 0) c["categories"] = x.categories;
       cols.push_back(c);
     }
-    const nlohmann::json j = {{"database", s.db.string()}, {"shapes", features.size()},
-                              {"faces", faces},           {"computed", report.computed},
-                              {"cached", report.cached},  {"seconds", seconds},
-                              {"settings", s.options.settings_key()}, {"features", cols},
-                              {"preparation", preparation_json(report.shape_names, report.preparation)}};
+    const nlohmann::json j = {
+        {"database", s.db.string()},
+        {"shapes", features.size()},
+        {"faces", faces},
+        {"computed", report.computed},
+        {"cached", report.cached},
+        {"seconds", seconds},
+        {"settings", s.options.settings_key()},
+        {"features", cols},
+        {"preparation", preparation_json(report.shape_names, report.preparation)}};
     std::printf("%s\n", j.dump(2).c_str());
     return k_ok;
   }
   std::printf("%s: features of %zu shapes (%ld faces): %d computed, %d cached, %.2f s\n",
-              s.db.string().c_str(), features.size(), faces, report.computed, report.cached, seconds);
+              s.db.string().c_str(), features.size(), faces, report.computed, report.cached,
+              seconds);
   std::printf("  %s\n", preparation_line(report.shape_names, report.preparation).c_str());
   std::printf("  %-8s %12s %12s %12s\n", "feature", "min", "median", "max");
   for (const Summary& x : sum) {
     if (x.categories > 0)
-      std::printf("  %-8s %12.0f %12.0f %12.0f   (cluster index, %d clusters)\n", x.name.c_str(), x.min,
-                  x.median, x.max, x.categories);
+      std::printf("  %-8s %12.0f %12.0f %12.0f   (cluster index, %d clusters)\n", x.name.c_str(),
+                  x.min, x.median, x.max, x.categories);
     else
       std::printf("  %-8s %12.4g %12.4g %12.4g\n", x.name.c_str(), x.min, x.median, x.max);
   }
@@ -111,14 +118,16 @@ int run_features(FeaturesSettings s) {
 void add_features_command(CLI::App& root, const GlobalOptions&, Action& action) {
   auto s = std::make_shared<FeaturesSettings>();
   CLI::App* cmd = root.add_subcommand(
-      "features", "Per-face co-analysis features (thesis §4.2.1): AGD, Gaussian curvature, "
-                  "conformal factor, SDF, Shape Context, normal orientation, base distance; "
-                  "cached in the database");
+      "features",
+      "Per-face co-analysis features (thesis §4.2.1): AGD, Gaussian curvature, "
+      "conformal factor, SDF, Shape Context, normal orientation, base distance; "
+      "cached in the database");
   cmd->add_option("db", s->db, "Collection database")->required();
   cmd->add_option(
       "--weights", s->weights,
       "Feature weights NAME=W,… (" + feature_name_list() + "; missing = 1, 0 = skip the feature)");
-  cmd->add_option("--up", s->up, "Up axis of the shapes: x, y, z, -x, -y, -z")->capture_default_str();
+  cmd->add_option("--up", s->up, "Up axis of the shapes: x, y, z, -x, -y, -z")
+      ->capture_default_str();
   cmd->add_option("--sdf-rays", s->options.sdf_rays, "SDF rays per face")->capture_default_str();
   cmd->add_option("--samples", s->options.geodesic_samples,
                   "Geodesic sample points (AGD sources, Shape Context points)")

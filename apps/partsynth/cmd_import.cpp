@@ -53,7 +53,8 @@ std::set<std::string> split_ids(const std::string& list) {
 
 /// Options that only some formats take.
 void check_options(const ImportSettings& s) {
-  const auto only = [&](bool given, const char* option, std::initializer_list<const char*> formats) {
+  const auto only = [&](bool given, const char* option,
+                        std::initializer_list<const char*> formats) {
     if (!given) return;
     for (const char* f : formats)
       if (s.format == f) return;
@@ -70,8 +71,9 @@ void check_options(const ImportSettings& s) {
   if (s.level >= 0 && !s.labels.empty())
     throw UsageError("--level and --labels exclude each other (a mapping names every label)");
   if (s.format == "shapenet-part" && s.meshes.empty())
-    throw UsageError("--format shapenet-part needs --meshes SHAPENETCORE_FOLDER (the meshes the "
-                     "points were sampled from)");
+    throw UsageError(
+        "--format shapenet-part needs --meshes SHAPENETCORE_FOLDER (the meshes the "
+        "points were sampled from)");
   only(s.level >= 0, "--level", {"partnet"});
   only(!s.labels.empty(), "--labels", {"partnet", "shapenet-part"});
   only(!s.taxonomy.empty(), "--taxonomy", {"shapenet", "shapenet-part"});
@@ -132,21 +134,21 @@ int run_import(const ImportSettings& s) {
   long faces = 0;
   for (const Shape& sh : c.shapes) faces += sh.num_faces();
   if (s.json) {
-    nlohmann::json j = {{"database", s.db.string()}, {"shapes", c.shapes.size()},
-                        {"faces", faces},            {"written", report.written},
-                        {"skipped", report.skipped}, {"labels", db.labels().names}};
+    nlohmann::json j = {
+        {"database", s.db.string()}, {"shapes", c.shapes.size()}, {"faces", faces},
+        {"written", report.written}, {"skipped", report.skipped}, {"labels", db.labels().names}};
     if (!d.report.empty()) j["dataset"] = d.report;
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("%s: %zu shapes (%ld faces): %d written, %d unchanged\n", s.db.string().c_str(),
                 c.shapes.size(), faces, report.written, report.skipped);
     if (d.report.contains("ambiguous_fraction"))
-      std::printf("label transfer: %ld of %ld faces ambiguous (%.2f%%), %ld far from every point "
-                  "(%.2f%%)\n",
-                  d.report["ambiguous_faces"].get<long>(), d.report["faces"].get<long>(),
-                  100.0 * d.report["ambiguous_fraction"].get<double>(),
-                  d.report["far_faces"].get<long>(),
-                  100.0 * d.report["far_fraction"].get<double>());
+      std::printf(
+          "label transfer: %ld of %ld faces ambiguous (%.2f%%), %ld far from every point "
+          "(%.2f%%)\n",
+          d.report["ambiguous_faces"].get<long>(), d.report["faces"].get<long>(),
+          100.0 * d.report["ambiguous_fraction"].get<double>(), d.report["far_faces"].get<long>(),
+          100.0 * d.report["far_fraction"].get<double>());
   }
   return k_ok;
 }
@@ -156,9 +158,10 @@ int run_import(const ImportSettings& s) {
 void add_import_command(CLI::App& root, const GlobalOptions&, Action& action) {
   auto s = std::make_shared<ImportSettings>();
   CLI::App* cmd = root.add_subcommand(
-      "import", "Import a collection folder (shapes/ + gt/, or meshes with .seg beside them), a "
-                "JSON manifest, or a PartNet / ShapeNetCore / ShapeNet-Part folder into a "
-                "collection database");
+      "import",
+      "Import a collection folder (shapes/ + gt/, or meshes with .seg beside them), a "
+      "JSON manifest, or a PartNet / ShapeNetCore / ShapeNet-Part folder into a "
+      "collection database");
   cmd->add_option("input", s->input, "Collection folder, manifest.json or dataset folder")
       ->required();
   cmd->add_option("-o,--output", s->db, "Collection database (.psdb), created if missing")

@@ -8,8 +8,8 @@
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
-#include "partsynth/core/progress.h"
 #include "partsynth/core/error.h"
+#include "partsynth/core/progress.h"
 #include "partsynth/graph/build_shape_graph.h"
 #include "partsynth/param/analyze_database.h"
 #include "partsynth/store/database.h"
@@ -78,9 +78,11 @@ int run_info(const InfoSettings& s) {
       const ShapeGraph& g = analysis->graphs[si];
       nlohmann::json adj = nlohmann::json::array();
       for (const AdjacencyEdge& e : g.adjacency)
-        adj.push_back({{"p", e.p}, {"q", e.q}, {"labels", {labels.names.at(g.parts[e.p].label),
-                                                          labels.names.at(g.parts[e.q].label)}},
-                       {"kind", adjacency_kind_name(e.kind)}});
+        adj.push_back(
+            {{"p", e.p},
+             {"q", e.q},
+             {"labels", {labels.names.at(g.parts[e.p].label), labels.names.at(g.parts[e.q].label)}},
+             {"kind", adjacency_kind_name(e.kind)}});
       shapes_json.back()["graph_parts"] = g.parts.size();
       shapes_json.back()["adjacencies"] = adj;
       shapes_json.back()["symmetries"] = g.symmetry.size();
@@ -106,12 +108,12 @@ int run_info(const InfoSettings& s) {
                         {"unlabeled_faces", unlabeled_faces},
                         {"labels", labels_json},
                         {"analyzed", analysis.has_value()}};
-  if (analysis) {
-    long edges = 0;
-    for (const auto& g : analysis->graphs) edges += static_cast<long>(g.adjacency.size());
-    j["adjacency_edges"] = edges;
-    j["relations"] = analysis->relations.size();
-  }
+    if (analysis) {
+      long edges = 0;
+      for (const auto& g : analysis->graphs) edges += static_cast<long>(g.adjacency.size());
+      j["adjacency_edges"] = edges;
+      j["relations"] = analysis->relations.size();
+    }
     if (s.per_shape) j["per_shape"] = shapes_json;
     std::printf("%s\n", j.dump(2).c_str());
     return k_ok;
@@ -119,8 +121,7 @@ int run_info(const InfoSettings& s) {
   std::printf("%s: %zu shapes, %ld faces, %ld vertices", s.db.string().c_str(), shapes.size(),
               total_faces, total_vertices);
   if (auto fam = db.meta("family")) std::printf(", family %s", fam->c_str());
-  std::printf("\n\n%-16s %8s %10s %8s %12s\n", "label", "shapes", "faces", "parts",
-              "parts/shape");
+  std::printf("\n\n%-16s %8s %10s %8s %12s\n", "label", "shapes", "faces", "parts", "parts/shape");
   for (int l = 0; l < labels.size(); ++l)
     std::printf("%-16s %8ld %10ld %8ld %12.2f\n", labels.names[l].c_str(), stats[l].shapes,
                 stats[l].faces, stats[l].parts,
@@ -136,14 +137,15 @@ int run_info(const InfoSettings& s) {
     std::printf("not analyzed yet (run `partsynth analyze`)\n");
   }
   if (s.per_shape) {
-    std::printf("\n%-24s %9s %9s %6s %6s %6s %6s\n", "shape", "faces", "vertices", "comps",
-                "parts", "adj", "sym");
+    std::printf("\n%-24s %9s %9s %6s %6s %6s %6s\n", "shape", "faces", "vertices", "comps", "parts",
+                "adj", "sym");
     for (const auto& j : shapes_json)
-      std::printf("%-24s %9d %9d %6d %6ld %6s %6s\n", j["name"].get<std::string>().c_str(),
-                  j["faces"].get<int>(), j["vertices"].get<int>(), j["components"].get<int>(),
-                  j.value("graph_parts", j["parts"].get<long>()),
-                  j.contains("adjacencies") ? std::to_string(j["adjacencies"].size()).c_str() : "-",
-                  j.contains("symmetries") ? std::to_string(j["symmetries"].get<long>()).c_str() : "-");
+      std::printf(
+          "%-24s %9d %9d %6d %6ld %6s %6s\n", j["name"].get<std::string>().c_str(),
+          j["faces"].get<int>(), j["vertices"].get<int>(), j["components"].get<int>(),
+          j.value("graph_parts", j["parts"].get<long>()),
+          j.contains("adjacencies") ? std::to_string(j["adjacencies"].size()).c_str() : "-",
+          j.contains("symmetries") ? std::to_string(j["symmetries"].get<long>()).c_str() : "-");
   }
   return k_ok;
 }

@@ -41,8 +41,10 @@ void print_table(const Relation& r, const LabelSet& labels, bool covariance) {
   for (int f = 0; f < k_num_features; ++f) {
     std::printf("  %-8s %10.4f %6s", feature_name(f), r.variance[f], r.kept[f] ? "yes" : "drop");
     for (int c = 0; c < r.num_params; ++c) {
-      if (r.kept[f]) std::printf(" %11.4f", r.coefficients(f, c));
-      else std::printf(" %11s", "-");
+      if (r.kept[f])
+        std::printf(" %11.4f", r.coefficients(f, c));
+      else
+        std::printf(" %11s", "-");
     }
     std::printf("\n");
   }
@@ -50,8 +52,8 @@ void print_table(const Relation& r, const LabelSet& labels, bool covariance) {
     std::printf("  PC variances:");
     for (size_t c = 0; c < r.pc_variances.size(); ++c)
       std::printf(" %.4f%s", r.pc_variances[c],
-                  static_cast<int>(c) < r.num_params && (r.mode == ParameterMode::one_pc ||
-                                                         r.mode == ParameterMode::two_pcs)
+                  static_cast<int>(c) < r.num_params &&
+                          (r.mode == ParameterMode::one_pc || r.mode == ParameterMode::two_pcs)
                       ? "*"
                       : "");
     std::printf("   (* = used as parameter)\n");

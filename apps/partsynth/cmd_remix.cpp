@@ -26,7 +26,8 @@ struct RemixSettings {
 RemixRelation parse_relation(const std::string& text, const CollectionContext& ctx) {
   const auto c = text.find(':');
   if (c == std::string::npos || c == 0 || c + 1 == text.size())
-    throw UsageError("--relations: '" + text + "' is not MOVING:STAYING (label names, e.g. legs:seat)");
+    throw UsageError("--relations: '" + text +
+                     "' is not MOVING:STAYING (label names, e.g. legs:seat)");
   RemixRelation r{ctx.label_index(text.substr(0, c)), ctx.label_index(text.substr(c + 1))};
   if (ctx.analysis.find_relation(r.moving_label, r.staying_label) < 0)
     throw UsageError("--relations: labels " + text + " are never adjacent in the collection");
@@ -36,10 +37,14 @@ RemixRelation parse_relation(const std::string& text, const CollectionContext& c
 int run_remix_command(RemixSettings s) {
   const auto t0 = std::chrono::steady_clock::now();
   RemixOptions& o = s.options;
-  if (s.standing == "auto") o.thresholds.standing = StandingRule::automatic;
-  else if (s.standing == "on") o.thresholds.standing = StandingRule::on;
-  else if (s.standing == "off") o.thresholds.standing = StandingRule::off;
-  else throw UsageError("--standing must be auto, on or off (got '" + s.standing + "')");
+  if (s.standing == "auto")
+    o.thresholds.standing = StandingRule::automatic;
+  else if (s.standing == "on")
+    o.thresholds.standing = StandingRule::on;
+  else if (s.standing == "off")
+    o.thresholds.standing = StandingRule::off;
+  else
+    throw UsageError("--standing must be auto, on or off (got '" + s.standing + "')");
   const auto ctx = open_session_context(s.db, s.up);
   for (const std::string& name : s.from) o.plan.from.push_back(ctx->shape_index(name));
   for (const std::string& r : s.relations) o.plan.relations.push_back(parse_relation(r, *ctx));
@@ -82,8 +87,9 @@ void add_remix_command(CLI::App& root, const GlobalOptions& global, Action& acti
   RemixOptions& o = s->options;
   RemixThresholds& t = o.thresholds;
   CLI::App* cmd = root.add_subcommand(
-      "remix", "Many new shapes from the collection, each passing every plausibility check "
-               "(docs/REMIX.md)");
+      "remix",
+      "Many new shapes from the collection, each passing every plausibility check "
+      "(docs/REMIX.md)");
   cmd->add_option("db", s->db, "Analyzed collection database")->required();
   cmd->add_option("-o,--output", s->out, "New output folder")->required();
   cmd->add_option("--count", o.count, "Shapes to keep")->capture_default_str();
@@ -95,19 +101,22 @@ void add_remix_command(CLI::App& root, const GlobalOptions& global, Action& acti
       ->capture_default_str();
   cmd->add_option("--max-candidates", o.max_candidates, "Candidates tried at most (0: 50 x count)")
       ->capture_default_str();
-  cmd->add_option("--k", o.plan.k, "Best fits per change; the donor is one of them")->capture_default_str();
+  cmd->add_option("--k", o.plan.k, "Best fits per change; the donor is one of them")
+      ->capture_default_str();
   cmd->add_option("--omega", o.plan.omega, "Part-count weight of the best fit (eq. 4.12)")
       ->capture_default_str();
   cmd->add_option("--scale", o.plan.scale, "Exchange scale: auto, anchor, contact or none")
       ->capture_default_str();
   cmd->add_option("--samples", o.samples, "Surface samples per shape for the shape distance")
       ->capture_default_str();
-  cmd->add_option("--max-gap", t.contact_gap, "contacts: largest gap of adjacent parts (of the diagonal)")
+  cmd->add_option("--max-gap", t.contact_gap,
+                  "contacts: largest gap of adjacent parts (of the diagonal)")
       ->capture_default_str();
   cmd->add_option("--max-penetration", t.penetration,
                   "interpenetration: crossing length of non-adjacent parts (of the diagonal)")
       ->capture_default_str();
-  cmd->add_option("--standing", s->standing, "standing check: auto (when the collection stands), on, off")
+  cmd->add_option("--standing", s->standing,
+                  "standing check: auto (when the collection stands), on, off")
       ->capture_default_str();
   cmd->add_option("--stand-margin", t.stand_margin,
                   "standing: centre of mass inside the ground hull by at least (of the diagonal)")

@@ -23,8 +23,8 @@ struct SampleSettings {
   bool force = false;
   bool json = false;
   bool messy = false;
-  int messy_level = -1;     ///< -1: not given (2 with --messy)
-  std::string defects;      ///< "" = all
+  int messy_level = -1;  ///< -1: not given (2 with --messy)
+  std::string defects;   ///< "" = all
 };
 
 int run_sample(const SampleSettings& s) {
@@ -58,9 +58,9 @@ int run_sample(const SampleSettings& s) {
   long faces = 0;
   for (const Shape& sh : c.shapes) faces += sh.num_faces();
   if (s.json) {
-    nlohmann::json j = {{"family", c.family},   {"shapes", c.shapes.size()},
-                        {"faces", faces},       {"labels", c.labels.names},
-                        {"seed", s.seed},       {"output", s.out.string()}};
+    nlohmann::json j = {{"family", c.family}, {"shapes", c.shapes.size()},
+                        {"faces", faces},     {"labels", c.labels.names},
+                        {"seed", s.seed},     {"output", s.out.string()}};
     if (opt.messy.active()) {
       nlohmann::json d = nlohmann::json::array();
       for (sample::Defect x : sample::all_defects())
@@ -71,9 +71,10 @@ int run_sample(const SampleSettings& s) {
   } else {
     std::printf("wrote %zu %s (%ld faces, labels:", c.shapes.size(), c.family.c_str(), faces);
     for (const auto& n : c.labels.names) std::printf(" %s", n.c_str());
-    std::printf(")%s to %s\n",
-                opt.messy.active() ? (", messy level " + std::to_string(opt.messy.level)).c_str() : "",
-                s.out.string().c_str());
+    std::printf(
+        ")%s to %s\n",
+        opt.messy.active() ? (", messy level " + std::to_string(opt.messy.level)).c_str() : "",
+        s.out.string().c_str());
   }
   return k_ok;
 }
@@ -83,7 +84,8 @@ int run_sample(const SampleSettings& s) {
 void add_sample_command(CLI::App& root, const GlobalOptions&, Action& action) {
   auto s = std::make_shared<SampleSettings>();
   CLI::App* cmd = root.add_subcommand(
-      "sample", "Write a built-in procedural sample collection (chairs, vases, candelabra, airplanes)");
+      "sample",
+      "Write a built-in procedural sample collection (chairs, vases, candelabra, airplanes)");
   cmd->add_option("-f,--family", s->family, "chairs | vases | candelabra | airplanes")
       ->capture_default_str();
   cmd->add_option("-n,--count", s->count,
@@ -99,10 +101,11 @@ void add_sample_command(CLI::App& root, const GlobalOptions&, Action& action) {
                 "flipped faces, slivers, …; labels kept; docs/SAMPLE.md)");
   cmd->add_option("--messy-level", s->messy_level,
                   "0 clean, 1 light, 2 typical repository model (the --messy default), 3 heavy");
-  cmd->add_option("--defects", s->defects,
-                  "Comma-separated defects to apply (default all): split, small-parts, seams, flip, "
-                  "internal, double-sided, non-manifold, slivers, dense, transform, extra-parts, "
-                  "missing-parts");
+  cmd->add_option(
+      "--defects", s->defects,
+      "Comma-separated defects to apply (default all): split, small-parts, seams, flip, "
+      "internal, double-sided, non-manifold, slivers, dense, transform, extra-parts, "
+      "missing-parts");
   cmd->add_flag("--force", s->force, "Replace the output folder if it exists");
   cmd->add_flag("--json", s->json, "Report as JSON");
   cmd->callback([s, &action] { action = [s] { return run_sample(*s); }; });

@@ -32,8 +32,7 @@ int run_segment(const SegmentSettings& s) {
   } else {
     if (!parse_int(s.segments, key.n_segments))
       throw UsageError("--segments must be a positive integer or 'auto', got '" + s.segments + "'");
-    if (key.n_segments < 1)
-      throw UsageError("--segments must be >= 1, got " + s.segments);
+    if (key.n_segments < 1) throw UsageError("--segments must be >= 1, got " + s.segments);
   }
   if (segmentation_ignores_count(s.method)) key.n_segments = 0;
   Database db = Database::open(s.db);
@@ -43,11 +42,13 @@ int run_segment(const SegmentSettings& s) {
     report = segment_database(db, key, &progress);
   }
   if (s.json) {
-    nlohmann::json j = {{"database", s.db.string()}, {"method", key.method},
-                        {"segments", key.n_segments > 0 ? nlohmann::json(key.n_segments)
-                                                        : nlohmann::json("auto")},
-                        {"computed", report.computed}, {"reused", report.reused},
-                        {"notes", report.notes}};
+    nlohmann::json j = {
+        {"database", s.db.string()},
+        {"method", key.method},
+        {"segments", key.n_segments > 0 ? nlohmann::json(key.n_segments) : nlohmann::json("auto")},
+        {"computed", report.computed},
+        {"reused", report.reused},
+        {"notes", report.notes}};
     std::printf("%s\n", j.dump(2).c_str());
     return k_ok;
   }

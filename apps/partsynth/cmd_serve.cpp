@@ -86,10 +86,10 @@ int run_serve(ServeSettings& s, const GlobalOptions& global) {
   std::fflush(stdout);
   if (!global.quiet) {
     const auto ctx = srv.state().collection.context();
-    std::fprintf(stderr, "%s: %s; %zu static files; Ctrl-C stops\n", s.options.db.c_str(),
-                 ctx ? (std::to_string(ctx->num_shapes()) + " analyzed shapes").c_str()
-                     : "not analyzed",
-                 srv.state().files.size());
+    std::fprintf(
+        stderr, "%s: %s; %zu static files; Ctrl-C stops\n", s.options.db.c_str(),
+        ctx ? (std::to_string(ctx->num_shapes()) + " analyzed shapes").c_str() : "not analyzed",
+        srv.state().files.size());
   }
   srv.listen();  // returns after stop()
   done = true;
@@ -112,9 +112,12 @@ void add_serve_command(CLI::App& root, const GlobalOptions& global, Action& acti
                   "Access token the API requires (default: a random one, printed in the URL; "
                   "required with a non-loopback --host)")
       ->envname("PARTSYNTH_TOKEN");
-  cmd->add_option("--web", s->options.web_dir, "Viewer folder (default: PREFIX/share/partsynth/web when installed, else the source tree's web/)");
+  cmd->add_option("--web", s->options.web_dir,
+                  "Viewer folder (default: PREFIX/share/partsynth/web when installed, else the "
+                  "source tree's web/)");
   cmd->add_option("--node-modules", s->options.node_modules_dir,
-                  "node_modules with three.js (default: PREFIX/share/partsynth/node_modules when installed, else the source tree's)");
+                  "node_modules with three.js (default: PREFIX/share/partsynth/node_modules when "
+                  "installed, else the source tree's)");
   cmd->add_option("--up", s->up, "Up axis the database was analyzed with (as analyze --up)")
       ->capture_default_str();
   cmd->callback([s, &global, &action] { action = [s, &global] { return run_serve(*s, global); }; });

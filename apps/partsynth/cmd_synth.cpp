@@ -8,8 +8,8 @@
 
 #include "partsynth/cli.h"
 #include "partsynth/commands.h"
-#include "partsynth/session_context.h"
 #include "partsynth/core/error.h"
+#include "partsynth/session_context.h"
 #include "partsynth/synth/export_session_shape.h"
 #include "partsynth/synth/synth_script.h"
 
@@ -53,7 +53,8 @@ void print_step(const StepReport& r, const CollectionContext& ctx) {
       rmax = std::max(rmax, pr["size_ratio"].get<double>());
       out_of_proportion += pr["out_of_proportion"].get<bool>() ? 1 : 0;
     }
-    std::printf(": %zu part(s) from %s", j["new_parts"].size(), j["donor"].get<std::string>().c_str());
+    std::printf(": %zu part(s) from %s", j["new_parts"].size(),
+                j["donor"].get<std::string>().c_str());
     if (!j["quality"].empty()) {
       const auto& q0 = j["quality"][0];
       std::printf(", scaled %.3g", kmin);
@@ -92,8 +93,7 @@ int run_synth(const SynthSettings& s) {
   export_session_shape(s.out, session.shape(), *ctx);
   if (s.json) {
     nlohmann::json steps = nlohmann::json::array();
-    for (const StepReport& r : run.steps)
-      steps.push_back(step_report_to_json(r));
+    for (const StepReport& r : run.steps) steps.push_back(step_report_to_json(r));
     std::printf("%s\n", nlohmann::json({{"steps", steps},
                                         {"output", s.out.string()},
                                         {"faces", session.shape().mesh().num_faces()},

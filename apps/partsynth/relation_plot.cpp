@@ -9,7 +9,7 @@ namespace partsynth::cli {
 namespace {
 
 struct Panel {
-  double x0, y0, w, h;          // pixel box
+  double x0, y0, w, h;            // pixel box
   double xmin, xmax, ymin, ymax;  // data range
   double px(double x) const { return x0 + (x - xmin) / (xmax - xmin) * w; }
   double py(double y) const { return y0 + h - (y - ymin) / (ymax - ymin) * h; }
@@ -33,14 +33,15 @@ void axes(std::ostringstream& o, const Panel& p, const std::string& xl, const st
     << "' fill='none' stroke='#444'/>\n";
   for (int i = 0; i <= 4; ++i) {
     const double fx = p.xmin + (p.xmax - p.xmin) * i / 4, fy = p.ymin + (p.ymax - p.ymin) * i / 4;
-    o << "<text x='" << p.px(fx) << "' y='" << p.y0 + p.h + 14 << "' font-size='10' text-anchor='middle'>"
-      << fmt(fx) << "</text>\n";
+    o << "<text x='" << p.px(fx) << "' y='" << p.y0 + p.h + 14
+      << "' font-size='10' text-anchor='middle'>" << fmt(fx) << "</text>\n";
     o << "<text x='" << p.x0 - 4 << "' y='" << p.py(fy) + 3 << "' font-size='10' text-anchor='end'>"
       << fmt(fy) << "</text>\n";
   }
   o << "<text x='" << p.x0 + p.w / 2 << "' y='" << p.y0 + p.h + 30
     << "' font-size='12' text-anchor='middle'>" << xl << "</text>\n";
-  o << "<text x='" << p.x0 - 50 << "' y='" << p.y0 + p.h / 2 << "' font-size='12' text-anchor='middle' "
+  o << "<text x='" << p.x0 - 50 << "' y='" << p.y0 + p.h / 2
+    << "' font-size='12' text-anchor='middle' "
     << "transform='rotate(-90 " << p.x0 - 50 << " " << p.y0 + p.h / 2 << ")'>" << yl << "</text>\n";
 }
 
@@ -57,7 +58,8 @@ std::string relation_plot_svg(const Relation& r, const std::string& title) {
   // Left: scale against the other three features (Figure 4.4).
   Panel L{70, 40, 340, 320, 1e300, -1e300, 1e300, -1e300};
   for (const RelationEdge& e : r.edges) {
-    for (int f = 0; f < 3; ++f) L.xmin = std::min(L.xmin, e.x[f]), L.xmax = std::max(L.xmax, e.x[f]);
+    for (int f = 0; f < 3; ++f)
+      L.xmin = std::min(L.xmin, e.x[f]), L.xmax = std::max(L.xmax, e.x[f]);
     L.ymin = std::min(L.ymin, e.x[3]), L.ymax = std::max(L.ymax, e.x[3]);
   }
   if (r.edges.empty()) L.xmin = L.ymin = 0, L.xmax = L.ymax = 1;
@@ -88,7 +90,8 @@ std::string relation_plot_svg(const Relation& r, const std::string& title) {
       // Gaussian kernel density of PC1 (Silverman's bandwidth) and the edges as a strip.
       const int n = static_cast<int>(r.scores.rows());
       const double mean = r.scores.col(0).mean();
-      const double sd = std::sqrt((r.scores.col(0).array() - mean).square().sum() / std::max(1, n - 1));
+      const double sd =
+          std::sqrt((r.scores.col(0).array() - mean).square().sum() / std::max(1, n - 1));
       const double bw = std::max(1.06 * sd * std::pow(n, -0.2), 1e-6);
       std::vector<double> dens(101);
       for (int k = 0; k <= 100; ++k) {
@@ -100,11 +103,13 @@ std::string relation_plot_svg(const Relation& r, const std::string& title) {
       R.ymax = *std::max_element(dens.begin(), dens.end()) * 1.1;
       if (!(R.ymax > 0)) R.ymax = 1;
       o << "<polyline fill='none' stroke='#f28e2b' stroke-width='2' points='";
-      for (int k = 0; k <= 100; ++k) o << R.px(R.xmin + (R.xmax - R.xmin) * k / 100) << "," << R.py(dens[k]) << " ";
+      for (int k = 0; k <= 100; ++k)
+        o << R.px(R.xmin + (R.xmax - R.xmin) * k / 100) << "," << R.py(dens[k]) << " ";
       o << "'/>\n";
       for (int i = 0; i < n; ++i)
         o << "<line x1='" << R.px(r.scores(i, 0)) << "' x2='" << R.px(r.scores(i, 0)) << "' y1='"
-          << R.y0 + R.h - 10 << "' y2='" << R.y0 + R.h << "' stroke='#555' stroke-opacity='0.4'/>\n";
+          << R.y0 + R.h - 10 << "' y2='" << R.y0 + R.h
+          << "' stroke='#555' stroke-opacity='0.4'/>\n";
     }
   } else {
     axes(o, R, "(no parameters)", "");

@@ -25,7 +25,8 @@ std::map<std::string, double> parse_weights_option(const std::string& text,
   while (std::getline(ss, item, ',')) {
     if (item.empty()) continue;
     const auto eq = item.find('=');
-    if (eq == std::string::npos) throw UsageError("--weights: expected NAME=VALUE, got '" + item + "'");
+    if (eq == std::string::npos)
+      throw UsageError("--weights: expected NAME=VALUE, got '" + item + "'");
     const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
     const auto& known = feature_names();
     if (std::find(known.begin(), known.end(), name) == known.end())

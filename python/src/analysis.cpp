@@ -24,9 +24,9 @@ struct NamedRelation {
 
 py::dict analyze(DatabaseHandle& h, const std::string& up, double gap, double min_variance,
                  bool raw, bool symmetry, const py::object& progress) {
-  const AnalysisOptions o = analysis_options(py::dict(py::arg("up") = up, py::arg("gap") = gap,
-                                                      py::arg("min_variance") = min_variance,
-                                                      py::arg("raw") = raw, py::arg("symmetry") = symmetry));
+  const AnalysisOptions o = analysis_options(
+      py::dict(py::arg("up") = up, py::arg("gap") = gap, py::arg("min_variance") = min_variance,
+               py::arg("raw") = raw, py::arg("symmetry") = symmetry));
   AnalyzeReport report;
   long parts = 0, edges = 0;
   std::vector<std::string> relations;
@@ -103,68 +103,116 @@ Feature axes are spatial_feature_names (d_y, d_xz, θ, s; thesis §4.3.2). Array
       .def_property_readonly("name", &NamedRelation::name, "'LABEL_A-LABEL_B'.")
       .def_readonly("label_a", &NamedRelation::label_a, "Name of the first label (smaller index).")
       .def_readonly("label_b", &NamedRelation::label_b, "Name of the second label.")
-      .def_property_readonly("mode", [](const NamedRelation& r) { return std::string(parameter_mode_name(r.relation.mode)); },
-                             "How the parameters are derived: none, one_feature, one_pc, two_pcs, two_features.")
-      .def_property_readonly("num_params", [](const NamedRelation& r) { return r.relation.num_params; },
-                             "Exploration parameters: 0, 1 or 2.")
-      .def_property_readonly("standardized", [](const NamedRelation& r) { return r.relation.standardized; },
-                             "PCA of the correlation matrix (True) or of the raw covariance.")
-      .def_property_readonly("note", [](const NamedRelation& r) { return r.relation.note; },
-                             "Why the relation is not explorable, or other fallbacks taken.")
-      .def_property_readonly("features", [](const NamedRelation& r) {
-            py::array_t<double> a({static_cast<py::ssize_t>(r.relation.edges.size()), py::ssize_t{4}});
+      .def_property_readonly(
+          "mode",
+          [](const NamedRelation& r) { return std::string(parameter_mode_name(r.relation.mode)); },
+          "How the parameters are derived: none, one_feature, one_pc, two_pcs, two_features.")
+      .def_property_readonly(
+          "num_params", [](const NamedRelation& r) { return r.relation.num_params; },
+          "Exploration parameters: 0, 1 or 2.")
+      .def_property_readonly(
+          "standardized", [](const NamedRelation& r) { return r.relation.standardized; },
+          "PCA of the correlation matrix (True) or of the raw covariance.")
+      .def_property_readonly(
+          "note", [](const NamedRelation& r) { return r.relation.note; },
+          "Why the relation is not explorable, or other fallbacks taken.")
+      .def_property_readonly(
+          "features",
+          [](const NamedRelation& r) {
+            py::array_t<double> a(
+                {static_cast<py::ssize_t>(r.relation.edges.size()), py::ssize_t{4}});
             auto w = a.mutable_unchecked<2>();
             for (size_t i = 0; i < r.relation.edges.size(); ++i)
-              for (int k = 0; k < 4; ++k) w(static_cast<py::ssize_t>(i), k) = r.relation.edges[i].x[k];
+              for (int k = 0; k < 4; ++k)
+                w(static_cast<py::ssize_t>(i), k) = r.relation.edges[i].x[k];
             return a;
-          }, "#edges×4 feature vectors x = (d_y, d_xz, θ, s) of the edges (thesis §4.3.2).")
-      .def_property_readonly("scores", [](const NamedRelation& r) { return matrix_copy(r.relation.scores); },
-                             "#edges×num_params parameters y of every edge (eq. 4.6).")
-      .def_property_readonly("edge_shapes", [](const NamedRelation& r) { return edge_column(r.relation, &RelationEdge::shape); },
-                             "#edges: the collection shape index of each edge.")
-      .def_property_readonly("edge_indices", [](const NamedRelation& r) { return edge_column(r.relation, &RelationEdge::edge); },
-                             "#edges: the adjacency edge index in that shape's graph.")
-      .def_property_readonly("edge_parts", [](const NamedRelation& r) {
+          },
+          "#edges×4 feature vectors x = (d_y, d_xz, θ, s) of the edges (thesis §4.3.2).")
+      .def_property_readonly(
+          "scores", [](const NamedRelation& r) { return matrix_copy(r.relation.scores); },
+          "#edges×num_params parameters y of every edge (eq. 4.6).")
+      .def_property_readonly(
+          "edge_shapes",
+          [](const NamedRelation& r) { return edge_column(r.relation, &RelationEdge::shape); },
+          "#edges: the collection shape index of each edge.")
+      .def_property_readonly(
+          "edge_indices",
+          [](const NamedRelation& r) { return edge_column(r.relation, &RelationEdge::edge); },
+          "#edges: the adjacency edge index in that shape's graph.")
+      .def_property_readonly(
+          "edge_parts",
+          [](const NamedRelation& r) {
             py::array_t<int> a({static_cast<py::ssize_t>(r.relation.edges.size()), py::ssize_t{2}});
             auto w = a.mutable_unchecked<2>();
             for (size_t i = 0; i < r.relation.edges.size(); ++i)
               w(static_cast<py::ssize_t>(i), 0) = r.relation.edges[i].part_p,
-              w(static_cast<py::ssize_t>(i), 1) = r.relation.edges[i].part_q;
+                                             w(static_cast<py::ssize_t>(i), 1) =
+                                                 r.relation.edges[i].part_q;
             return a;
-          }, "#edges×2 parts (p, q) of each edge; p carries label_a.")
-      .def_property_readonly("mean", [](const NamedRelation& r) { return vector_copy(r.relation.mean); }, "Mean feature vector (4,).")
-      .def_property_readonly("variance", [](const NamedRelation& r) { return vector_copy(r.relation.variance); },
-                             "Per-feature variance (4,), n−1 (Table B.2).")
-      .def_property_readonly("covariance", [](const NamedRelation& r) { return matrix_copy(r.relation.covariance); },
-                             "4×4 covariance, n−1 (Table B.1).")
-      .def_property_readonly("kept", [](const NamedRelation& r) { return bool4(r.relation.kept); },
-                             "(4,) bool: features with variance ≥ min_variance.")
-      .def_property_readonly("pc_variances", [](const NamedRelation& r) {
-            return vector_copy(Eigen::Map<const Eigen::VectorXd>(r.relation.pc_variances.data(),
-                                                                  static_cast<Eigen::Index>(r.relation.pc_variances.size())));
-          }, "Eigenvalues over the kept features, descending (Table B.3).")
-      .def_property_readonly("pc_directions", [](const NamedRelation& r) { return matrix_copy(r.relation.pc_directions); },
-                             "4×m eigenvectors in the (standardized) kept-feature space.")
-      .def_property_readonly("coefficients", [](const NamedRelation& r) { return matrix_copy(r.relation.coefficients); },
-                             "4×num_params: Δx = coefficients · Δy (eq. 4.7).")
-      .def_property_readonly("projection", [](const NamedRelation& r) { return matrix_copy(r.relation.projection); },
-                             "4×num_params: y = projectionᵀ (x − mean) (eq. 4.6).")
-      .def_property_readonly("feature_range", [](const NamedRelation& r) {
-            return py::make_tuple(vector_copy(r.relation.feature_min), vector_copy(r.relation.feature_max));
-          }, "(min, max) of the features over the edges, (4,) each.")
-      .def_property_readonly("score_range", [](const NamedRelation& r) {
-            return py::make_tuple(vector_copy(r.relation.score_min), vector_copy(r.relation.score_max));
-          }, "(min, max) of the scores, (num_params,) each.")
-      .def_property_readonly("edges_per_shape", [](const NamedRelation& r) {
+          },
+          "#edges×2 parts (p, q) of each edge; p carries label_a.")
+      .def_property_readonly(
+          "mean", [](const NamedRelation& r) { return vector_copy(r.relation.mean); },
+          "Mean feature vector (4,).")
+      .def_property_readonly(
+          "variance", [](const NamedRelation& r) { return vector_copy(r.relation.variance); },
+          "Per-feature variance (4,), n−1 (Table B.2).")
+      .def_property_readonly(
+          "covariance", [](const NamedRelation& r) { return matrix_copy(r.relation.covariance); },
+          "4×4 covariance, n−1 (Table B.1).")
+      .def_property_readonly(
+          "kept", [](const NamedRelation& r) { return bool4(r.relation.kept); },
+          "(4,) bool: features with variance ≥ min_variance.")
+      .def_property_readonly(
+          "pc_variances",
+          [](const NamedRelation& r) {
+            return vector_copy(Eigen::Map<const Eigen::VectorXd>(
+                r.relation.pc_variances.data(),
+                static_cast<Eigen::Index>(r.relation.pc_variances.size())));
+          },
+          "Eigenvalues over the kept features, descending (Table B.3).")
+      .def_property_readonly(
+          "pc_directions",
+          [](const NamedRelation& r) { return matrix_copy(r.relation.pc_directions); },
+          "4×m eigenvectors in the (standardized) kept-feature space.")
+      .def_property_readonly(
+          "coefficients",
+          [](const NamedRelation& r) { return matrix_copy(r.relation.coefficients); },
+          "4×num_params: Δx = coefficients · Δy (eq. 4.7).")
+      .def_property_readonly(
+          "projection", [](const NamedRelation& r) { return matrix_copy(r.relation.projection); },
+          "4×num_params: y = projectionᵀ (x − mean) (eq. 4.6).")
+      .def_property_readonly(
+          "feature_range",
+          [](const NamedRelation& r) {
+            return py::make_tuple(vector_copy(r.relation.feature_min),
+                                  vector_copy(r.relation.feature_max));
+          },
+          "(min, max) of the features over the edges, (4,) each.")
+      .def_property_readonly(
+          "score_range",
+          [](const NamedRelation& r) {
+            return py::make_tuple(vector_copy(r.relation.score_min),
+                                  vector_copy(r.relation.score_max));
+          },
+          "(min, max) of the scores, (num_params,) each.")
+      .def_property_readonly(
+          "edges_per_shape",
+          [](const NamedRelation& r) {
             return py::make_tuple(r.relation.edges_per_shape_min, r.relation.edges_per_shape_max);
-          }, "(A_min, A_max): fewest and most edges of the relation in one shape (eq. 4.12).")
-      .def("to_dict", [](const NamedRelation& r) {
+          },
+          "(A_min, A_max): fewest and most edges of the relation in one shape (eq. 4.12).")
+      .def(
+          "to_dict",
+          [](const NamedRelation& r) {
             LabelSet names;
-            names.names.resize(static_cast<size_t>(std::max(r.relation.label_a, r.relation.label_b) + 1));
+            names.names.resize(
+                static_cast<size_t>(std::max(r.relation.label_a, r.relation.label_b) + 1));
             names.names.at(static_cast<size_t>(r.relation.label_a)) = r.label_a;
             names.names.at(static_cast<size_t>(r.relation.label_b)) = r.label_b;
             return to_python(relation_to_json(r.relation, &names));
-          }, "The relation as `partsynth relations --json --edges` prints it.")
+          },
+          "The relation as `partsynth relations --json --edges` prints it.")
       .def("__repr__", [](const NamedRelation& r) {
         return "<partsynth.Relation " + r.name() + ": " + std::to_string(r.relation.edges.size()) +
                " edges, " + parameter_mode_name(r.relation.mode) + ">";

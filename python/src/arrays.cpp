@@ -34,7 +34,8 @@ void copy_2d(const py::array_t<T, py::array::forcecast>& a, Out& out) {
   const auto r = a.template unchecked<2>();
   out.resize(r.shape(0), r.shape(1));
   for (py::ssize_t j = 0; j < r.shape(1); ++j)
-    for (py::ssize_t i = 0; i < r.shape(0); ++i) out(i, j) = static_cast<typename Out::Scalar>(r(i, j));
+    for (py::ssize_t i = 0; i < r.shape(0); ++i)
+      out(i, j) = static_cast<typename Out::Scalar>(r(i, j));
 }
 
 }  // namespace
@@ -43,8 +44,10 @@ Eigen::VectorXi face_vector(py::handle o, Eigen::Index faces, const std::string&
   py::array a = py::array::ensure(o);
   if (!a || a.ndim() != 1 || a.shape(0) != faces)
     throw UsageError(what + " must be a 1-D array of one integer per face (" +
-                     std::to_string(faces) + "), got " + (a ? "shape " + shape_text(a) : "no array"));
-  if (!py::isinstance<py::array_t<std::int32_t>>(a) && !py::isinstance<py::array_t<std::int64_t>>(a))
+                     std::to_string(faces) + "), got " +
+                     (a ? "shape " + shape_text(a) : "no array"));
+  if (!py::isinstance<py::array_t<std::int32_t>>(a) &&
+      !py::isinstance<py::array_t<std::int64_t>>(a))
     if (a.dtype().kind() != 'i' && a.dtype().kind() != 'u')
       throw UsageError(what + " must hold integers, got dtype " + std::string(py::str(a.dtype())));
   const auto v = py::array_t<std::int64_t, py::array::forcecast>::ensure(a);
@@ -66,7 +69,8 @@ namespace {
 py::array require_2d_numbers(py::handle o, const std::string& what) {
   py::array a = py::array::ensure(o);
   if (!a || a.ndim() != 2)
-    throw UsageError(what + " must be a 2-D array, got " + (a ? "shape " + shape_text(a) : "no array"));
+    throw UsageError(what + " must be a 2-D array, got " +
+                     (a ? "shape " + shape_text(a) : "no array"));
   if (a.dtype().kind() != 'f' && a.dtype().kind() != 'i' && a.dtype().kind() != 'u')
     throw UsageError(what + " must hold numbers, got dtype " + std::string(py::str(a.dtype())));
   return a;
@@ -114,23 +118,25 @@ template <class T, class D, class Ok>
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const T x = p[3 * i], y = p[3 * i + 1], z = p[3 * i + 2];
     out[i] = static_cast<D>(x), c1[i] = static_cast<D>(y), c2[i] = static_cast<D>(z);
-    bad |= static_cast<unsigned>(!ok(x)) | static_cast<unsigned>(!ok(y)) | static_cast<unsigned>(!ok(z));
+    bad |= static_cast<unsigned>(!ok(x)) | static_cast<unsigned>(!ok(y)) |
+           static_cast<unsigned>(!ok(z));
   }
   return bad == 0;
 }
 
 /// Coordinates: finite and within ±k_max_abs_coordinate (false for NaN and the infinities).
-[[gnu::target_clones("avx2", "default")]] bool copy_vertices(const double* p, std::ptrdiff_t n, double* out) {
+[[gnu::target_clones("avx2", "default")]] bool copy_vertices(const double* p, std::ptrdiff_t n,
+                                                             double* out) {
   return copy_rows(p, n, out, [](double x) { return std::fabs(x) <= k_max_abs_coordinate; });
 }
 
 /// Vertex indices in [0, nv), as one unsigned comparison (a negative index wraps to a huge value).
 [[gnu::target_clones("avx2", "default")]] bool copy_faces32(const std::int32_t* p, std::ptrdiff_t n,
-                                                             int* out, std::uint32_t nv) {
+                                                            int* out, std::uint32_t nv) {
   return copy_rows(p, n, out, [nv](std::int32_t i) { return static_cast<std::uint32_t>(i) < nv; });
 }
 [[gnu::target_clones("avx2", "default")]] bool copy_faces64(const std::int64_t* p, std::ptrdiff_t n,
-                                                             int* out, std::uint64_t nv) {
+                                                            int* out, std::uint64_t nv) {
   return copy_rows(p, n, out, [nv](std::int64_t i) { return static_cast<std::uint64_t>(i) < nv; });
 }
 
@@ -145,10 +151,12 @@ template <class T>
   }
   return bad == 0;
 }
-[[gnu::target_clones("avx2", "default")]] bool copy_labels32(const std::int32_t* p, std::ptrdiff_t n, int* out) {
+[[gnu::target_clones("avx2", "default")]] bool copy_labels32(const std::int32_t* p,
+                                                             std::ptrdiff_t n, int* out) {
   return copy_face_labels(p, n, out);
 }
-[[gnu::target_clones("avx2", "default")]] bool copy_labels64(const std::int64_t* p, std::ptrdiff_t n, int* out) {
+[[gnu::target_clones("avx2", "default")]] bool copy_labels64(const std::int64_t* p,
+                                                             std::ptrdiff_t n, int* out) {
   return copy_face_labels(p, n, out);
 }
 
@@ -188,9 +196,12 @@ bool fast_copy(const py::array& v, const py::array& f, py::handle labels, Shape&
     if (!l || l.ndim() != 1 || l.shape(0) != nf) return false;
     s.labels.resize(nf);
     if (py::isinstance<py::array_t<std::int32_t>>(l) && l.strides(0) == sizeof(std::int32_t)) {
-      if (!copy_labels32(static_cast<const std::int32_t*>(l.data()), nf, s.labels.data())) return false;
-    } else if (py::isinstance<py::array_t<std::int64_t>>(l) && l.strides(0) == sizeof(std::int64_t)) {
-      if (!copy_labels64(static_cast<const std::int64_t*>(l.data()), nf, s.labels.data())) return false;
+      if (!copy_labels32(static_cast<const std::int32_t*>(l.data()), nf, s.labels.data()))
+        return false;
+    } else if (py::isinstance<py::array_t<std::int64_t>>(l) &&
+               l.strides(0) == sizeof(std::int64_t)) {
+      if (!copy_labels64(static_cast<const std::int64_t*>(l.data()), nf, s.labels.data()))
+        return false;
     } else {
       return false;
     }
@@ -208,7 +219,8 @@ Shape shape_from_arrays(const std::string& name, py::handle V, py::handle F, py:
   const py::array v = require_n_by_3(V, "V");
   const py::array f = require_n_by_3(F, "F");
   if (f.dtype().kind() != 'i' && f.dtype().kind() != 'u')
-    throw UsageError("F must hold integers (int32 or int64), got dtype " + std::string(py::str(f.dtype())));
+    throw UsageError("F must hold integers (int32 or int64), got dtype " +
+                     std::string(py::str(f.dtype())));
   if (v.dtype().kind() != 'f' && v.dtype().kind() != 'i' && v.dtype().kind() != 'u')
     throw UsageError("V must hold numbers, got dtype " + std::string(py::str(v.dtype())));
   if (components.is_none() && fast_copy(v, f, labels, s)) {
@@ -254,12 +266,18 @@ py::object to_python(const nlohmann::json& j) {
       for (const auto& x : j) l.append(to_python(x));
       return l;
     }
-    case nlohmann::json::value_t::string: return py::str(j.get_ref<const std::string&>());
-    case nlohmann::json::value_t::boolean: return py::bool_(j.get<bool>());
-    case nlohmann::json::value_t::number_integer: return py::int_(j.get<std::int64_t>());
-    case nlohmann::json::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
-    case nlohmann::json::value_t::number_float: return py::float_(j.get<double>());
-    default: return py::none();
+    case nlohmann::json::value_t::string:
+      return py::str(j.get_ref<const std::string&>());
+    case nlohmann::json::value_t::boolean:
+      return py::bool_(j.get<bool>());
+    case nlohmann::json::value_t::number_integer:
+      return py::int_(j.get<std::int64_t>());
+    case nlohmann::json::value_t::number_unsigned:
+      return py::int_(j.get<std::uint64_t>());
+    case nlohmann::json::value_t::number_float:
+      return py::float_(j.get<double>());
+    default:
+      return py::none();
   }
 }
 

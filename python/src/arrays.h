@@ -4,10 +4,10 @@
 #include <memory>
 #include <string>
 
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include "partsynth/core/shape.h"
 
@@ -25,16 +25,18 @@ py::capsule keep_alive(std::shared_ptr<T> owner) {
 /// A read-only NumPy view of a column-major Eigen matrix (n×k, Fortran order; a vector when
 /// `as_vector`), kept valid by `base`.
 template <class Scalar, int R, int C>
-py::array matrix_view(const Eigen::Matrix<Scalar, R, C>& m, py::handle base, bool as_vector = false) {
+py::array matrix_view(const Eigen::Matrix<Scalar, R, C>& m, py::handle base,
+                      bool as_vector = false) {
   py::array a;
   if (as_vector)
-    a = py::array_t<Scalar>({static_cast<py::ssize_t>(m.size())}, {static_cast<py::ssize_t>(sizeof(Scalar))},
-                            m.data(), base);
+    a = py::array_t<Scalar>({static_cast<py::ssize_t>(m.size())},
+                            {static_cast<py::ssize_t>(sizeof(Scalar))}, m.data(), base);
   else
-    a = py::array_t<Scalar>({static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())},
-                            {static_cast<py::ssize_t>(sizeof(Scalar)),
-                             static_cast<py::ssize_t>(sizeof(Scalar) * m.rows())},
-                            m.data(), base);
+    a = py::array_t<Scalar>(
+        {static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols())},
+        {static_cast<py::ssize_t>(sizeof(Scalar)),
+         static_cast<py::ssize_t>(sizeof(Scalar) * m.rows())},
+        m.data(), base);
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return a;
 }

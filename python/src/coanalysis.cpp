@@ -90,7 +90,8 @@ py::dict segment(DatabaseHandle& h, const std::string& method, const Count& segm
   });
   py::dict d;
   d["method"] = key.method;
-  d["segments"] = key.n_segments > 0 ? py::object(py::int_(key.n_segments)) : py::object(py::str("auto"));
+  d["segments"] =
+      key.n_segments > 0 ? py::object(py::int_(key.n_segments)) : py::object(py::str("auto"));
   d["computed"] = report.computed;
   d["reused"] = report.reused;
   d["notes"] = report.notes;
@@ -109,7 +110,8 @@ py::dict segmentation(DatabaseHandle& h, const std::optional<std::string>& key_t
     for (const auto& r : h.db.list_shapes()) names.push_back(r.name);
   }
   py::dict out;
-  for (size_t i = 0; i < segs.size(); ++i) out[py::str(names.at(i))] = py::array_t<int>(segs[i].size(), segs[i].data());
+  for (size_t i = 0; i < segs.size(); ++i)
+    out[py::str(names.at(i))] = py::array_t<int>(segs[i].size(), segs[i].data());
   return out;
 }
 
@@ -173,7 +175,8 @@ py::dict scores_dict(const SegmentationScores& x) {
   return d;
 }
 
-py::dict evaluate(DatabaseHandle& h, const fs::path& gt, const std::optional<fs::path>& label_names) {
+py::dict evaluate(DatabaseHandle& h, const fs::path& gt,
+                  const std::optional<fs::path>& label_names) {
   if (!fs::is_directory(gt)) throw InputError(gt.string(), "", "not a folder");
   py::dict d;
   d["ground_truth"] = gt.string();
@@ -204,7 +207,8 @@ py::dict evaluate(DatabaseHandle& h, const fs::path& gt, const std::optional<fs:
     if (c.shapes.empty()) throw UsageError(h.db.path().string() + ": the collection has no shapes");
     truth = read_ground_truth_labels(c.shapes, gt, label_names.value_or(fs::path()));
     std::vector<std::vector<int>> predicted;
-    for (const Shape& s : c.shapes) predicted.emplace_back(s.labels.data(), s.labels.data() + s.labels.size());
+    for (const Shape& s : c.shapes)
+      predicted.emplace_back(s.labels.data(), s.labels.data() + s.labels.size());
     acc = labeling_accuracy(collection_face_areas(c.shapes), predicted, truth.labels);
   }
   d["measure"] = "labeling accuracy";
@@ -212,9 +216,10 @@ py::dict evaluate(DatabaseHandle& h, const fs::path& gt, const std::optional<fs:
   py::dict matching, shapes;
   for (size_t p = 0; p < acc.matching.size(); ++p) {
     const std::string name = p < c.labels.names.size() ? c.labels.names[p] : std::to_string(p);
-    matching[py::str(name)] = acc.matching[p] >= 0
-                                  ? py::object(py::str(truth.names[static_cast<size_t>(acc.matching[p])]))
-                                  : py::object(py::none());
+    matching[py::str(name)] =
+        acc.matching[p] >= 0
+            ? py::object(py::str(truth.names[static_cast<size_t>(acc.matching[p])]))
+            : py::object(py::none());
   }
   for (size_t i = 0; i < c.shapes.size(); ++i) shapes[py::str(c.shapes[i].name)] = acc.per_shape[i];
   d["matching"] = matching;
@@ -237,8 +242,8 @@ void bind_coanalysis(py::module_& m) {
 cache, as `partsynth features`: {shape name: {feature name: #F float64 array}} (read-only views,
 no copy). weights: {name: w} over feature_names (missing = 1, 0 = skip the feature); "sc" holds
 the Shape Context cluster index. progress(stage, done, total) per shape.)doc");
-  db.def("segment", &segment, py::arg("method") = CoanalysisOptions().segmentation, py::arg("segments") = "auto",
-         py::arg("progress") = py::none(),
+  db.def("segment", &segment, py::arg("method") = CoanalysisOptions().segmentation,
+         py::arg("segments") = "auto", py::arg("progress") = py::none(),
          R"doc(Individual segmentation (thesis §4.2.2) of every shape, stored in the database, as
 `partsynth segment`: method one of segmentation_methods, segments a count or 'auto'. Returns
 {method, segments, computed, reused, notes}.)doc");

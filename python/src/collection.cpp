@@ -40,8 +40,7 @@ void drop_labels(Collection& c) {
 py::dict import_files(const fs::path& source, const fs::path& database,
                       const std::optional<fs::path>& label_names, bool no_labels,
                       const py::object& progress) {
-  if (no_labels && label_names)
-    throw UsageError("no_labels and label_names exclude each other");
+  if (no_labels && label_names) throw UsageError("no_labels and label_names exclude each other");
   ImportReport report;
   size_t shapes = 0;
   long faces = 0;
@@ -96,9 +95,10 @@ bool add_shape(DatabaseHandle& h, const Shape& shape,
 }
 
 py::dict sample_collection(const std::string& family_text, const fs::path& database, int count,
-               std::uint64_t seed, int resolution, const py::object& progress) {
+                           std::uint64_t seed, int resolution, const py::object& progress) {
   std::string names;
-  for (sample::Family f : sample::all_families()) names += (names.empty() ? "" : ", ") + sample::family_name(f);
+  for (sample::Family f : sample::all_families())
+    names += (names.empty() ? "" : ", ") + sample::family_name(f);
   const std::optional<sample::Family> family = sample::parse_family(family_text);
   if (!family) throw UsageError("unknown family '" + family_text + "' (expected " + names + ")");
   sample::SampleOptions o;
@@ -154,15 +154,17 @@ of range or a label below −1 raises InputError with the mesh readers' message
           "F", [](py::object self) { return matrix_view(self.cast<Shape&>().mesh.F, self); },
           "#F×3 int32 vertex indices, counter-clockwise seen from outside (read-only view).")
       .def_property_readonly(
-          "labels", [](py::object self) { return matrix_view(self.cast<Shape&>().labels, self, true); },
+          "labels",
+          [](py::object self) { return matrix_view(self.cast<Shape&>().labels, self, true); },
           "#F int32 label index per face, −1 = unlabeled (read-only view).")
       .def_property_readonly(
           "components",
           [](py::object self) { return matrix_view(self.cast<Shape&>().components, self, true); },
           "#F int32 source component (object / group / connected mesh) per face (read-only view).")
       .def_property_readonly("num_faces", &Shape::num_faces, "Number of faces.")
-      .def_property_readonly("num_vertices", [](const Shape& s) { return s.mesh.num_vertices(); },
-                             "Number of vertices.")
+      .def_property_readonly(
+          "num_vertices", [](const Shape& s) { return s.mesh.num_vertices(); },
+          "Number of vertices.")
       .def("__repr__", [](const Shape& s) {
         return "<partsynth.Shape '" + s.name + "': " + std::to_string(s.mesh.num_vertices()) +
                " vertices, " + std::to_string(s.num_faces()) + " faces>";
@@ -192,7 +194,8 @@ thread-safe).
             py::array_t<float> a({static_cast<py::ssize_t>(l.size()), py::ssize_t{3}});
             auto w = a.mutable_unchecked<2>();
             for (int i = 0; i < l.size(); ++i)
-              for (int k = 0; k < 3; ++k) w(i, k) = l.colors[static_cast<size_t>(i)][static_cast<size_t>(k)];
+              for (int k = 0; k < 3; ++k)
+                w(i, k) = l.colors[static_cast<size_t>(i)][static_cast<size_t>(k)];
             return a;
           },
           "#labels×3 float32 RGB colors in [0, 1].")
@@ -286,11 +289,12 @@ Raises InputError for a bad name or a label out of range (the import's messages)
             DbLock lock(h);
             h.db.remove_shape(name);
           },
-          py::arg("name"), "Remove the shape and its stage results. Raises UsageError when missing.")
+          py::arg("name"),
+          "Remove the shape and its stage results. Raises UsageError when missing.")
       .def("__repr__", [](DatabaseHandle& h) {
         DbLock lock(h);
-        return "<partsynth.Database '" + h.db.path().string() + "': " +
-               std::to_string(h.db.list_shapes().size()) + " shapes>";
+        return "<partsynth.Database '" + h.db.path().string() +
+               "': " + std::to_string(h.db.list_shapes().size()) + " shapes>";
       });
 
   m.def(
@@ -306,8 +310,10 @@ Raises InputError for a bad name or a label out of range (the import's messages)
       },
       py::arg("path"),
       "Create an empty collection database at path, or open it when it exists (as open()).");
-  m.def("sample", &sample_collection, py::arg("family"), py::arg("database"), py::arg("count") = sample::SampleOptions().count,
-        py::arg("seed") = sample::SampleOptions().seed, py::arg("resolution") = sample::SampleOptions().resolution,
+  m.def("sample", &sample_collection, py::arg("family"), py::arg("database"),
+        py::arg("count") = sample::SampleOptions().count,
+        py::arg("seed") = sample::SampleOptions().seed,
+        py::arg("resolution") = sample::SampleOptions().resolution,
         py::arg("progress") = py::none(),
         R"doc(Generate a built-in sample collection (chairs, vases, candelabra, airplanes;
 docs/SAMPLE.md) straight into the database file, labeled (as `partsynth sample` + `import`, but

@@ -28,7 +28,8 @@ PyObject* new_type(py::module_& m, const char* name, py::tuple bases, const char
 
 /// Raise `type` with `message`; for InputError also set file, element and problem.
 void raise(PyObject* type, const char* message, const InputError* input = nullptr) {
-  py::object instance = py::reinterpret_steal<py::object>(PyObject_CallFunction(type, "s", message));
+  py::object instance =
+      py::reinterpret_steal<py::object>(PyObject_CallFunction(type, "s", message));
   if (!instance) return;  // the call raised: that error stands
   if (input) {
     instance.attr("file") = input->file();

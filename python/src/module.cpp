@@ -7,8 +7,9 @@
 #include "partsynth/core/progress.h"
 
 PYBIND11_MODULE(_partsynth, m) {
-  m.doc() = "partsynth: co-analysis, parameterization, exploration and synthesis of 3D shape "
-            "collections (see docs/PYTHON.md).";
+  m.doc() =
+      "partsynth: co-analysis, parameterization, exploration and synthesis of 3D shape "
+      "collections (see docs/PYTHON.md).";
   m.attr("__version__") = PARTSYNTH_VERSION;
   // Progress goes to the callbacks, never as bars on the terminal of a Python program.
   partsynth::set_progress_enabled(false);

@@ -13,7 +13,8 @@ namespace {
 namespace py = pybind11;
 
 /// Every key of `options` is one of `known` (else UsageError listing them).
-void check_names(const py::dict& options, const std::set<std::string>& known, const std::string& what) {
+void check_names(const py::dict& options, const std::set<std::string>& known,
+                 const std::string& what) {
   for (const auto& [k, v] : options) {
     const std::string name = py::str(k);
     if (known.count(name)) continue;
@@ -38,7 +39,8 @@ std::optional<T> get(const py::dict& options, const char* name) {
 }  // namespace
 
 FeatureOptions feature_options(const std::optional<std::map<std::string, double>>& weights,
-                               const std::map<std::string, double>& defaults, const std::string& up) {
+                               const std::map<std::string, double>& defaults,
+                               const std::string& up) {
   FeatureOptions o;
   o.weights = defaults;
   if (weights)
@@ -49,8 +51,8 @@ FeatureOptions feature_options(const std::optional<std::map<std::string, double>
 
 CoanalysisOptions coanalysis_options(const py::dict& options) {
   check_names(options,
-              {"segment", "segments", "cluster", "clusters", "refine",
-               "smoothness", "iterations", "weights", "up", "keep_names"},
+              {"segment", "segments", "cluster", "clusters", "refine", "smoothness", "iterations",
+               "weights", "up", "keep_names"},
               "coanalysis");
   CoanalysisOptions o;
   if (const auto v = get<std::string>(options, "segment")) o.segmentation = *v;
@@ -60,12 +62,14 @@ CoanalysisOptions coanalysis_options(const py::dict& options) {
     const py::object c = options["clusters"];
     if (py::isinstance<py::str>(c)) {
       if (c.cast<std::string>() != "auto")
-        throw UsageError("clusters: expected a count >= 1 or 'auto', got '" + c.cast<std::string>() + "'");
+        throw UsageError("clusters: expected a count >= 1 or 'auto', got '" +
+                         c.cast<std::string>() + "'");
       o.auto_clusters = true;
     } else {
       const int k = *get<int>(options, "clusters");
       if (k < 1)
-        throw UsageError("clusters: expected a count >= 1 or 'auto', got '" + std::to_string(k) + "'");
+        throw UsageError("clusters: expected a count >= 1 or 'auto', got '" + std::to_string(k) +
+                         "'");
       o.clusters = k;
     }
   }
@@ -73,9 +77,9 @@ CoanalysisOptions coanalysis_options(const py::dict& options) {
   if (const auto v = get<double>(options, "smoothness")) o.refinement.smoothness.smoothness = *v;
   if (const auto v = get<int>(options, "iterations")) o.refinement.iterations = *v;
   const std::string up = get<std::string>(options, "up").value_or("y");
-  o.features.weights =
-      feature_options(get<std::map<std::string, double>>(options, "weights"),
-                      coanalysis_feature_weights(), up).weights;
+  o.features.weights = feature_options(get<std::map<std::string, double>>(options, "weights"),
+                                       coanalysis_feature_weights(), up)
+                           .weights;
   o.features.up = parse_up_axis(up);
   if (const auto v = get<bool>(options, "keep_names")) o.keep_names = *v;
   return o;

@@ -16,7 +16,8 @@ namespace partsynth::python {
 
 /// Feature options with `weights` laid over `defaults` and the up axis ("y", "-z", …).
 FeatureOptions feature_options(const std::optional<std::map<std::string, double>>& weights,
-                               const std::map<std::string, double>& defaults, const std::string& up);
+                               const std::map<std::string, double>& defaults,
+                               const std::string& up);
 
 /// CoanalysisOptions from {segment, segments, cluster, clusters (a count or "auto"),
 /// refine, smoothness, iterations, weights, up, keep_names}; a missing or None

@@ -126,7 +126,8 @@ std::vector<std::string> shapes_to_compute(DatabaseHandle& h, const std::string&
     py::gil_scoped_release release;
     std::lock_guard<std::mutex> lock(h.mutex);
     for (const auto& row : h.db.list_shapes())
-      if (!read_cached_features(h.db, row.name, h.db.geometry_hash(row.name), row.num_faces, o.features))
+      if (!read_cached_features(h.db, row.name, h.db.geometry_hash(row.name), row.num_faces,
+                                o.features))
         out.push_back(row.name);
     return out;
   }
@@ -140,7 +141,8 @@ std::vector<std::string> shapes_to_compute(DatabaseHandle& h, const std::string&
 }
 
 /// A features dict of shape_features back into FaceFeatures and the preparation report.
-FaceFeatures features_from_dict(const std::string& name, const py::dict& d, PreparationReport& prep) {
+FaceFeatures features_from_dict(const std::string& name, const py::dict& d,
+                                PreparationReport& prep) {
   FaceFeatures f;
   try {
     f.names = d["names"].cast<std::vector<std::string>>();
@@ -176,23 +178,30 @@ int store_shape_results(DatabaseHandle& h, const std::string& stage, const py::d
     it.name = py::str(k);
     if (stage == "features") {
       if (!py::isinstance<py::dict>(v)) throw InputError(it.name, "features", "expected a dict");
-      it.features = features_from_dict(it.name, py::reinterpret_borrow<py::dict>(v), it.preparation);
+      it.features =
+          features_from_dict(it.name, py::reinterpret_borrow<py::dict>(v), it.preparation);
     } else if (stage == "segmentation") {
-      py::handle seg = py::isinstance<py::dict>(v) ? py::handle(py::reinterpret_borrow<py::dict>(v)["segments"]) : v;
+      py::handle seg = py::isinstance<py::dict>(v)
+                           ? py::handle(py::reinterpret_borrow<py::dict>(v)["segments"])
+                           : v;
       const py::array a = py::array::ensure(seg);
-      if (!a || a.ndim() != 1) throw InputError(it.name, "segmentation", "expected a 1-D array of segment ids");
+      if (!a || a.ndim() != 1)
+        throw InputError(it.name, "segmentation", "expected a 1-D array of segment ids");
       const Eigen::VectorXi ids = face_vector(a, a.shape(0), it.name + ": segments");
       it.segments.assign(ids.data(), ids.data() + ids.size());
     } else {
-      if (!py::isinstance<py::bytes>(v)) throw InputError(it.name, "analysis result", "expected bytes");
+      if (!py::isinstance<py::bytes>(v))
+        throw InputError(it.name, "analysis result", "expected bytes");
       it.blob = v.cast<std::string>();
     }
     items.push_back(std::move(it));
   }
   CoanalysisOptions co;
   AnalysisOptions ao;
-  if (stage == "analysis") ao = analysis_options(options);
-  else co = coanalysis_options(options);
+  if (stage == "analysis")
+    ao = analysis_options(options);
+  else
+    co = coanalysis_options(options);
   const std::optional<SegmentationKey> key =
       stage == "segmentation" ? std::optional(segmentation_key(co)) : std::nullopt;
   py::gil_scoped_release release;

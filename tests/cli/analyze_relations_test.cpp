@@ -10,9 +10,9 @@
 #include "test_data.h"
 
 namespace fs = std::filesystem;
+using partsynth::testing::q;
 using partsynth::testing::run_cli;
 using partsynth::testing::scratch_dir;
-using partsynth::testing::q;
 
 namespace {
 
@@ -27,7 +27,8 @@ const nlohmann::json* find_relation(const nlohmann::json& j, const std::string& 
 TEST(CliAnalyze, SampleChairsAnalyzeRelationsPlotAndCache) {
   const fs::path dir = scratch_dir();
   const fs::path db = dir / "c.psdb";
-  ASSERT_EQ(run_cli("sample --family chairs --count 30 -o " + q(dir / "c") + " -q", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("sample --family chairs --count 30 -o " + q(dir / "c") + " -q", dir).exit_code,
+            0);
   ASSERT_EQ(run_cli("import " + q(dir / "c") + " -o " + q(db) + " -q", dir).exit_code, 0);
   // Relations before analysis: a usage error that says what to do.
   auto early = run_cli("relations " + q(db), dir);
@@ -109,8 +110,10 @@ TEST(CliAnalyze, RealChairsListBackSeatAndLegsSeat) {
 
 TEST(CliAnalyze, BadOptionsAreUsageErrors) {
   const fs::path dir = scratch_dir();
-  ASSERT_EQ(run_cli("sample --family vases --count 3 -o " + q(dir / "v") + " -q", dir).exit_code, 0);
-  ASSERT_EQ(run_cli("import " + q(dir / "v") + " -o " + q(dir / "v.psdb") + " -q", dir).exit_code, 0);
+  ASSERT_EQ(run_cli("sample --family vases --count 3 -o " + q(dir / "v") + " -q", dir).exit_code,
+            0);
+  ASSERT_EQ(run_cli("import " + q(dir / "v") + " -o " + q(dir / "v.psdb") + " -q", dir).exit_code,
+            0);
   auto up = run_cli("analyze " + q(dir / "v.psdb") + " --up w", dir);
   EXPECT_EQ(up.exit_code, 2);
   EXPECT_NE(up.err.find("--up"), std::string::npos);

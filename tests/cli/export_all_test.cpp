@@ -50,12 +50,19 @@ nlohmann::json glb_json(const fs::path& p) {
 
 TEST(CliExportAll, EveryFormatImportsBackToAnEqualCollection) {
   const fs::path dir = scratch_dir();
-  ASSERT_EQ(run_cli("--quiet sample --family chairs --count 4 --resolution 8 -o " + q(dir / "chairs"), dir).exit_code, 0);
-  ASSERT_EQ(run_cli("--quiet import " + q(dir / "chairs") + " -o " + q(dir / "a.psdb"), dir).exit_code, 0);
+  ASSERT_EQ(
+      run_cli("--quiet sample --family chairs --count 4 --resolution 8 -o " + q(dir / "chairs"),
+              dir)
+          .exit_code,
+      0);
+  ASSERT_EQ(
+      run_cli("--quiet import " + q(dir / "chairs") + " -o " + q(dir / "a.psdb"), dir).exit_code,
+      0);
   for (const char* format : {"off", "obj", "ply", "glb"}) {
     SCOPED_TRACE(format);
     const fs::path out = dir / (std::string("out-") + format);
-    auto e = run_cli("--quiet export " + q(dir / "a.psdb") + " --all -o " + q(out) + " --format " + format, dir);
+    auto e = run_cli(
+        "--quiet export " + q(dir / "a.psdb") + " --all -o " + q(out) + " --format " + format, dir);
     ASSERT_EQ(e.exit_code, 0) << e.err;
     EXPECT_NE(e.out.find("(4 shapes"), std::string::npos) << e.out;
     EXPECT_TRUE(fs::is_regular_file(out / "labels.csv"));
@@ -67,19 +74,32 @@ TEST(CliExportAll, EveryFormatImportsBackToAnEqualCollection) {
     const std::string f = format;
     expect_equal_databases(dir / "a.psdb", db, f == "glb" ? 1e-6 : f == "obj" ? 1e-15 : 0.0);
     // The folder exists now: a second export needs --force.
-    EXPECT_EQ(run_cli("--quiet export " + q(dir / "a.psdb") + " --all -o " + q(out), dir).exit_code, 2);
+    EXPECT_EQ(run_cli("--quiet export " + q(dir / "a.psdb") + " --all -o " + q(out), dir).exit_code,
+              2);
   }
   // One shape as OFF: the .seg goes beside it.
-  ASSERT_EQ(run_cli("--quiet export " + q(dir / "a.psdb") + " --shape chairs_0001 -o " + q(dir / "one.off"), dir).exit_code, 0);
+  ASSERT_EQ(run_cli("--quiet export " + q(dir / "a.psdb") + " --shape chairs_0001 -o " +
+                        q(dir / "one.off"),
+                    dir)
+                .exit_code,
+            0);
   EXPECT_TRUE(fs::is_regular_file(dir / "one.seg"));
 }
 
 TEST(CliExportAll, GlbProvenanceExtras) {
   const fs::path dir = scratch_dir();
-  ASSERT_EQ(run_cli("--quiet sample --family chairs --count 6 --resolution 8 -o " + q(dir / "c"), dir).exit_code, 0);
-  ASSERT_EQ(run_cli("--quiet import " + q(dir / "c") + " -o " + q(dir / "c.psdb"), dir).exit_code, 0);
+  ASSERT_EQ(
+      run_cli("--quiet sample --family chairs --count 6 --resolution 8 -o " + q(dir / "c"), dir)
+          .exit_code,
+      0);
+  ASSERT_EQ(run_cli("--quiet import " + q(dir / "c") + " -o " + q(dir / "c.psdb"), dir).exit_code,
+            0);
   ASSERT_EQ(run_cli("--quiet analyze " + q(dir / "c.psdb"), dir).exit_code, 0);
-  ASSERT_EQ(run_cli("--quiet export " + q(dir / "c.psdb") + " --shape chairs_0002 -o " + q(dir / "x.glb"), dir).exit_code, 0);
+  ASSERT_EQ(
+      run_cli("--quiet export " + q(dir / "c.psdb") + " --shape chairs_0002 -o " + q(dir / "x.glb"),
+              dir)
+          .exit_code,
+      0);
   const nlohmann::json j = glb_json(dir / "x.glb");
   const nlohmann::json& p = j["scenes"][0]["extras"]["partsynth_export"];
   EXPECT_EQ(p["partsynth_version"], "0.1.0");
@@ -96,22 +116,28 @@ TEST(CliExportAll, GlbProvenanceExtras) {
   EXPECT_NE(options.find("standardized="), std::string::npos) << options;
   EXPECT_NE(options.find("min_variance="), std::string::npos) << options;
   // --all --format glb writes the same extras into every file.
-  ASSERT_EQ(run_cli("--quiet export " + q(dir / "c.psdb") + " --all --format glb -o " + q(dir / "all"), dir).exit_code, 0);
-  EXPECT_EQ(glb_json(dir / "all" / "shapes" / "chairs_0005.glb")["scenes"][0]["extras"]
-                    ["partsynth_export"]["shape"],
+  ASSERT_EQ(
+      run_cli("--quiet export " + q(dir / "c.psdb") + " --all --format glb -o " + q(dir / "all"),
+              dir)
+          .exit_code,
+      0);
+  EXPECT_EQ(glb_json(dir / "all" / "shapes" /
+                     "chairs_0005.glb")["scenes"][0]["extras"]["partsynth_export"]["shape"],
             "chairs_0005");
 }
 
 TEST(CliImportFormats, OptionsOfOtherFormatsAreUsageErrors) {
   const fs::path dir = scratch_dir();
   fs::create_directories(dir / "in");
-  for (const char* args : {"--format partnet --level 1 --labels x.csv", "--format shapenet --meshes m",
-                           "--format folder --level 2", "--format stl", "--format partnet --labels-from color",
-                           "--labels-from texture"}) {
+  for (const char* args :
+       {"--format partnet --level 1 --labels x.csv", "--format shapenet --meshes m",
+        "--format folder --level 2", "--format stl", "--format partnet --labels-from color",
+        "--labels-from texture"}) {
     auto r = run_cli("import " + q(dir / "in") + " -o " + q(dir / "x.psdb") + " " + args, dir);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
   }
-  auto r = run_cli("import " + q(dir / "in") + " -o " + q(dir / "x.psdb") + " --format shapenet-part", dir);
+  auto r = run_cli(
+      "import " + q(dir / "in") + " -o " + q(dir / "x.psdb") + " --format shapenet-part", dir);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("--meshes"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "x.psdb"));
@@ -120,13 +146,17 @@ TEST(CliImportFormats, OptionsOfOtherFormatsAreUsageErrors) {
 TEST(CliImportFormats, StlFolderAndColourLabels) {
   const fs::path dir = scratch_dir();
   fs::create_directories(dir / "stl");
-  std::ofstream(dir / "stl" / "tri.stl") << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
-                                            "vertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
-  auto r = run_cli("--quiet import " + q(dir / "stl") + " -o " + q(dir / "s.psdb") + " --json", dir);
+  std::ofstream(dir / "stl" / "tri.stl")
+      << "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+         "vertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
+  auto r =
+      run_cli("--quiet import " + q(dir / "stl") + " -o " + q(dir / "s.psdb") + " --json", dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["faces"], 1);
   // Colour-coded labels need colours: a clear input error, no database.
-  auto c = run_cli("--quiet import " + q(dir / "stl") + " -o " + q(dir / "c.psdb") + " --labels-from color", dir);
+  auto c = run_cli(
+      "--quiet import " + q(dir / "stl") + " -o " + q(dir / "c.psdb") + " --labels-from color",
+      dir);
   EXPECT_EQ(c.exit_code, 3) << c.err;
   EXPECT_NE(c.err.find("tri.stl: --labels-from color: the file has no vertex or face colours"),
             std::string::npos)

@@ -10,9 +10,9 @@
 #include "test_meshes.h"
 
 namespace fs = std::filesystem;
+using partsynth::testing::q;
 using partsynth::testing::run_cli;
 using partsynth::testing::scratch_dir;
-using partsynth::testing::q;
 
 TEST(CliImport, RealCosegChairsThroughLabelCsv) {
   const fs::path chairs = partsynth::testing::datasets_dir() / "coseg-chairs";
@@ -48,8 +48,8 @@ TEST(CliImport, RealCosegChairsThroughLabelCsv) {
 
 TEST(CliSample, SampleImportInfoExportRoundTrip) {
   const fs::path dir = scratch_dir();
-  auto s = run_cli("sample --family vases --count 12 --seed 7 -o " + q(dir / "vases") + " --quiet",
-                   dir);
+  auto s =
+      run_cli("sample --family vases --count 12 --seed 7 -o " + q(dir / "vases") + " --quiet", dir);
   ASSERT_EQ(s.exit_code, 0) << s.err;
   EXPECT_TRUE(fs::exists(dir / "vases" / "manifest.json"));
   auto imp = run_cli("import " + q(dir / "vases") + " -o " + q(dir / "v.psdb") + " --quiet", dir);
@@ -104,7 +104,7 @@ TEST(CliErrors, EveryBadInputCaseExitsThreeNamesTheProblemAndWritesNothing) {
     const char* name;
     const char* mesh_file;
     const char* mesh;
-    const char* seg;  // nullptr: no label file
+    const char* seg;     // nullptr: no label file
     const char* expect;  // a piece of the message
   };
   const Case cases[] = {
@@ -171,10 +171,12 @@ TEST(CliInfo, PartsPerLabelAreCountedAfterMerging) {
   using partsynth::testing::box_mesh;
   const fs::path dir = scratch_dir();
   write_off_with_seg(dir / "c", "1",
-                     {{box_mesh({0, 0.5, 0}, {0.5, 0.5, 0.5}), 0},        // two interpenetrating
-                      {box_mesh({0.3, 0.8, 0.3}, {0.5, 0.5, 0.5}), 0},    // boxes of label 0
-                      {box_mesh({0, 1.6, 0}, {1.0, 0.1, 1.0}), 1}});      // and a slab on top
-  ASSERT_EQ(run_cli("import " + q(dir / "c") + " -o " + q(dir / "c.psdb") + " --quiet", dir).exit_code, 0);
+                     {{box_mesh({0, 0.5, 0}, {0.5, 0.5, 0.5}), 0},      // two interpenetrating
+                      {box_mesh({0.3, 0.8, 0.3}, {0.5, 0.5, 0.5}), 0},  // boxes of label 0
+                      {box_mesh({0, 1.6, 0}, {1.0, 0.1, 1.0}), 1}});    // and a slab on top
+  ASSERT_EQ(
+      run_cli("import " + q(dir / "c") + " -o " + q(dir / "c.psdb") + " --quiet", dir).exit_code,
+      0);
   auto parts_of = [&](const std::string& label) {
     auto r = run_cli("info " + q(dir / "c.psdb") + " --json --shapes", dir);
     EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -198,8 +200,10 @@ TEST(CliInfo, PartsPerLabelAreCountedAfterMerging) {
 // `import --no-labels`: every face unlabeled although gt/*.seg is there (for `coanalyze`).
 TEST(CliImport, NoLabelsImportsEveryFaceUnlabeled) {
   const fs::path dir = scratch_dir();
-  ASSERT_EQ(run_cli("sample --family vases --count 3 -o " + q(dir / "v") + " --quiet", dir).exit_code, 0);
-  auto imp = run_cli("import " + q(dir / "v") + " -o " + q(dir / "v.psdb") + " --no-labels --quiet", dir);
+  ASSERT_EQ(
+      run_cli("sample --family vases --count 3 -o " + q(dir / "v") + " --quiet", dir).exit_code, 0);
+  auto imp =
+      run_cli("import " + q(dir / "v") + " -o " + q(dir / "v.psdb") + " --no-labels --quiet", dir);
   ASSERT_EQ(imp.exit_code, 0) << imp.err;
   auto info = run_cli("info " + q(dir / "v.psdb") + " --json", dir);
   ASSERT_EQ(info.exit_code, 0) << info.err;
@@ -208,9 +212,16 @@ TEST(CliImport, NoLabelsImportsEveryFaceUnlabeled) {
   EXPECT_GT(j["faces"].get<long>(), 0);
   EXPECT_EQ(j["unlabeled_faces"], j["faces"]);
   // Without the flag the same folder imports labeled.
-  ASSERT_EQ(run_cli("import " + q(dir / "v") + " -o " + q(dir / "l.psdb") + " --quiet", dir).exit_code, 0);
-  EXPECT_EQ(nlohmann::json::parse(run_cli("info " + q(dir / "l.psdb") + " --json", dir).out)["unlabeled_faces"], 0);
+  ASSERT_EQ(
+      run_cli("import " + q(dir / "v") + " -o " + q(dir / "l.psdb") + " --quiet", dir).exit_code,
+      0);
+  EXPECT_EQ(nlohmann::json::parse(
+                run_cli("info " + q(dir / "l.psdb") + " --json", dir).out)["unlabeled_faces"],
+            0);
   // --no-labels with --label-names is a usage error.
   EXPECT_EQ(run_cli("import " + q(dir / "v") + " -o " + q(dir / "x.psdb") +
-                        " --no-labels --label-names " + q(dir / "none.csv"), dir).exit_code, 2);
+                        " --no-labels --label-names " + q(dir / "none.csv"),
+                    dir)
+                .exit_code,
+            2);
 }

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "../io/io_test_util.h"
 #include "partsynth/core/collection.h"
 #include "partsynth/sample/generate.h"
-#include "../io/io_test_util.h"
 #include "test_data.h"
 
 namespace partsynth::testing {
@@ -42,8 +42,8 @@ inline std::string component_obj(const Shape& s, int c) {
       if (i < 0) {
         i = ++n;
         const auto p = s.mesh.V.row(s.mesh.F(face, k));
-        v += "v " + std::to_string(p[0]) + " " + std::to_string(p[1]) + " " +
-             std::to_string(p[2]) + "\n";
+        v += "v " + std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) +
+             "\n";
       }
       f += " " + std::to_string(i);
     }

@@ -58,8 +58,11 @@ TEST(ShapeNetImport, NothingFoundOrUnknownTaxonomyIsAnError) {
   testing::expect_input_error([&] { list_shapenet(dir); }, dir.string(), "",
                               "no ShapeNetCore models found");
   testing::write_shapenet(dir / "core", testing::small_chairs(1), "03001627");
-  testing::expect_input_error([&] { list_shapenet(dir / "core", {"03001627", "02691156"}); },
-                              "core", "taxonomy id 02691156", "no models of this synset");
+  testing::expect_input_error(
+      [&] {
+        list_shapenet(dir / "core", {"03001627", "02691156"});
+      },
+      "core", "taxonomy id 02691156", "no models of this synset");
 }
 
 TEST(ShapeNetPartImport, PointLabelsOntoFaces) {
@@ -87,7 +90,8 @@ TEST(ShapeNetPartImport, PointLabelsOntoFaces) {
       EXPECT_EQ(got.name, testing::model_id(i));
       EXPECT_EQ(got.components, src.components);
       for (int f = 0; f < got.num_faces(); ++f)  // label k+1 of the points = the face's label k
-        ASSERT_EQ(c.labels.names[static_cast<size_t>(got.labels[f])], std::to_string(src.labels[f] + 1))
+        ASSERT_EQ(c.labels.names[static_cast<size_t>(got.labels[f])],
+                  std::to_string(src.labels[f] + 1))
             << "shape " << i << " face " << f;
     }
     // Every sample of every face has a point of its own: no face is ambiguous or far.
@@ -134,7 +138,9 @@ TEST(ShapeNetPartImport, AmbiguousFacesAreCounted) {
   EXPECT_EQ(transfer_point_labels(m, shifted, labels, 0.5).far, 2);
   // Bounding-box alignment undoes a scale and shift of the points.
   const Eigen::MatrixXd aligned = align_to_bounding_box((points * 3.0).array() + 5.0, m);
-  EXPECT_LE((aligned.leftCols(2) - align_to_bounding_box(points, m).leftCols(2)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LE(
+      (aligned.leftCols(2) - align_to_bounding_box(points, m).leftCols(2)).cwiseAbs().maxCoeff(),
+      1e-12);
 }
 
 TEST(ShapeNetPartImport, MalformedCasesNameTheFile) {
@@ -147,16 +153,18 @@ TEST(ShapeNetPartImport, MalformedCasesNameTheFile) {
   write_text(points, pts);
   ShapeNetPartOptions o;
   o.meshes = dir / "core";
-  testing::expect_input_error([&] { read_shapenet_part(dir / "part", o); }, points.string(), "",
-                              "a point file without labels: points_label/" + testing::model_id(0) +
-                                  ".seg is missing");
-  write_text(dir / "part" / "03001627" / "points_label" / (testing::model_id(0) + ".seg"), "1\n2\n");
+  testing::expect_input_error(
+      [&] { read_shapenet_part(dir / "part", o); }, points.string(), "",
+      "a point file without labels: points_label/" + testing::model_id(0) + ".seg is missing");
+  write_text(dir / "part" / "03001627" / "points_label" / (testing::model_id(0) + ".seg"),
+             "1\n2\n");
   testing::expect_input_error([&] { read_shapenet_part(dir / "part", o); }, ".seg", "",
                               "has 2 labels but");
   write_text(dir / "normal" / "03001627" / (testing::model_id(0) + ".txt"), "0 0 0\n");
-  testing::expect_input_error([&] { read_shapenet_part(dir / "normal", o); }, ".txt", "line 1",
-                              "expected 7 columns x y z nx ny nz label, got 3 (a point file without "
-                              "labels?)");
+  testing::expect_input_error(
+      [&] { read_shapenet_part(dir / "normal", o); }, ".txt", "line 1",
+      "expected 7 columns x y z nx ny nz label, got 3 (a point file without "
+      "labels?)");
   write_text(dir / "other" / "03001627" / "ffff.txt", "0 0 0 0 1 0 1\n");
   testing::expect_input_error([&] { read_shapenet_part(dir / "other", o); }, "ffff.txt", "",
                               "no ShapeNetCore mesh for model ffff of synset 03001627");

@@ -16,7 +16,9 @@ namespace {
 
 /// The child did not finish normally: killed by SIGFPE, or (under AddressSanitizer, which
 /// catches SIGFPE to report it) aborted with a report.
-[[maybe_unused]] bool did_not_finish(int status) { return !(WIFEXITED(status) && WEXITSTATUS(status) == 0); }
+[[maybe_unused]] bool did_not_finish(int status) {
+  return !(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+}
 
 }  // namespace
 

@@ -21,9 +21,9 @@ TestMesh strip_mesh() {
   TestMesh m;
   m.V.resize(12, 3);
   m.V << 0, 0, 0, 1, 0, 0, 0, 1, 0,  // triangle 0
-      5, 0, 0, 5, 2, 0, 5, 0, 2,      // triangle 1 (in the plane x = 5)
-      0, 0, 1, 1, 0, 1, 2, 0, 1,      // strip bottom row (y = 0, z = 1)
-      0, 1, 1, 1, 1, 1, 2, 1, 1;      // strip top row
+      5, 0, 0, 5, 2, 0, 5, 0, 2,     // triangle 1 (in the plane x = 5)
+      0, 0, 1, 1, 0, 1, 2, 0, 1,     // strip bottom row (y = 0, z = 1)
+      0, 1, 1, 1, 1, 1, 2, 1, 1;     // strip top row
   m.F.resize(6, 3);
   m.F << 0, 1, 2, 3, 4, 5, 6, 7, 10, 6, 10, 9, 7, 8, 11, 7, 11, 10;
   return m;
@@ -40,7 +40,8 @@ TEST(MeshMeasures, AreasNormalsCentroidsDiagonal) {
   const Eigen::MatrixXd N = face_normals(m.V, m.F);
   EXPECT_NEAR((N.row(0) - Eigen::RowVector3d(0, 0, 1)).norm(), 0.0, 1e-15);
   EXPECT_NEAR((N.row(1) - Eigen::RowVector3d(1, 0, 0)).norm(), 0.0, 1e-15);
-  for (int f = 2; f < 6; ++f) EXPECT_NEAR((N.row(f) - Eigen::RowVector3d(0, 0, 1)).norm(), 0.0, 1e-15);
+  for (int f = 2; f < 6; ++f)
+    EXPECT_NEAR((N.row(f) - Eigen::RowVector3d(0, 0, 1)).norm(), 0.0, 1e-15);
   const Eigen::MatrixXd C = face_centroids(m.V, m.F);
   EXPECT_NEAR((C.row(1) - Eigen::RowVector3d(5, 2.0 / 3, 2.0 / 3)).norm(), 0.0, 1e-15);
   EXPECT_NEAR(bounding_box_diagonal(m.V), std::sqrt(25.0 + 4.0 + 4.0), 1e-15);

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "partsynth/core/error.h"
 
@@ -68,7 +68,8 @@ TEST(ObbOverlap, OnlyAFaceAxisOfTheSecondBoxSeparates) {
   // b: unit cube turned 45° about z at (2.3, 2.3, 0). On a's x and y axes b reaches down to
   // 2.3 − √2 < 1 (overlap); b's first axis (1,1,0)/√2 separates: 2.3·√2 > √2 + 1.
   const Obb a = unit_cube();
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Obb b = make_box(Eigen::Vector3d(2.3, 2.3, 0), R, Eigen::Vector3d::Ones());
   for (int k = 0; k < 3; ++k) EXPECT_FALSE(separated_on(a, b, a.axes.col(k)));
   EXPECT_TRUE(separated_on(a, b, R.col(0)));
@@ -96,7 +97,7 @@ TEST(ObbOverlap, OnlyAnEdgeEdgeAxisSeparates) {
 TEST(ObbOverlap, TouchingBoxesAndMargin) {
   const Obb a = unit_cube();
   EXPECT_TRUE(obbs_overlap(a, unit_cube(Eigen::Vector3d(2, 0, 0))));  // face contact counts
-  const Obb b = unit_cube(Eigen::Vector3d(2.01, 0, 0));                // gap 0.01
+  const Obb b = unit_cube(Eigen::Vector3d(2.01, 0, 0));               // gap 0.01
   EXPECT_FALSE(obbs_overlap(a, b));
   EXPECT_EQ(obb_separating_axis(a, b), 0);
   EXPECT_FALSE(obbs_overlap(a, b, 0.004));  // grows the gap by 2·0.004 only
@@ -108,8 +109,10 @@ TEST(ObbOverlap, NearlyParallelBoxesDoNotSeparateByRounding) {
   const Obb a = make_box(Eigen::Vector3d(0, 0, 0), Eigen::Matrix3d::Identity(),
                          Eigen::Vector3d(5, 1, 0));  // flat box
   for (double ang : {1e-15, 1e-12, 1e-9}) {
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(ang, Eigen::Vector3d(1, 1, 1).normalized()).toRotationMatrix();
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(ang, Eigen::Vector3d(1, 1, 1).normalized()).toRotationMatrix();
     EXPECT_TRUE(obbs_overlap(a, make_box(Eigen::Vector3d(9.9, 0, 0), R, Eigen::Vector3d(5, 1, 0))));
-    EXPECT_FALSE(obbs_overlap(a, make_box(Eigen::Vector3d(10.1, 0, 0), R, Eigen::Vector3d(5, 1, 0))));
+    EXPECT_FALSE(
+        obbs_overlap(a, make_box(Eigen::Vector3d(10.1, 0, 0), R, Eigen::Vector3d(5, 1, 0))));
   }
 }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "geometry_test_meshes.h"
 #include "partsynth/core/error.h"
@@ -76,7 +76,8 @@ TEST(Obb, FromFacesUsesOnlyThoseFacesVertices) {
 
 TEST(Obb, BestAlignedAxis) {
   const Eigen::Matrix3d R = generic_rotation();
-  const Obb box = obb_from_points(box_corners(Eigen::Vector3d::Zero(), R, Eigen::Vector3d(3, 2, 1)));
+  const Obb box =
+      obb_from_points(box_corners(Eigen::Vector3d::Zero(), R, Eigen::Vector3d(3, 2, 1)));
   EXPECT_EQ(box.best_aligned_axis(R.col(2) + 0.1 * R.col(0)), 2);
   EXPECT_EQ(box.best_aligned_axis(-R.col(1)), 1);
   EXPECT_THROW(box.best_aligned_axis(Eigen::Vector3d::Zero()), PreconditionError);
@@ -110,13 +111,15 @@ TEST(Obb, NearIsotropicFrameGetsDiagonalAxesAndIsFlaggedAmbiguous) {
   EXPECT_NEAR(std::abs(box.axes.col(box.best_aligned_axis(n)).y()), std::sqrt(0.5), 1e-12);
   EXPECT_NEAR((box.best_aligned_direction(n) - Eigen::Vector3d(0, 1, 0)).norm(), 0.0, 1e-12);
   // Not tied: the plain axis, signed toward the query.
-  EXPECT_NEAR((box.best_aligned_direction(Eigen::Vector3d(0.1, 0, -1)) - Eigen::Vector3d(0, 0, -1)).norm(),
-              0.0, 1e-12);
+  EXPECT_NEAR(
+      (box.best_aligned_direction(Eigen::Vector3d(0.1, 0, -1)) - Eigen::Vector3d(0, 0, -1)).norm(),
+      0.0, 1e-12);
   // All three tied: the query direction itself.
   Obb iso = box;
   iso.variances = Eigen::Vector3d(1, 1, 1);
-  EXPECT_NEAR((iso.best_aligned_direction(Eigen::Vector3d(0, 3, 4)) - Eigen::Vector3d(0, 0.6, 0.8)).norm(),
-              0.0, 1e-12);
+  EXPECT_NEAR(
+      (iso.best_aligned_direction(Eigen::Vector3d(0, 3, 4)) - Eigen::Vector3d(0, 0.6, 0.8)).norm(),
+      0.0, 1e-12);
 }
 
 TEST(Obb, RefineTiedAxesTurnsFrameAxesToItsSides) {
@@ -140,8 +143,8 @@ TEST(Obb, RefineTiedSecondAndThirdAxesOfARod) {
   // A rod (±5, ±1, ±1) with two extra points on the yz diagonal: cross-section variances 0.9 and
   // 0.8 (tied), so PCA turns axes 1 and 2 to the diagonals; refinement turns them back.
   Eigen::MatrixXd P(10, 3);
-  P.topRows(8) = box_corners(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(),
-                             Eigen::Vector3d(5, 1, 1));
+  P.topRows(8) =
+      box_corners(Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity(), Eigen::Vector3d(5, 1, 1));
   P.row(8) << 0, 0.5, 0.5;
   P.row(9) << 0, -0.5, -0.5;
   const Obb plain = obb_from_points(P);

@@ -97,7 +97,8 @@ TEST(ObbTree, SplitsAtTheMiddleOfTheLongestAxisByCentroid) {
   const ObbTree s = ObbTree::build(m.V, m.F);
   const Eigen::MatrixXd C = [&] {
     Eigen::MatrixXd c(m.num_faces(), 3);
-    for (int f = 0; f < m.num_faces(); ++f) c.row(f) = (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))) / 3.0;
+    for (int f = 0; f < m.num_faces(); ++f)
+      c.row(f) = (m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))) / 3.0;
     return c;
   }();
   int midpoint_splits = 0;
@@ -125,8 +126,10 @@ TEST(ObbTree, RootIsThePcaObbOfTheDistinctVertices) {
   // A rotated ellipsoid (distinct eigenvalues). Its poles are shared by many faces: weighting
   // vertices by face count would move the PCA.
   Mesh m = uv_sphere(1.0, 40, 20);
-  m.V = (m.V * Eigen::Vector3d(1, 2, 3).asDiagonal() * partsynth::testing::generic_rotation().transpose())
-            .rowwise() + Eigen::RowVector3d(4, -1, 2);
+  m.V = (m.V * Eigen::Vector3d(1, 2, 3).asDiagonal() *
+         partsynth::testing::generic_rotation().transpose())
+            .rowwise() +
+        Eigen::RowVector3d(4, -1, 2);
   const ObbTree t = ObbTree::build(m.V, m.F);
   const Obb want = obb_from_points(m.V);  // every vertex is used once
   const Obb& got = t.node(0).box;
@@ -224,8 +227,8 @@ TEST(ObbTree, MarginReportsEveryPairWithinTwiceTheMargin) {
   int near = 0;
   for (int fa = 0; fa < a.num_faces(); ++fa)
     for (int fb = 0; fb < b.num_faces(); ++fb)
-      if (min_distance_between_triangles(vtx(a, fa, 0), vtx(a, fa, 1), vtx(a, fa, 2),
-                                         vtx(b, fb, 0), vtx(b, fb, 1), vtx(b, fb, 2)) <= 2 * margin) {
+      if (min_distance_between_triangles(vtx(a, fa, 0), vtx(a, fa, 1), vtx(a, fa, 2), vtx(b, fb, 0),
+                                         vtx(b, fb, 1), vtx(b, fb, 2)) <= 2 * margin) {
         ++near;
         EXPECT_TRUE(leaves.count({fa, fb})) << fa << " " << fb;
       }

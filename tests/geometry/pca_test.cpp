@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "geometry_test_meshes.h"
 #include "partsynth/core/error.h"
@@ -14,8 +14,8 @@ using partsynth::testing::generic_rotation;
 
 namespace {
 void expect_vec(const Eigen::Vector3d& got, const Eigen::Vector3d& want, double tol = 1e-12) {
-  EXPECT_NEAR((got - want).norm(), 0.0, tol) << "got " << got.transpose() << " want "
-                                              << want.transpose();
+  EXPECT_NEAR((got - want).norm(), 0.0, tol)
+      << "got " << got.transpose() << " want " << want.transpose();
 }
 }  // namespace
 
@@ -36,13 +36,15 @@ TEST(Pca3, SignConventionMakesLargestComponentPositiveAndThirdTheCross) {
   // Rotation by 150° about z: R's columns are (-c, s, 0), (-s, -c, 0), (0, 0, 1) with
   // c = cos 30°, s = sin 30°. The convention flips both in-plane columns.
   const double c = std::cos(M_PI / 6), s = 0.5;
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(5 * M_PI / 6, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(5 * M_PI / 6, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Pca3 p = pca3(box_corners(Eigen::Vector3d::Zero(), R, Eigen::Vector3d(3, 2, 1)));
   expect_vec(p.axes.col(0), Eigen::Vector3d(c, -s, 0));
   expect_vec(p.axes.col(1), Eigen::Vector3d(s, c, 0));
   expect_vec(p.axes.col(2), Eigen::Vector3d(0, 0, 1));
   // Rotation by 30°: columns already follow the convention.
-  const Eigen::Matrix3d R30 = Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Matrix3d R30 =
+      Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Pca3 q = pca3(box_corners(Eigen::Vector3d::Zero(), R30, Eigen::Vector3d(3, 2, 1)));
   expect_vec(q.axes.col(0), Eigen::Vector3d(c, s, 0));
   expect_vec(q.axes.col(1), Eigen::Vector3d(-s, c, 0));
@@ -65,8 +67,8 @@ TEST(Pca3, RotatedEllipsoidVerticesGiveKnownEigenvalues) {
 }
 
 TEST(Pca3, IndexOverloadMatchesSubmatrixAndCountsRepeats) {
-  const Eigen::MatrixXd P = box_corners(Eigen::Vector3d(1, 1, 1), generic_rotation(),
-                                        Eigen::Vector3d(3, 2, 1));
+  const Eigen::MatrixXd P =
+      box_corners(Eigen::Vector3d(1, 1, 1), generic_rotation(), Eigen::Vector3d(3, 2, 1));
   Eigen::MatrixXd big(10, 3);
   big.setConstant(100.0);  // rows 0 and 9 are not used
   big.middleRows(1, 8) = P;
@@ -116,7 +118,7 @@ TEST(Pca3, CoplanarPointsHavePlaneNormalAsThirdAxis) {
 TEST(Pca3, AxesAmbiguousComparesRelativeEigenvalueGap) {
   Pca3 p;
   p.eigenvalues << 1.0, 0.9, 0.1;
-  EXPECT_TRUE(axes_ambiguous(p, 0, 1));        // 0.1 <= 0.15·1
+  EXPECT_TRUE(axes_ambiguous(p, 0, 1));  // 0.1 <= 0.15·1
   EXPECT_FALSE(axes_ambiguous(p, 0, 1, 0.05));
   EXPECT_FALSE(axes_ambiguous(p, 1, 2));
   EXPECT_TRUE(axes_ambiguous(p, 2, 2));

@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "partsynth/geometry/point_triangle_distance.h"
 
@@ -25,7 +25,8 @@ TriTriResult with_a(const Vec& b0, const Vec& b1, const Vec& b2) {
 void expect_segment(const TriTriResult& r, const Vec& u, const Vec& v, double tol = 1e-12) {
   const double same = (r.p0 - u).norm() + (r.p1 - v).norm();
   const double swapped = (r.p0 - v).norm() + (r.p1 - u).norm();
-  EXPECT_LT(std::min(same, swapped), tol) << "p0 " << r.p0.transpose() << " p1 " << r.p1.transpose();
+  EXPECT_LT(std::min(same, swapped), tol)
+      << "p0 " << r.p0.transpose() << " p1 " << r.p1.transpose();
 }
 
 /// Every point of `want` occurs among r.points and vice versa.
@@ -33,7 +34,8 @@ void expect_points(const TriTriResult& r, const std::vector<Vec>& want, double t
   ASSERT_EQ(r.num_points, static_cast<int>(want.size()));
   for (const Vec& w : want) {
     bool found = false;
-    for (int i = 0; i < r.num_points; ++i) found = found || (r.points[static_cast<size_t>(i)] - w).norm() < tol;
+    for (int i = 0; i < r.num_points; ++i)
+      found = found || (r.points[static_cast<size_t>(i)] - w).norm() < tol;
     EXPECT_TRUE(found) << "missing " << w.transpose();
   }
 }
@@ -54,7 +56,8 @@ TEST(TriTri, PartialOverlapTakesOneEndpointFromEachTriangle) {
   ASSERT_TRUE(r.intersect);
   expect_segment(r, Vec(8.0 / 3, 1, 0), Vec(3, 1, 0));
   // Swapping the triangles gives the same segment.
-  const TriTriResult s = tri_tri_intersection(Vec(2, 1, -1), Vec(6, 1, -1), Vec(4, 1, 2), A0, A1, A2);
+  const TriTriResult s =
+      tri_tri_intersection(Vec(2, 1, -1), Vec(6, 1, -1), Vec(4, 1, 2), A0, A1, A2);
   ASSERT_TRUE(s.intersect);
   expect_segment(s, Vec(8.0 / 3, 1, 0), Vec(3, 1, 0));
 }
@@ -134,8 +137,8 @@ TEST(TriTri, ScaleInvariant) {
                                                 k * Vec(3, 1, -1), k * Vec(2, 1, 2));
     ASSERT_TRUE(r.intersect);
     expect_segment(r, k * Vec(4.0 / 3, 1, 0), k * Vec(8.0 / 3, 1, 0), 1e-12 * k);
-    EXPECT_FALSE(tri_tri_intersection(k * A0, k * A1, k * A2, k * Vec(1, 1, 1e-3),
-                                      k * Vec(2, 1, 1), k * Vec(1, 2, 1))
+    EXPECT_FALSE(tri_tri_intersection(k * A0, k * A1, k * A2, k * Vec(1, 1, 1e-3), k * Vec(2, 1, 1),
+                                      k * Vec(1, 2, 1))
                      .intersect);
   }
 }
@@ -175,7 +178,8 @@ TEST(TriTri, RandomPairsAgreeWithEdgePiercingReference) {
     Vec x;
     for (int i = 0; i < 3; ++i) {
       if (segment_hits_triangle(T[i], T[(i + 1) % 3], T[3], T[4], T[5], x)) pierce.push_back(x);
-      if (segment_hits_triangle(T[3 + i], T[3 + (i + 1) % 3], T[0], T[1], T[2], x)) pierce.push_back(x);
+      if (segment_hits_triangle(T[3 + i], T[3 + (i + 1) % 3], T[0], T[1], T[2], x))
+        pierce.push_back(x);
     }
     const TriTriResult r = tri_tri_intersection(T[0], T[1], T[2], T[3], T[4], T[5]);
     ASSERT_EQ(r.intersect, !pierce.empty()) << "trial " << trial;
@@ -189,7 +193,8 @@ TEST(TriTri, RandomPairsAgreeWithEdgePiercingReference) {
     // Every piercing point lies on the segment p0p1 (the segment is the whole intersection).
     for (const Vec& p : pierce) {
       const Vec d = r.p1 - r.p0;
-      const double t = d.squaredNorm() > 0 ? std::clamp((p - r.p0).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+      const double t =
+          d.squaredNorm() > 0 ? std::clamp((p - r.p0).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
       EXPECT_LT((r.p0 + t * d - p).norm(), 1e-9) << "trial " << trial;
     }
   }

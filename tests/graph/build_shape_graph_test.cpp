@@ -80,7 +80,8 @@ TEST(ShapeGraph, RotationalSymmetryOfThreeTiltedHandles) {
   for (int i = 0; i < 3; ++i) {
     const double a = 2 * M_PI * i / 3;
     Eigen::Matrix3d R = Eigen::AngleAxisd(a + 0.3, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    const Eigen::Vector3d c = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()) * Eigen::Vector3d(0.3, 0.5, 0);
+    const Eigen::Vector3d c =
+        Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()) * Eigen::Vector3d(0.3, 0.5, 0);
     append_part(s, box_mesh(c, {0.15, 0.1, 0.03}, R), 0);
   }
   ShapeGraph g = build_shape_graph(s);

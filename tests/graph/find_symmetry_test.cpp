@@ -49,7 +49,8 @@ TEST(FindSymmetry, FourSlightlyUnequalLegsFormOneGroup) {
   }
   // Each leg is symmetric to at least two others directly (not only through a chain).
   std::vector<int> degree(4, 0);
-  for (const SymmetryEdge& e : g.symmetry) ++degree[static_cast<size_t>(e.a)], ++degree[static_cast<size_t>(e.b)];
+  for (const SymmetryEdge& e : g.symmetry)
+    ++degree[static_cast<size_t>(e.a)], ++degree[static_cast<size_t>(e.b)];
   for (int k = 0; k < 4; ++k) EXPECT_GE(degree[static_cast<size_t>(k)], 2) << "leg " << k;
 }
 
@@ -73,10 +74,9 @@ TEST(FindSymmetry, APartInsideALargerOneIsNotItsImage) {
   // it, but a third of the tall post's vertices lie 0.15 from the short one.
   GraphOptions o;
   o.symmetry_extent_tolerance = 1.0;  // let the geometric test decide
-  const Shape s = parts_of_label_0({box_mesh({-0.3, 0.30, 0}, {0.04, 0.15, 0.04}),
-                                    box_mesh({0.3, 0.08, 0}, {0.04, 0.08, 0.04}),
-                                    box_mesh({0.3, 0.30, 0}, {0.04, 0.16, 0.04}),
-                                    box_mesh({0.3, 0.52, 0}, {0.04, 0.08, 0.04})});
+  const Shape s = parts_of_label_0(
+      {box_mesh({-0.3, 0.30, 0}, {0.04, 0.15, 0.04}), box_mesh({0.3, 0.08, 0}, {0.04, 0.08, 0.04}),
+       box_mesh({0.3, 0.30, 0}, {0.04, 0.16, 0.04}), box_mesh({0.3, 0.52, 0}, {0.04, 0.08, 0.04})});
   const ShapeGraph g = build_shape_graph(s, o);
   ASSERT_EQ(g.parts.size(), 2u);  // the three boxes of the tall post are merged
   EXPECT_TRUE(g.symmetry.empty());

@@ -1,6 +1,6 @@
 // Invariants of the shape graph over every shape of the sample families and the real COSEG chairs.
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include "partsynth/graph/build_shape_graph.h"
 #include "partsynth/sample/generate.h"
@@ -62,7 +62,8 @@ TEST(GraphInvariants, FourLegsOfSampleChairsAreSymmetric) {
   const int legs = *c.labels.find("legs");
   int checked = 0;
   for (size_t i = 0; i < c.shapes.size(); ++i) {
-    if (sample::design_parameters(sample::Family::chairs, opt.seed, static_cast<int>(i))["leg_count"] != 4)
+    if (sample::design_parameters(sample::Family::chairs, opt.seed,
+                                  static_cast<int>(i))["leg_count"] != 4)
       continue;
     ShapeGraph g = build_shape_graph(c.shapes[i]);
     std::vector<int> leg_parts;

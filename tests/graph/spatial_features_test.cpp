@@ -34,8 +34,8 @@ TEST(SpatialFeatures, TiltedBoxOnSeatGivesKnownFeatures) {
   const Eigen::Matrix3d R = rotation_z(alpha);
   const Eigen::Vector3d c_p(0.2, 0.05 + 0.25 * std::cos(alpha) - 0.01, 0.1);
   Shape shape;
-  append_part(shape, box_mesh(c_p, half_p, R), 0);                          // label 0: p
-  append_part(shape, box_mesh(Eigen::Vector3d::Zero(), half_q), 1);         // label 1: q
+  append_part(shape, box_mesh(c_p, half_p, R), 0);                   // label 0: p
+  append_part(shape, box_mesh(Eigen::Vector3d::Zero(), half_q), 1);  // label 1: q
   ShapeGraph g = build_shape_graph(shape);
   ASSERT_EQ(g.parts.size(), 2u);
   ASSERT_EQ(g.adjacency.size(), 1u);
@@ -46,7 +46,8 @@ TEST(SpatialFeatures, TiltedBoxOnSeatGivesKnownFeatures) {
   EXPECT_NEAR(e.contact.normal().dot(Eigen::Vector3d::UnitY()), 1.0, 1e-9);
   EXPECT_NEAR(e.contact.center.y(), 0.05, 1e-9);
 
-  const Eigen::Vector4d x = spatial_features(g.parts[e.p].obb, g.parts[e.q].obb, e.contact.normal());
+  const Eigen::Vector4d x =
+      spatial_features(g.parts[e.p].obb, g.parts[e.q].obb, e.contact.normal());
   // Merged box: in the seat's (axis-aligned) frame, the extent over both boxes' corners.
   Eigen::Vector3d lo = -half_q, hi = half_q;
   for (int k = 0; k < 8; ++k) {

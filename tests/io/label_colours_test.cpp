@@ -70,7 +70,8 @@ std::vector<int> viewer_face_colours(const std::string& ply) {
           continue;
         }
         for (int k = 0; k < 3; ++k)
-          if (p.name == std::array<const char*, 3>{"red", "green", "blue"}[static_cast<size_t>(k)]) {
+          if (p.name ==
+              std::array<const char*, 3>{"red", "green", "blue"}[static_cast<size_t>(k)]) {
             EXPECT_EQ(p.type, "uchar") << "colour channels are uchar, as viewers expect";
             rgb[k] = static_cast<unsigned char>(ply[pos]);
           }
@@ -96,7 +97,8 @@ TEST(LabelColours, PlyFaceColoursAreStandardProperties) {
             std::string::npos);
   const std::vector<int> colours = viewer_face_colours(ply);
   ASSERT_EQ(colours.size(), 8u);
-  for (int f = 0; f < 8; ++f) EXPECT_EQ(colours[static_cast<size_t>(f)], packed(labels, s.labels[f])) << f;
+  for (int f = 0; f < 8; ++f)
+    EXPECT_EQ(colours[static_cast<size_t>(f)], packed(labels, s.labels[f])) << f;
   EXPECT_EQ(colours[2], 0xFF8000);  // label 1 = (1, 0.5, 0): 0.5 * 255 rounds to 128
   EXPECT_EQ(colours[3], packed(labels, -1));
   // partsynth's own reader gets the same colours back.
@@ -128,7 +130,8 @@ TEST(LabelColours, ObjMaterialsPerLabelInAnMtl) {
     ASSERT_TRUE(material.count(name)) << name;
     const auto& m = reader.GetMaterials()[static_cast<size_t>(material[name])];
     const Color c = label_color(labels, l);
-    for (int k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(static_cast<float>(m.diffuse[k]), c[static_cast<size_t>(k)]);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_FLOAT_EQ(static_cast<float>(m.diffuse[k]), c[static_cast<size_t>(k)]);
   }
   // Faces in file order are grouped by part; the partsynth reader restores the original order
   // and keeps each face's material.

@@ -74,7 +74,8 @@ TEST(StlReader, BinaryEvenWhenTheHeaderSaysSolid) {
 TEST(StlReader, BinaryAttributeColours) {
   const auto dir = scratch_dir();
   // Bit 15 set: red 31 (bits 10-14) -> 255; second facet: blue 16 -> 132 (16 << 3 | 16 >> 2).
-  const MeshFile m = read_stl(write_file(dir, "c.stl", square_binary(0x8000 | 31 << 10, 0x8000 | 16)));
+  const MeshFile m =
+      read_stl(write_file(dir, "c.stl", square_binary(0x8000 | 31 << 10, 0x8000 | 16)));
   ASSERT_EQ(m.face_colors.size(), 2u);
   EXPECT_EQ(m.face_colors[0], 0xFF0000);
   EXPECT_EQ(m.face_colors[1], 132);

@@ -47,7 +47,10 @@ TEST(WriteObj, InterleavedPartsAndUnlabeledFacesKeepFaceOrder) {
   for (size_t pos = text.find("\ng "); pos != std::string::npos; pos = text.find("\ng ", pos + 1))
     ++groups;
   EXPECT_EQ(groups, 6u) << text;
-  EXPECT_NE(text.find("g part_1_unlabeled\nusemtl unlabeled\nf 1 2 4\ng part_2_back\nusemtl back\nf 2 3 4\n"), std::string::npos)
+  EXPECT_NE(
+      text.find(
+          "g part_1_unlabeled\nusemtl unlabeled\nf 1 2 4\ng part_2_back\nusemtl back\nf 2 3 4\n"),
+      std::string::npos)
       << text;
   EXPECT_NE(text.find("# partsynth-face-order 0 2 1 3 4 6 5 7\n"), std::string::npos) << text;
   // A contiguous shape needs no recorded order.

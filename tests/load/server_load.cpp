@@ -93,8 +93,11 @@ struct Record {
 class Client {
  public:
   Client(int port, std::string source, std::string token, Clock::time_point start, Record& rec)
-      : port_(port), source_(std::move(source)), auth_("Authorization: Bearer " + token + "\r\n"),
-        start_(start), rec_(rec) {}
+      : port_(port),
+        source_(std::move(source)),
+        auth_("Authorization: Bearer " + token + "\r\n"),
+        start_(start),
+        rec_(rec) {}
 
   /// Send a request (reconnecting when needed) and record it; `ok` lists the statuses that are
   /// not errors. The answer (status 0: none).
@@ -106,9 +109,9 @@ class Client {
       return {};
     }
     const auto t = Clock::now();
-    auto a = conn_.request(method, target, port_,
-                           auth_ + (type.empty() ? "" : "Content-Type: " + type + "\r\n"), body,
-                           10s);
+    auto a =
+        conn_.request(method, target, port_,
+                      auth_ + (type.empty() ? "" : "Content-Type: " + type + "\r\n"), body, 10s);
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t).count();
     const bool good = std::find(ok.begin(), ok.end(), a.status) != ok.end();
     rec_.samples.push_back({ms, std::chrono::duration<double>(t - start_).count(), !good});
@@ -160,8 +163,9 @@ void explorer(Client& c, const Collection& col, const std::atomic<bool>& stop, u
       if (id.empty()) continue;
       const std::string shape = col.chairs[rng() % col.chairs.size()];
       c.call_json("POST", "/api/sessions/" + id + "/steps",
-                  {{"steps", {{{"op", "select_shape"}, {"shape", shape}},
-                              {{"op", "select_edge"}, {"edge", "legs:seat"}}}}},
+                  {{"steps",
+                    {{{"op", "select_shape"}, {"shape", shape}},
+                     {{"op", "select_edge"}, {"edge", "legs:seat"}}}}},
                   {200});
     }
     const unsigned r = rng() % 100;
@@ -170,8 +174,9 @@ void explorer(Client& c, const Collection& col, const std::atomic<bool>& stop, u
       for (const auto& [lo, hi] : col.ranges)
         values.push_back(std::uniform_real_distribution<double>(lo, hi)(rng));
       c.call_json("POST", "/api/sessions/" + id + "/steps",
-                  {{"steps", {{{"op", "set_parameters"}, {"values", values}},
-                              {{"op", "best_fit"}, {"all_relations", false}, {"k", 5}}}}},
+                  {{"steps",
+                    {{{"op", "set_parameters"}, {"values", values}},
+                     {{"op", "best_fit"}, {"all_relations", false}, {"k", 5}}}}},
                   {200});
     } else if (r < 92) {
       c.call("GET", "/api/sessions/" + id + "/mesh", "", "", {200});
@@ -185,9 +190,10 @@ void explorer(Client& c, const Collection& col, const std::atomic<bool>& stop, u
 
 /// Uploads a small OFF shape and deletes it again, over and over (409 while a job runs).
 void uploader(Client& c, Record& rec, const std::atomic<bool>& stop) {
-  const std::string off = "OFF\n8 12 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
-                          "3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n"
-                          "3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n";
+  const std::string off =
+      "OFF\n8 12 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+      "3 0 2 1\n3 0 3 2\n3 4 5 6\n3 4 6 7\n3 0 1 5\n3 0 5 4\n"
+      "3 1 2 6\n3 1 6 5\n3 2 3 7\n3 2 7 6\n3 3 0 4\n3 3 4 7\n";
   for (long k = 0; !stop; ++k) {
     const auto up = c.call("POST", "/api/shapes?name=load_" + std::to_string(k) + "&format=off",
                            off, "application/octet-stream", {201, 409});
@@ -226,8 +232,10 @@ void job_driver(Client& c, Record& rec, const std::atomic<bool>& stop) {
       const json s = c.call_json("GET", "/api/jobs/" + id, nullptr, {200});
       const std::string state = s.value("state", "");
       if (state == "running") continue;
-      if (state == "cancelled") ++rec.cancelled;
-      else if (state != "done") rec.errors.push_back("job " + id + " ended " + s.dump());
+      if (state == "cancelled")
+        ++rec.cancelled;
+      else if (state != "done")
+        rec.errors.push_back("job " + id + " ended " + s.dump());
       break;
     }
     std::this_thread::sleep_for(300ms);
@@ -246,21 +254,29 @@ int main(int argc, char** argv) {
   Settings s;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--binary") s.binary = v;
-    else if (k == "--seconds") s.seconds = std::atof(v.c_str());
-    else if (k == "--clients") s.clients = std::atoi(v.c_str());
-    else if (k == "--slow") s.slow = std::atoi(v.c_str());
-    else if (k == "--shapes") s.shapes = std::atoi(v.c_str());
-    else if (k == "--bound-ms") s.bound_ms = std::atof(v.c_str());
-    else if (k == "--scratch") s.scratch = v;
+    if (k == "--binary")
+      s.binary = v;
+    else if (k == "--seconds")
+      s.seconds = std::atof(v.c_str());
+    else if (k == "--clients")
+      s.clients = std::atoi(v.c_str());
+    else if (k == "--slow")
+      s.slow = std::atoi(v.c_str());
+    else if (k == "--shapes")
+      s.shapes = std::atoi(v.c_str());
+    else if (k == "--bound-ms")
+      s.bound_ms = std::atof(v.c_str());
+    else if (k == "--scratch")
+      s.scratch = v;
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
     }
   }
   if (s.binary.empty() || !fs::exists(s.binary) || s.clients < 3 || s.clients > 200) {
-    std::fprintf(stderr, "usage: server_load --binary PARTSYNTH [--seconds S] [--clients 3..200] "
-                         "[--slow K] [--shapes N] [--bound-ms B] [--scratch DIR]\n");
+    std::fprintf(stderr,
+                 "usage: server_load --binary PARTSYNTH [--seconds S] [--clients 3..200] "
+                 "[--slow K] [--shapes N] [--bound-ms B] [--scratch DIR]\n");
     return 2;
   }
   fs::remove_all(s.scratch);
@@ -339,14 +355,18 @@ int main(int argc, char** argv) {
   for (int i = 0; i < s.clients; ++i)
     threads.emplace_back([&, i] {
       Client c(port, "127.0.0." + std::to_string(10 + i), token, start, records[i]);
-      if (i == 0) uploader(c, records[i], stop);
-      else if (i == 1) job_driver(c, records[i], stop);
-      else explorer(c, col, stop, static_cast<unsigned>(i));
+      if (i == 0)
+        uploader(c, records[i], stop);
+      else if (i == 1)
+        job_driver(c, records[i], stop);
+      else
+        explorer(c, col, stop, static_cast<unsigned>(i));
     });
   Record probe_rec;
   threads.emplace_back([&] {
     Client probe(port, "127.0.0.9", token, start, probe_rec);
-    const std::string id = probe.call_json("POST", "/api/sessions", nullptr, {201}).value("session", "");
+    const std::string id =
+        probe.call_json("POST", "/api/sessions", nullptr, {201}).value("session", "");
     while (!stop) {
       probe.call("GET", "/api/sessions/" + id, "", "", {200});
       std::this_thread::sleep_for(50ms);
@@ -359,8 +379,8 @@ int main(int argc, char** argv) {
   threads.emplace_back([&] {
     std::this_thread::sleep_until(start + std::chrono::duration<double>(slow_from));
     std::vector<RawConnection> slow(static_cast<size_t>(s.slow));
-    const std::string head = "GET /api/collection HTTP/1.1\r\nHost: 127.0.0.1:" +
-                             std::to_string(port) + "\r\n";
+    const std::string head =
+        "GET /api/collection HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) + "\r\n";
     const auto until = start + std::chrono::duration<double>(slow_to);
     for (size_t tick = 0; Clock::now() < until && !stop; ++tick) {
       for (auto& c : slow) {
@@ -410,19 +430,20 @@ int main(int argc, char** argv) {
   }
   const double probe_max =
       probe_during.empty() ? 0 : *std::max_element(probe_during.begin(), probe_during.end());
-  std::printf("%d clients for %.1f s (+1 probe; %d slow connections from %.1f s on)\n",
-              s.clients, wall, s.slow, slow_from);
+  std::printf("%d clients for %.1f s (+1 probe; %d slow connections from %.1f s on)\n", s.clients,
+              wall, s.slow, slow_from);
   std::printf("answers: %zu (%.0f /s), p50 %.2f ms, p99 %.2f ms, max %.1f ms\n", all.size(),
               static_cast<double>(all.size()) / wall, percentile(all, 0.5), percentile(all, 0.99),
               all.empty() ? 0.0 : *std::max_element(all.begin(), all.end()));
-  std::printf("  before the slow pass: p50 %.2f ms, p99 %.2f ms; during it: p50 %.2f ms, p99 "
-              "%.2f ms\n",
-              percentile(outside, 0.5), percentile(outside, 0.99), percentile(during, 0.5),
-              percentile(during, 0.99));
-  std::printf("probe: p99 %.2f ms before, p99 %.2f ms and max %.1f ms during the slow pass "
-              "(bound %.0f ms)\n",
-              percentile(probe_before, 0.99), percentile(probe_during, 0.99), probe_max,
-              s.bound_ms);
+  std::printf(
+      "  before the slow pass: p50 %.2f ms, p99 %.2f ms; during it: p50 %.2f ms, p99 "
+      "%.2f ms\n",
+      percentile(outside, 0.5), percentile(outside, 0.99), percentile(during, 0.5),
+      percentile(during, 0.99));
+  std::printf(
+      "probe: p99 %.2f ms before, p99 %.2f ms and max %.1f ms during the slow pass "
+      "(bound %.0f ms)\n",
+      percentile(probe_before, 0.99), percentile(probe_during, 0.99), probe_max, s.bound_ms);
   std::printf("slow connections cut by the server: %ld\n", slow_cut.load());
   std::printf("uploads %ld, jobs %ld (%ld cancelled), 409 while a job ran: %ld\n", uploads, jobs,
               cancelled, refused);

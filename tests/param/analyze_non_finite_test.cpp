@@ -6,13 +6,13 @@
 
 #include <filesystem>
 
+#include "../store/store_test_shapes.h"
 #include "partsynth/core/content_hash.h"
 #include "partsynth/core/error.h"
 #include "partsynth/param/analyze_database.h"
 #include "partsynth/sample/generate.h"
 #include "partsynth/store/blob_codec.h"
 #include "partsynth/store/database.h"
-#include "../store/store_test_shapes.h"
 #include "test_data.h"
 
 namespace partsynth {
@@ -53,11 +53,10 @@ TEST(AnalyzeNonFinite, FarAwayVertexIsRefusedAndTheDatabaseStaysReadable) {
   // ... but a database written before the range was enforced may hold it (written here with
   // SQL, content hash included, as an old import did): analyze refuses the shape before
   // computing anything from it (its bounding box would overflow).
-  store_testing::raw_sql(file.string(),
-                         "UPDATE shapes SET vertices = " +
-                             sql_blob(encode_vertices(poisoned.mesh.V)) + ", content_hash = '" +
-                             to_hex(shape_content_hash(poisoned)) + "' WHERE name = '" +
-                             poisoned.name + "'");
+  store_testing::raw_sql(
+      file.string(), "UPDATE shapes SET vertices = " + sql_blob(encode_vertices(poisoned.mesh.V)) +
+                         ", content_hash = '" + to_hex(shape_content_hash(poisoned)) +
+                         "' WHERE name = '" + poisoned.name + "'");
   {
     Database db = Database::open(file);
     ASSERT_EQ(db.load_shape(poisoned.name).mesh.V(0, 0), -5e303);

@@ -3,16 +3,17 @@
 
 #include <random>
 
-#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
+#include <Eigen/Cholesky>
 
 using namespace partsynth;
 
 namespace {
 
 /// n edges whose sample covariance (n−1) is exactly `cov` and whose mean is `mean`.
-std::vector<RelationEdge> edges_with_covariance(const Eigen::Matrix4d& cov, const Eigen::Vector4d& mean,
-                                                int n, unsigned seed = 3) {
+std::vector<RelationEdge> edges_with_covariance(const Eigen::Matrix4d& cov,
+                                                const Eigen::Vector4d& mean, int n,
+                                                unsigned seed = 3) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0);
   Eigen::MatrixXd Z(n, 4);

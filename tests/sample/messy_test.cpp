@@ -200,9 +200,15 @@ TEST(MessySample, EachDefectIsPresent) {
   EXPECT_GT(total(only("small-parts"), components), clean_components + 3 * n);
   EXPECT_GT(total(only("seams"), [](const Shape& s) { return messy_coincident_vertices(s.mesh); }),
             clean_coincident + 100);
-  EXPECT_GT(total(only("flip"), [](const Shape& s) { return messy_edge_stats(s.mesh).same_direction; }), n);
-  EXPECT_GT(total(only("non-manifold"), [](const Shape& s) { return messy_edge_stats(s.mesh).non_manifold; }), 3 * n);
-  EXPECT_GT(total(only("double-sided"), [](const Shape& s) { return messy_edge_stats(s.mesh).double_sided; }), n);
+  EXPECT_GT(
+      total(only("flip"), [](const Shape& s) { return messy_edge_stats(s.mesh).same_direction; }),
+      n);
+  EXPECT_GT(total(only("non-manifold"),
+                  [](const Shape& s) { return messy_edge_stats(s.mesh).non_manifold; }),
+            3 * n);
+  EXPECT_GT(total(only("double-sided"),
+                  [](const Shape& s) { return messy_edge_stats(s.mesh).double_sided; }),
+            n);
   EXPECT_GT(total(only("internal"), faces), clean_faces);
   EXPECT_GT(total(only("dense"), faces), clean_faces + 2 * 15 * 3 * n);
   double aspect = 0;
@@ -253,7 +259,8 @@ TEST(MessySample, DeterministicPerSeed) {
       EXPECT_FALSE(a.shapes[i].mesh.V.rows() == other.shapes[i].mesh.V.rows() &&
                    a.shapes[i].mesh.V == other.shapes[i].mesh.V);
       // Shape i alone is shape i of the collection.
-      const Shape alone = generate_messy_shape(fam, 1, static_cast<int>(i), 24, a.labels, MessyOptions{2, {}});
+      const Shape alone =
+          generate_messy_shape(fam, 1, static_cast<int>(i), 24, a.labels, MessyOptions{2, {}});
       EXPECT_EQ(alone.mesh.V, a.shapes[i].mesh.V);
     }
   }
@@ -273,7 +280,8 @@ TEST(MessySample, WrittenFolderReadsBackWithItsLabels) {
   ASSERT_EQ(back.shapes.size(), 3u);
   for (size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(back.shapes[i].num_faces(), c.shapes[i].num_faces());
-    EXPECT_EQ(back.shapes[i].mesh.num_vertices(), c.shapes[i].mesh.num_vertices());  // duplicates kept
+    EXPECT_EQ(back.shapes[i].mesh.num_vertices(),
+              c.shapes[i].mesh.num_vertices());  // duplicates kept
     EXPECT_EQ(back.shapes[i].num_components(), c.shapes[i].num_components());
     // The .seg labels come back face by face (as raw numbers: one-to-one with the originals).
     std::map<int, int> to_original;
@@ -309,7 +317,8 @@ TEST(MessySample, CliWritesAMessyCollectionThatImports) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"shapes/chairs_0000.obj", "gt/chairs_0003.seg", "manifest.json"}) {
     std::ifstream a(dir / "c" / f, std::ios::binary), b(dir / "c2" / f, std::ios::binary);
-    const std::string sa((std::istreambuf_iterator<char>(a)), {}), sb((std::istreambuf_iterator<char>(b)), {});
+    const std::string sa((std::istreambuf_iterator<char>(a)), {}),
+        sb((std::istreambuf_iterator<char>(b)), {});
     EXPECT_FALSE(sa.empty()) << f;
     EXPECT_EQ(sa, sb) << f;
   }

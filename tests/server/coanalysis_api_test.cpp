@@ -74,15 +74,17 @@ TEST(CoanalysisApi, OptionsListFeaturesAlgorithmsAndDefaults) {
   for (const json& s : j["segmentation"]) {
     seg.insert(s["name"].get<std::string>());
     const bool counted = s["parameters"] == json::array({"segments"});
-    EXPECT_EQ(counted, s["name"] == "auto" || s["name"] == "ncuts" || s["name"] == "ncuts-recursive") << s;
+    EXPECT_EQ(counted,
+              s["name"] == "auto" || s["name"] == "ncuts" || s["name"] == "ncuts-recursive")
+        << s;
   }
   for (const json& s : j["clustering"]) {
     cl.insert(s["name"].get<std::string>());
     EXPECT_EQ(s["requires_features"], s["name"] != "passthrough") << s;
     EXPECT_EQ(s["parameters"].empty(), s["name"] == "passthrough") << s;
   }
-  EXPECT_EQ(seg, (std::set<std::string>{"auto", "ncuts", "ncuts-recursive", "labels", "labels-split",
-                                        "components"}));
+  EXPECT_EQ(seg, (std::set<std::string>{"auto", "ncuts", "ncuts-recursive", "labels",
+                                        "labels-split", "components"}));
   EXPECT_EQ(cl, (std::set<std::string>{"histogram", "structural", "passthrough"}));
   const json& d = j["defaults"];
   EXPECT_EQ(d["segment"], "auto");
@@ -306,7 +308,8 @@ TEST(CoanalysisApi, CoanalyzeJobWritesTheLabelsTheCliWrites) {
 TEST(CoanalysisApi, KeepNamesNamesTheNewLabelsAfterTheStoredOnes) {
   EXPECT_TRUE(server::parse_coanalysis_request({{"keep_names", true}}, Eigen::Vector3d::UnitZ())
                   .keep_names);
-  EXPECT_FALSE(server::parse_coanalysis_request(json::object(), Eigen::Vector3d::UnitZ()).keep_names);
+  EXPECT_FALSE(
+      server::parse_coanalysis_request(json::object(), Eigen::Vector3d::UnitZ()).keep_names);
   const auto file = testing::db_copy(true);  // labeled: back, seat, legs, arm
   const auto cli_file = file.parent_path() / "cli.psdb";
   std::filesystem::copy_file(file, cli_file);
@@ -318,8 +321,9 @@ TEST(CoanalysisApi, KeepNamesNamesTheNewLabelsAfterTheStoredOnes) {
   ASSERT_TRUE(bad);
   EXPECT_EQ(bad->status, 400);
   EXPECT_NE(body_json(bad)["error"].get<std::string>().find("keep_names"), std::string::npos);
-  const auto start = post_json(c, "/api/jobs", {{"kind", "coanalyze"}, {"segments", 6}, {"clusters", 4},
-                                                {"keep_names", true}});
+  const auto start =
+      post_json(c, "/api/jobs",
+                {{"kind", "coanalyze"}, {"segments", 6}, {"clusters", 4}, {"keep_names", true}});
   ASSERT_TRUE(start);
   ASSERT_EQ(start->status, 202) << start->body;
   const json status = wait_for_job(c, body_json(start)["job"]);

@@ -18,8 +18,8 @@ namespace {
 
 TEST(CollectionApi, DescribesShapesLabelsAndRelations) {
   TestServer srv(testing::sample_db(true));
-  const auto r = srv.client().Get(
-      "/api/collection", httplib::Headers{{"Accept-Encoding", "gzip, deflate, br"}});
+  const auto r = srv.client().Get("/api/collection",
+                                  httplib::Headers{{"Accept-Encoding", "gzip, deflate, br"}});
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 200);
   EXPECT_EQ(r->get_header_value("Content-Type"), "application/json; charset=utf-8");
@@ -218,8 +218,8 @@ TEST(CollectionApi, UploadAndDeleteShapes) {
   const auto fmt = c.Post("/api/shapes?name=x&format=exe", bytes, "application/octet-stream");
   ASSERT_TRUE(fmt);
   EXPECT_EQ(fmt->status, 400);
-  const auto slash = c.Post(("/api/shapes?name=../x&format=" + format).c_str(), bytes,
-                            "application/octet-stream");
+  const auto slash =
+      c.Post(("/api/shapes?name=../x&format=" + format).c_str(), bytes, "application/octet-stream");
   ASSERT_TRUE(slash);
   EXPECT_EQ(slash->status, 400);
   EXPECT_EQ(Database::open(file).list_shapes().size(), 31u);
@@ -254,14 +254,14 @@ TEST(CollectionApi, PaintedLabelsAreValidatedAndSaved) {
 
   // Wrong count, out-of-range label, wrong type: 400 and the database is unchanged.
   std::vector<int> labels(static_cast<size_t>(nf), 0);
-  for (const json& body :
-       {json{{"labels", std::vector<int>(static_cast<size_t>(nf - 1), 0)}},
-        json{{"labels", [&] {
-                auto l = labels;
-                l.back() = num_labels;
-                return l;
-              }()}},
-        json{{"labels", json::array({"seat"})}}, json{{"colors", labels}}}) {
+  for (const json& body : {json{{"labels", std::vector<int>(static_cast<size_t>(nf - 1), 0)}},
+                           json{{"labels",
+                                 [&] {
+                                   auto l = labels;
+                                   l.back() = num_labels;
+                                   return l;
+                                 }()}},
+                           json{{"labels", json::array({"seat"})}}, json{{"colors", labels}}}) {
     const auto r = c.Put("/api/shapes/2/labels", body.dump(), "application/json");
     ASSERT_TRUE(r);
     EXPECT_EQ(r->status, 400) << r->body;
@@ -269,7 +269,8 @@ TEST(CollectionApi, PaintedLabelsAreValidatedAndSaved) {
   }
   // A valid painting: face 0 becomes unlabeled, the rest label 1.
   for (int f = 0; f < nf; ++f) labels[static_cast<size_t>(f)] = f == 0 ? -1 : 1;
-  const auto ok = c.Put("/api/shapes/2/labels", json{{"labels", labels}}.dump(), "application/json");
+  const auto ok =
+      c.Put("/api/shapes/2/labels", json{{"labels", labels}}.dump(), "application/json");
   ASSERT_TRUE(ok);
   EXPECT_EQ(ok->status, 200) << ok->body;
   EXPECT_EQ(body_json(ok)["changed"], true);

@@ -59,8 +59,9 @@ TEST(EncodedMeshCache, EvictsTheLeastRecentlyUsedBeyondTheBudget) {
 
 TEST(EncodedMeshCache, AFailingBuildKeepsNothing) {
   EncodedMeshCache cache(1000);
-  EXPECT_THROW(cache.get(1, 0, []() -> EncodedMeshCache::Entry { throw std::runtime_error("unreadable"); }),
-               std::runtime_error);
+  EXPECT_THROW(
+      cache.get(1, 0, []() -> EncodedMeshCache::Entry { throw std::runtime_error("unreadable"); }),
+      std::runtime_error);
   EXPECT_EQ(cache.size(), 0u);
   Maker m;
   cache.get(1, 0, [&] { return m(0, 10); });

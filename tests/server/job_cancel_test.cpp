@@ -2,8 +2,8 @@
 // engine's next per-shape tick, a coanalyze job at its next step, and the job's writes —
 // analyze_database's per-batch results, the co-analysis feature cache — are rolled back: the
 // database file holds exactly what it held before.
-#include <sqlite3.h>
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <algorithm>
 #include <chrono>
@@ -53,7 +53,8 @@ std::string database_dump(const std::filesystem::path& file) {
 }
 
 /// Poll job `id` until `done(status)` or it stops running (at most 5 minutes).
-json poll_job(httplib::Client& c, const std::string& id, const std::function<bool(const json&)>& done) {
+json poll_job(httplib::Client& c, const std::string& id,
+              const std::function<bool(const json&)>& done) {
   json status;
   const auto deadline = Clock::now() + std::chrono::minutes(5);
   while (Clock::now() < deadline) {
@@ -84,9 +85,8 @@ TEST(JobCancel, AnalyzeStopsMidLoopAndWritesNothing) {
             0);
   ASSERT_EQ(cli::run({"--quiet", "import", (dir / "chairs").string(), "-o", db.string()}), 0);
   const std::string before = database_dump(db);
-  TestServer srv(db, [](server::ServerOptions& o) {
-    o.progress_interval = std::chrono::milliseconds(1);
-  });
+  TestServer srv(
+      db, [](server::ServerOptions& o) { o.progress_interval = std::chrono::milliseconds(1); });
   auto& c = srv.client();
   const std::string id = body_json(post_json(c, "/api/jobs", {{"kind", "analyze"}}))["job"];
   // Wait until the loop is past its first batch (its results written inside the job).

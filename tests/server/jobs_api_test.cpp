@@ -78,9 +78,10 @@ TEST(JobsApi, SessionsMoveToTheNewContextWhenTheySelectAShape) {
   ASSERT_EQ(status["state"], "done") << status;
   const auto before = srv.server().state().sessions.find(id)->session().collection_ptr();
   EXPECT_NE(before, srv.server().state().collection.context());
-  EXPECT_EQ(post_json(c, "/api/sessions/" + id + "/steps", {{"op", "select_edge"}, {"edge", "legs:seat"}})
-                ->status,
-            200);
+  EXPECT_EQ(
+      post_json(c, "/api/sessions/" + id + "/steps", {{"op", "select_edge"}, {"edge", "legs:seat"}})
+          ->status,
+      200);
   EXPECT_EQ(srv.server().state().sessions.find(id)->session().collection().num_shapes(), 30);
   // ... until it selects a shape: then it searches the new collection (29 shapes).
   const auto sel = post_json(c, "/api/sessions/" + id + "/steps",

@@ -64,8 +64,9 @@ TEST(PreviewMesh, SliderAnswerCarriesTheBestFitsMeshUnlessThePageHasIt) {
   ASSERT_TRUE(r);
   ASSERT_EQ(r->status, 200) << r->body;
   EXPECT_FALSE(body_json(r).contains("preview_mesh"));
-  EXPECT_TRUE(std::regex_search(r->get_header_value("Server-Timing"),
-                                std::regex(R"(engine;dur=[0-9.]+, state;dur=[0-9.]+, total;dur=[0-9.]+)")))
+  EXPECT_TRUE(
+      std::regex_search(r->get_header_value("Server-Timing"),
+                        std::regex(R"(engine;dur=[0-9.]+, state;dur=[0-9.]+, total;dur=[0-9.]+)")))
       << r->get_header_value("Server-Timing");
 
   // The page has nothing: the first fit's mesh comes along, the same bytes as GET .../mesh.

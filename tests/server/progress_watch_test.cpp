@@ -52,7 +52,8 @@ TEST(ProgressWatch, ReportsOnlyChanges) {
   Progress counter("test", 3, /*visible=*/false);
   int reports = 0;
   {
-    ProgressWatch watch(counter, [&](long, long) { ++reports; }, 1ms);
+    ProgressWatch watch(
+        counter, [&](long, long) { ++reports; }, 1ms);
     std::this_thread::sleep_for(30ms);  // ~30 wake-ups, one value
   }
   EXPECT_EQ(reports, 2);  // the first read (0) and the final report of stop()

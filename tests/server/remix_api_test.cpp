@@ -47,7 +47,8 @@ TEST(RemixApi, JobKeepsShapesServesThumbnailsAndOpensThemAsSessions) {
   ASSERT_EQ(glb->status, 200);
   // Keep editing as a session: the script's steps, then the session exports the same bytes.
   const std::string id = body_json(c.Post("/api/sessions"))["session"];
-  const auto run = post_json(c, "/api/sessions/" + id + "/steps", {{"steps", s["script"]["steps"]}});
+  const auto run =
+      post_json(c, "/api/sessions/" + id + "/steps", {{"steps", s["script"]["steps"]}});
   ASSERT_EQ(run->status, 200) << run->body;
   const auto exported = c.Get(("/api/sessions/" + id + "/export?format=glb").c_str());
   ASSERT_EQ(exported->status, 200);

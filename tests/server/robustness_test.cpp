@@ -41,8 +41,9 @@ TEST(Robustness, BadStepRequests) {
   // Over 1 MiB of JSON: 413.
   json big = {{"op", "select_shape"}, {"shape", std::string(size_t{2} << 20, 'a')}};
   EXPECT_EQ(error_status(post_json(c, steps, big)), 413);
-  EXPECT_EQ(error_status(post_json(c, "/api/labels", {{"name", std::string(size_t{1} << 21, 'x')}})),
-            413);
+  EXPECT_EQ(
+      error_status(post_json(c, "/api/labels", {{"name", std::string(size_t{1} << 21, 'x')}})),
+      413);
   // Unknown sessions, shapes and jobs: 404.
   EXPECT_EQ(error_status(c.Get("/api/sessions/00000000000000000000000000000000")), 404);
   EXPECT_EQ(error_status(post_json(c, "/api/sessions/nope/steps", {{"op", "undo"}})), 404);
@@ -85,7 +86,8 @@ TEST(Robustness, StaticFilesAreAWhitelist) {
   ASSERT_TRUE(three);
   EXPECT_EQ(three->status, 200);
   EXPECT_EQ(three->get_header_value("Content-Type"), "application/javascript; charset=utf-8");
-  // Served uncompressed (see mime_type): httplib would brotli-compress exact "application/javascript".
+  // Served uncompressed (see mime_type): httplib would brotli-compress exact
+  // "application/javascript".
   EXPECT_FALSE(three->has_header("Content-Encoding"));
   const auto addon = c.Get("/node_modules/three/examples/jsm/controls/OrbitControls.js");
   ASSERT_TRUE(addon);

@@ -1,10 +1,10 @@
 // `partsynth serve` as a user runs it (the built binary): the "serving URL?token=" line, a
 // request, SIGTERM/SIGINT stopping it with exit 0, a token from PARTSYNTH_TOKEN, and the errors
 // for a non-database file and a busy port.
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <gtest/gtest.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -101,7 +101,8 @@ TEST(ServeCli, TakesItsTokenFromTheEnvironmentForANetworkHost) {
   unsetenv("PARTSYNTH_TOKEN");
   const std::string first = p.line();
   std::smatch m;
-  ASSERT_TRUE(std::regex_match(first, m, std::regex(R"(serving http://0\.0\.0\.0:(\d+)/\?token=(.*)\n)")))
+  ASSERT_TRUE(
+      std::regex_match(first, m, std::regex(R"(serving http://0\.0\.0\.0:(\d+)/\?token=(.*)\n)")))
       << first;
   EXPECT_EQ(m[2], token);
   httplib::Client c("127.0.0.1", std::stoi(m[1]));

@@ -2,8 +2,8 @@
 // A `partsynth serve` server in-process on a free port over a small sample collection made as a
 // user makes one (`partsynth sample --family chairs --count 30 --seed 1`, `import`, `analyze`),
 // and an httplib client for it.
-#include <unistd.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdint>

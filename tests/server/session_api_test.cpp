@@ -56,11 +56,14 @@ TEST(SessionApi, StepsMatchTheEngineAndSurviveReload) {
   EXPECT_EQ(edge["results"][0]["result"]["relation"], "seat-legs");
 
   // A slider move: set_parameters + best_fit, as the engine computes it directly.
-  const json slider = steps(
-      c, id,
-      {{"steps",
-        {{{"op", "set_parameters"}, {"values", {0.5}}},
-         {{"op", "best_fit"}, {"all_relations", true}, {"omega", 1}, {"k", 4}, {"exclude_self", true}}}}});
+  const json slider = steps(c, id,
+                            {{"steps",
+                              {{{"op", "set_parameters"}, {"values", {0.5}}},
+                               {{"op", "best_fit"},
+                                {"all_relations", true},
+                                {"omega", 1},
+                                {"k", 4},
+                                {"exclude_self", true}}}}});
   ASSERT_EQ(slider["results"].size(), 2u);
   EXPECT_GT(slider["timing_ms"]["engine"].get<double>(), 0.0);
   Session direct(engine_context());
@@ -76,7 +79,8 @@ TEST(SessionApi, StepsMatchTheEngineAndSurviveReload) {
   const json& preview = slider["results"][1]["result"];
   ASSERT_EQ(preview.size(), fits.size());
   for (size_t i = 0; i < fits.size(); ++i) {
-    EXPECT_EQ(preview[i]["name"], engine_context()->shapes[static_cast<size_t>(fits[i].shape)].name);
+    EXPECT_EQ(preview[i]["name"],
+              engine_context()->shapes[static_cast<size_t>(fits[i].shape)].name);
     EXPECT_DOUBLE_EQ(preview[i]["distance"].get<double>(), fits[i].distance);
     EXPECT_NE(preview[i]["name"], "chairs_0003");
   }
@@ -124,9 +128,8 @@ TEST(SessionApi, GizmoMatrixEqualsTheSameTransformAsFields) {
   const Eigen::Vector3d t(0.02, -0.03, 0.01);
   const Eigen::Vector3d axis = Eigen::Vector3d(1, 0.5, 0).normalized();
   const double degrees = 7.0;
-  const Similarity T = Similarity::about(drawn.center, 1.1,
-                                         axis_angle_rotation(axis, degrees * std::numbers::pi / 180),
-                                         t);
+  const Similarity T = Similarity::about(
+      drawn.center, 1.1, axis_angle_rotation(axis, degrees * std::numbers::pi / 180), t);
   const Eigen::Matrix4d M = T.matrix();
   json matrix = json::array(), rounded = json::array();
   for (int col = 0; col < 4; ++col)
@@ -154,20 +157,20 @@ TEST(SessionApi, GizmoMatrixEqualsTheSameTransformAsFields) {
                           {{"steps",
                             {{{"op", "select_shape"}, {"shape", "chairs_0005"}},
                              {{"op", "select_edge"}, {"edge", "back:seat"}}}}});
-  const json identity = steps(
-      c, id, {{"op", "gizmo"}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}});
+  const json identity =
+      steps(c, id, {{"op", "gizmo"}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}});
   const auto y0 = base["results"][1]["result"]["parameters"].get<std::vector<double>>();
   const auto y1 = identity["results"][0]["result"]["parameters"].get<std::vector<double>>();
   ASSERT_EQ(y0.size(), y1.size());
   for (size_t i = 0; i < y0.size(); ++i) EXPECT_NEAR(y0[i], y1[i], 1e-9);
-  const json shear = steps(
-      c, id, {{"op", "gizmo"}, {"matrix", {1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}}, 422);
+  const json shear =
+      steps(c, id,
+            {{"op", "gizmo"}, {"matrix", {1, 0, 0, 0, 0.5, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}}, 422);
   EXPECT_NE(shear["error"].get<std::string>().find("similarity"), std::string::npos) << shear;
-  const json mixed = steps(c, id,
-                           {{"op", "gizmo"},
-                            {"scale", 2},
-                            {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}},
-                           400);
+  const json mixed = steps(
+      c, id,
+      {{"op", "gizmo"}, {"scale", 2}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}}},
+      400);
   EXPECT_EQ(mixed["status"], 400);
 }
 
@@ -175,19 +178,24 @@ TEST(SessionApi, ExchangeUndoRedoAndExport) {
   TestServer srv(testing::sample_db(true));
   auto& c = srv.client();
   const std::string id = new_session(c);
-  const json fit = steps(
-      c, id,
-      {{"steps",
-        {{{"op", "select_shape"}, {"first_with_labels", {"back", "seat", "legs"}}},
-         {{"op", "select_edge"}, {"edge", "legs:seat"}},
-         {{"op", "best_fit"}, {"all_relations", true}, {"omega", 5}, {"k", 3}, {"exclude_self", true}}}}});
+  const json fit =
+      steps(c, id,
+            {{"steps",
+              {{{"op", "select_shape"}, {"first_with_labels", {"back", "seat", "legs"}}},
+               {{"op", "select_edge"}, {"edge", "legs:seat"}},
+               {{"op", "best_fit"},
+                {"all_relations", true},
+                {"omega", 5},
+                {"k", 3},
+                {"exclude_self", true}}}}});
   const std::string start = fit["state"]["shape"]["name"];
   const json ex = steps(c, id, {{"op", "exchange"}, {"best_fit", 1}});
   EXPECT_EQ(ex["mesh_changed"], true);
   EXPECT_EQ(ex["results"][0]["result"]["donor"], fit["results"][2]["result"][0]["name"]);
   EXPECT_FALSE(ex["results"][0]["result"]["new_parts"].empty());
   const int history = ex["state"]["history"];
-  const auto exchanged = testing::decode_psm1(c.Get(("/api/sessions/" + id + "/mesh").c_str())->body);
+  const auto exchanged =
+      testing::decode_psm1(c.Get(("/api/sessions/" + id + "/mesh").c_str())->body);
 
   const json undo = steps(c, id, {{"op", "undo"}});
   EXPECT_EQ(undo["mesh_changed"], true);
@@ -195,7 +203,8 @@ TEST(SessionApi, ExchangeUndoRedoAndExport) {
   EXPECT_EQ(undo["state"]["history"], history);
   EXPECT_EQ(undo["state"]["cursor"], history - 2);
   EXPECT_EQ(undo["state"]["actions"].size(), static_cast<size_t>(history));
-  const auto original = testing::decode_psm1(c.Get(("/api/sessions/" + id + "/mesh").c_str())->body);
+  const auto original =
+      testing::decode_psm1(c.Get(("/api/sessions/" + id + "/mesh").c_str())->body);
   EXPECT_NE(original.positions, exchanged.positions);
   const json redo = steps(c, id, {{"op", "redo"}});
   EXPECT_EQ(redo["mesh_changed"], true);
@@ -264,11 +273,10 @@ namespace partsynth::server_test {
 namespace {
 
 /// A slider step sent as the viewer sends it during a drag: with header X-Gesture.
-json gesture_step(httplib::Client& c, const std::string& id, double value, const std::string& gesture,
-                  int status = 200) {
-  const json body = {{"steps",
-                      {{{"op", "set_parameters"}, {"values", {value}}},
-                       {{"op", "best_fit"}, {"k", 3}}}}};
+json gesture_step(httplib::Client& c, const std::string& id, double value,
+                  const std::string& gesture, int status = 200) {
+  const json body = {
+      {"steps", {{{"op", "set_parameters"}, {"values", {value}}}, {{"op", "best_fit"}, {"k", 3}}}}};
   const auto r = c.Post(("/api/sessions/" + id + "/steps").c_str(),
                         httplib::Headers{{"X-Gesture", gesture}}, body.dump(), "application/json");
   EXPECT_TRUE(r);

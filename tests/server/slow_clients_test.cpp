@@ -34,8 +34,8 @@ TEST(SlowClients, TricklingHeadersDoNotBlockOtherRequests) {
   for (int i = 0; i < k_slow; ++i) {
     slow.push_back(std::make_unique<testing::RawConnection>());
     ASSERT_TRUE(slow.back()->connect(port));
-    ASSERT_TRUE(slow.back()->send("GET /api/collection HTTP/1.1\r\nHost: 127.0.0.1:" +
-                                  std::to_string(port) + "\r\n"));
+    ASSERT_TRUE(slow.back()->send(
+        "GET /api/collection HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) + "\r\n"));
   }
   const auto start = Clock::now();
   std::atomic<bool> stop{false};
@@ -63,8 +63,8 @@ TEST(SlowClients, TricklingHeadersDoNotBlockOtherRequests) {
   // Every slow connection is cut at the header deadline (3 s from its first byte), not later.
   for (int i = 0; i < k_slow; ++i) {
     const bool closed = slow[i]->closed_within(5s);
-    EXPECT_TRUE(closed) << "slow connection " << i << " still open after "
-                        << ms_since(start) / 1000 << " s";
+    EXPECT_TRUE(closed) << "slow connection " << i << " still open after " << ms_since(start) / 1000
+                        << " s";
   }
   EXPECT_LT(ms_since(start), 5000.0);
   stop = true;
@@ -72,9 +72,7 @@ TEST(SlowClients, TricklingHeadersDoNotBlockOtherRequests) {
 }
 
 TEST(SlowClients, StalledBodiesAndEndlessHeadersAreCut) {
-  TestServer srv(testing::sample_db(true), [](server::ServerOptions& o) {
-    o.timeouts.idle = 1s;
-  });
+  TestServer srv(testing::sample_db(true), [](server::ServerOptions& o) { o.timeouts.idle = 1s; });
   const int port = srv.port();
   // A body that stops after 10 of its 1000 bytes: cut after the idle timeout.
   testing::RawConnection stalled;
@@ -90,7 +88,8 @@ TEST(SlowClients, StalledBodiesAndEndlessHeadersAreCut) {
   testing::RawConnection endless;
   ASSERT_TRUE(endless.connect(port));
   std::string request = "GET / HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) + "\r\n";
-  while (request.size() < (size_t{80} << 10)) request += "X-Filler: 0123456789012345678901234567\r\n";
+  while (request.size() < (size_t{80} << 10))
+    request += "X-Filler: 0123456789012345678901234567\r\n";
   endless.send(request);  // may fail part-way: the server stops reading
   EXPECT_TRUE(endless.closed_within(4s));
   EXPECT_EQ(endless.received().find("200 OK"), std::string::npos) << endless.received();
@@ -174,12 +173,12 @@ TEST(SlowClients, AnUploadIsReadWithinItsTimeBudget) {
   for (int i = 0; i + 1 < n; ++i)
     for (int j = 0; j + 1 < n; ++j) {
       const int v = i * n + j;
-      off += "3 " + std::to_string(v) + " " + std::to_string(v + 1) + " " +
-             std::to_string(v + n) + "\n3 " + std::to_string(v + 1) + " " +
-             std::to_string(v + n + 1) + " " + std::to_string(v + n) + "\n";
+      off += "3 " + std::to_string(v) + " " + std::to_string(v + 1) + " " + std::to_string(v + n) +
+             "\n3 " + std::to_string(v + 1) + " " + std::to_string(v + n + 1) + " " +
+             std::to_string(v + n) + "\n";
     }
-  const auto r = srv.client().Post("/api/shapes?name=grid&format=off", off,
-                                   "application/octet-stream");
+  const auto r =
+      srv.client().Post("/api/shapes?name=grid&format=off", off, "application/octet-stream");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 400) << r->body;
   EXPECT_NE(r->body.find("grid.off: reading the file takes longer than"), std::string::npos)

@@ -73,9 +73,9 @@ TEST(TrustModel, EveryApiRequestNeedsTheToken) {
   std::string wrong = srv.token();
   wrong[5] = wrong[5] == 'a' ? 'b' : 'a';
   EXPECT_EQ(trust_status(c.Get("/api/collection", {{"X-Partsynth-Token", wrong}})), 401);
-  EXPECT_EQ(trust_status(c.Get("/api/collection",
-                               {{"X-Partsynth-Token", srv.token().substr(0, 31)}})),
-            401);
+  EXPECT_EQ(
+      trust_status(c.Get("/api/collection", {{"X-Partsynth-Token", srv.token().substr(0, 31)}})),
+      401);
   EXPECT_EQ(trust_status(c.Get(("/api/collection?token=" + srv.token()).c_str())), 401);
   // Both header forms work.
   EXPECT_EQ(c.Get("/api/collection", {{"X-Partsynth-Token", srv.token()}})->status, 200);

@@ -426,7 +426,8 @@ TEST(Database, ListShapeLabelsReadsLabelsAndComponentsWithoutTheMesh) {
   db.put_shape(a);
   db.put_shape(b);
   const std::string file = db.path().string();
-  // The mesh of "a" is unreadable (a wrong-size vertex blob): the labels-only read never decodes it.
+  // The mesh of "a" is unreadable (a wrong-size vertex blob): the labels-only read never decodes
+  // it.
   raw_sql(file, "UPDATE shapes SET vertices = substr(vertices, 1, 40) WHERE name = 'a'");
   const auto all = db.list_shape_labels();
   ASSERT_EQ(all.size(), 2u);

@@ -21,7 +21,7 @@ namespace partsynth::testing {
 class RawConnection {
  public:
   struct Answer {
-    int status = 0;  ///< 0: no (complete) answer
+    int status = 0;                              ///< 0: no (complete) answer
     std::map<std::string, std::string> headers;  ///< names lowercase
     std::string body;
   };
@@ -84,8 +84,8 @@ class RawConnection {
     if (status_line.size() < 12) return a;
     for (size_t at = line_end; at != std::string::npos && at < head.size();) {
       const size_t next = head.find("\r\n", at + 2);
-      const std::string line = head.substr(at + 2, next == std::string::npos ? std::string::npos
-                                                                             : next - at - 2);
+      const std::string line =
+          head.substr(at + 2, next == std::string::npos ? std::string::npos : next - at - 2);
       const size_t colon = line.find(':');
       if (colon != std::string::npos) {
         std::string name = line.substr(0, colon);
@@ -95,10 +95,9 @@ class RawConnection {
       }
       at = next;
     }
-    const size_t length =
-        a.headers.count("content-length") ? std::strtoul(a.headers["content-length"].c_str(),
-                                                         nullptr, 10)
-                                          : 0;
+    const size_t length = a.headers.count("content-length")
+                              ? std::strtoul(a.headers["content-length"].c_str(), nullptr, 10)
+                              : 0;
     while (buffer_.size() < length)
       if (!fill(until)) return a;
     a.body = buffer_.substr(0, length);
@@ -112,8 +111,8 @@ class RawConnection {
   Answer request(const std::string& method, const std::string& target, int port,
                  const std::string& extra_headers, const std::string& body,
                  std::chrono::milliseconds timeout) {
-    std::string r = method + " " + target + " HTTP/1.1\r\nHost: 127.0.0.1:" +
-                    std::to_string(port) + "\r\n" + extra_headers;
+    std::string r = method + " " + target + " HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) +
+                    "\r\n" + extra_headers;
     if (!body.empty() || method == "POST" || method == "PUT")
       r += "Content-Length: " + std::to_string(body.size()) + "\r\n";
     r += "\r\n" + body;

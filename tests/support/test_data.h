@@ -8,7 +8,8 @@
 
 namespace partsynth::testing {
 
-/// Folder holding the real datasets (../shared/datasets), from $PARTSYNTH_DATASETS or the build default.
+/// Folder holding the real datasets (../shared/datasets), from $PARTSYNTH_DATASETS or the build
+/// default.
 inline std::filesystem::path datasets_dir() {
   if (const char* env = std::getenv("PARTSYNTH_DATASETS")) return env;
   return PARTSYNTH_DATASETS_DEFAULT;

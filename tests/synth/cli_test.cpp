@@ -1,7 +1,7 @@
 // `partsynth explore` and `partsynth synth` as a user runs them (the built binary; skipped when it
 // has not been built), on a small analyzed sample database.
-#include <unistd.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>

@@ -54,7 +54,8 @@ std::shared_ptr<const CollectionContext> pin_chairs() {
   c.shapes = {chair("plain", 0.04, false), chair("pinned", 0.04, true),
               chair("plain-thin", 0.035, false, 0.48), chair("plain-wide", 0.045, false, 0.52)};
   CollectionAnalysis a = analyze_collection(c);
-  return std::make_shared<const CollectionContext>(make_collection_context(std::move(c), std::move(a)));
+  return std::make_shared<const CollectionContext>(
+      make_collection_context(std::move(c), std::move(a)));
 }
 
 TEST(ExchangeScale, DefaultKeepsTheDonorsProportionsWhereContactsWouldBlowItUp) {
@@ -117,8 +118,8 @@ TEST(ExchangeScale, CosegLegsOf109OntoChair1KeepTheirProportions) {
   PARTSYNTH_REQUIRE_DATASET(testing::coseg_chairs_dir());
   Collection c = testing::coseg_chairs();
   CollectionAnalysis a = analyze_collection(c);
-  const auto ctx =
-      std::make_shared<const CollectionContext>(make_collection_context(std::move(c), std::move(a)));
+  const auto ctx = std::make_shared<const CollectionContext>(
+      make_collection_context(std::move(c), std::move(a)));
   Session s(ctx);
   s.select_shape("1");
   s.select_edge("legs", "seat");
@@ -131,8 +132,8 @@ TEST(ExchangeScale, CosegLegsOf109OntoChair1KeepTheirProportions) {
     EXPECT_GT(q.scale, 1.5);
     EXPECT_LT(q.scale, 2.2);
     EXPECT_NEAR(q.size_ratio, q.donor_size_ratio, 0.02 * q.donor_size_ratio);
-    EXPECT_FALSE(q.out_of_proportion) << q.size_ratio << " in [" << q.size_ratio_min << ", "
-                                      << q.size_ratio_max << "]";
+    EXPECT_FALSE(q.out_of_proportion)
+        << q.size_ratio << " in [" << q.size_ratio_min << ", " << q.size_ratio_max << "]";
   }
   s.undo();
   ExchangeOptions contact;
@@ -141,7 +142,8 @@ TEST(ExchangeScale, CosegLegsOf109OntoChair1KeepTheirProportions) {
   export_session_shape(artifacts() / "coseg-1-legs-of-109-contact.glb", s.shape(), *ctx);
   double kmax = 0;
   int flagged = 0;
-  for (const ExchangeQuality& q : big.quality) kmax = std::max(kmax, q.scale), flagged += q.out_of_proportion;
+  for (const ExchangeQuality& q : big.quality)
+    kmax = std::max(kmax, q.scale), flagged += q.out_of_proportion;
   EXPECT_GT(kmax, 4.0);
   EXPECT_GT(flagged, 0);
 }

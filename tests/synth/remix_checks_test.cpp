@@ -24,7 +24,8 @@ std::vector<int> add_box(Mesh& m, const Eigen::Vector3d& lo, const Eigen::Vector
   const int v0 = m.num_vertices(), f0 = m.num_faces();
   m.V.conservativeResize(v0 + 8, 3);
   for (int k = 0; k < 8; ++k)
-    m.V.row(v0 + k) << (k & 1 ? hi.x() : lo.x()), (k & 2 ? hi.y() : lo.y()), (k & 4 ? hi.z() : lo.z());
+    m.V.row(v0 + k) << (k & 1 ? hi.x() : lo.x()), (k & 2 ? hi.y() : lo.y()),
+        (k & 4 ? hi.z() : lo.z());
   const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                            {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   m.F.conservativeResize(f0 + 12, 3);
@@ -69,7 +70,8 @@ TEST(RemixCheckInterpenetration, CrossingLengthOfABoxThroughAnother) {
   EXPECT_NEAR(c.value, 2.0 / std::sqrt(4.25), 1e-9);
   EXPECT_FALSE(c.pass);
   // Adjacent parts may meet: not counted.
-  EXPECT_TRUE(check_interpenetration(two_boxes({0.25, 0.5, 0.25}, {0.75, 1.5, 0.75}, true), 0.0).pass);
+  EXPECT_TRUE(
+      check_interpenetration(two_boxes({0.25, 0.5, 0.25}, {0.75, 1.5, 0.75}, true), 0.0).pass);
   EXPECT_EQ(check_interpenetration(two_boxes({0, 1.25, 0}, {1, 2.25, 1}, false), 0.0).value, 0.0);
 }
 
@@ -114,7 +116,8 @@ TEST(RemixShapeDistance, ZeroForTheSameSurfaceSymmetricOtherwise) {
   ASSERT_EQ(P.rows(), 100);
   for (Eigen::Index i = 0; i < P.rows(); ++i) {  // every sample on the box's surface
     const Eigen::Vector3d p = P.row(i).transpose();
-    EXPECT_NEAR(std::min((p.array()).abs().minCoeff(), (1 - p.array()).abs().minCoeff()), 0.0, 1e-12);
+    EXPECT_NEAR(std::min((p.array()).abs().minCoeff(), (1 - p.array()).abs().minCoeff()), 0.0,
+                1e-12);
   }
   EXPECT_EQ(surface_samples(a, 100), P);  // deterministic
   const SampledShape sa = sample_shape(a, 128), sb = sample_shape(b, 128);

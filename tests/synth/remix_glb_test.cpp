@@ -1,10 +1,11 @@
 // Every kept shape of a small remix, recomputed from the GLB it was written to and checked against
 // each criterion independently of the remix's own code paths (brute-force pair loops instead of
 // OBB trees, a support-function test instead of the convex hull, the covariance's inverse instead
-// of its factorisation, the relations' features from the file's own shape graph); the scripts replay to the same GLB through `partsynth synth`; remixes are
-// deterministic per seed whatever the batch size; the CLI writes a complete folder or nothing.
-#include <unistd.h>
+// of its factorisation, the relations' features from the file's own shape graph); the scripts
+// replay to the same GLB through `partsynth synth`; remixes are deterministic per seed whatever the
+// batch size; the CLI writes a complete folder or nothing.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/LU>
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "analyzed_db_fixture.h"
 #include "partsynth/explore/collection_context.h"
 #include "partsynth/geometry/obb.h"
 #include "partsynth/geometry/point_triangle_distance.h"
@@ -26,7 +28,6 @@
 #include "partsynth/synth/remix/remix.h"
 #include "partsynth/synth/remix/remix_report.h"
 #include "partsynth/synth/remix/shape_distance.h"
-#include "analyzed_db_fixture.h"
 #include "run_cli.h"
 #include "test_data.h"
 
@@ -112,8 +113,9 @@ double brute_crossing(const GlbParts& g, int a, int b) {
   for (int f : g.parts[static_cast<size_t>(a)])
     for (int h : g.parts[static_cast<size_t>(b)]) {
       if (!boxes_meet(g.mesh, f, h)) continue;
-      const TriTriResult r = tri_tri_intersection(vtx(g.mesh, f, 0), vtx(g.mesh, f, 1), vtx(g.mesh, f, 2),
-                                                  vtx(g.mesh, h, 0), vtx(g.mesh, h, 1), vtx(g.mesh, h, 2));
+      const TriTriResult r =
+          tri_tri_intersection(vtx(g.mesh, f, 0), vtx(g.mesh, f, 1), vtx(g.mesh, f, 2),
+                               vtx(g.mesh, h, 0), vtx(g.mesh, h, 1), vtx(g.mesh, h, 2));
       if (r.intersect) len += std::max((r.p1 - r.p0).norm(), 1e-300);
     }
   return len;
@@ -127,8 +129,9 @@ double brute_gap(const GlbParts& g, int a, int b) {
     for (int f : g.parts[static_cast<size_t>(x)])
       for (int k = 0; k < 3; ++k)
         for (int h : g.parts[static_cast<size_t>(y)])
-          best = std::min(best, point_triangle_squared_distance(vtx(g.mesh, f, k), vtx(g.mesh, h, 0),
-                                                                vtx(g.mesh, h, 1), vtx(g.mesh, h, 2)));
+          best =
+              std::min(best, point_triangle_squared_distance(vtx(g.mesh, f, k), vtx(g.mesh, h, 0),
+                                                             vtx(g.mesh, h, 1), vtx(g.mesh, h, 2)));
   return std::sqrt(best);
 }
 
@@ -152,7 +155,8 @@ double brute_margin(const Mesh& m, double tol) {
     const double dx = std::cos(t), dz = std::sin(t);
     double support = -INFINITY;
     for (Eigen::Index v = 0; v < m.V.rows(); ++v)
-      if (m.V(v, 1) <= lo + tol * diag) support = std::max(support, dx * m.V(v, 0) + dz * m.V(v, 2));
+      if (m.V(v, 1) <= lo + tol * diag)
+        support = std::max(support, dx * m.V(v, 0) + dz * m.V(v, 2));
     margin = std::min(margin, support - (dx * com.x() + dz * com.z()));
   }
   return margin / diag;
@@ -206,11 +210,13 @@ TEST(RemixGlb, EveryKeptShapePassesEachCriterionRecomputedFromItsFile) {
     const GlbParts g = read_parts(file);
     const json& checks = s["checks"];
     std::set<std::pair<int, int>> adjacent;
-    for (const json& e : s["adjacency"]) adjacent.insert(std::minmax(e[0].get<int>(), e[1].get<int>()));
+    for (const json& e : s["adjacency"])
+      adjacent.insert(std::minmax(e[0].get<int>(), e[1].get<int>()));
     ASSERT_FALSE(adjacent.empty());
     // contacts: every adjacent pair within 1 % of the diagonal.
     double worst_gap = 0;
-    for (const auto& [a, b] : adjacent) worst_gap = std::max(worst_gap, brute_gap(g, a, b) / g.diagonal);
+    for (const auto& [a, b] : adjacent)
+      worst_gap = std::max(worst_gap, brute_gap(g, a, b) / g.diagonal);
     EXPECT_LE(worst_gap, t.contact_gap + 1e-6);
     EXPECT_NEAR(worst_gap, checks["contacts"]["value"].get<double>(), 1e-5);
     // interpenetration: non-adjacent parts never cross.
@@ -237,8 +243,9 @@ TEST(RemixGlb, EveryKeptShapePassesEachCriterionRecomputedFromItsFile) {
     for (const json& e : checks["relations"]["detail"]) {
       ASSERT_FALSE(e["relation"].is_null());
       const std::string name = e["relation"].get<std::string>();
-      const int rel = ctx->analysis.find_relation(ctx->label_index(name.substr(0, name.find('-'))),
-                                                  ctx->label_index(name.substr(name.find('-') + 1)));
+      const int rel =
+          ctx->analysis.find_relation(ctx->label_index(name.substr(0, name.find('-'))),
+                                      ctx->label_index(name.substr(name.find('-') + 1)));
       ASSERT_GE(rel, 0);
       const auto unordered = [](int a, int b) { return std::pair{std::min(a, b), std::max(a, b)}; };
       const auto parts = unordered(e["parts"][0].get<int>(), e["parts"][1].get<int>());
@@ -254,7 +261,8 @@ TEST(RemixGlb, EveryKeptShapePassesEachCriterionRecomputedFromItsFile) {
       const Eigen::Matrix4d inv = (R.covariance + 1e-4 * Eigen::Matrix4d::Identity()).inverse();
       const double d = std::sqrt((x - R.mean).dot(inv * (x - R.mean)));
       EXPECT_LE(d, t.mahalanobis) << name << " " << e["parts"].dump();
-      EXPECT_NEAR(d, e["distance"].get<double>(), k_distance_tolerance) << name << " " << e["parts"].dump();
+      EXPECT_NEAR(d, e["distance"].get<double>(), k_distance_tolerance)
+          << name << " " << e["parts"].dump();
       for (int f = 0; f < 4; ++f)
         EXPECT_NEAR(x[f], e["features"][f].get<double>(), k_feature_tolerance)
             << name << " " << e["parts"].dump() << " feature " << feature_name(f);
@@ -268,28 +276,35 @@ TEST(RemixGlb, EveryKeptShapePassesEachCriterionRecomputedFromItsFile) {
       for (int f : g.parts[p])
         for (int k = 0; k < 3; ++k) vs.push_back(g.mesh.F(f, k));
       Eigen::MatrixXd pts(static_cast<Eigen::Index>(vs.size()), 3);
-      for (size_t i = 0; i < vs.size(); ++i) pts.row(static_cast<Eigen::Index>(i)) = g.mesh.V.row(vs[i]);
+      for (size_t i = 0; i < vs.size(); ++i)
+        pts.row(static_cast<Eigen::Index>(i)) = g.mesh.V.row(vs[i]);
       nodes[p].obb = obb_from_points(pts);
     }
     GraphOptions go;
     std::vector<int> group(nodes.size());
     for (size_t i = 0; i < group.size(); ++i) group[i] = static_cast<int>(i);
-    std::function<int(int)> root = [&](int x) { return group[static_cast<size_t>(x)] == x ? x : root(group[static_cast<size_t>(x)]); };
-    for (const SymmetryEdge& e : find_symmetry(g.mesh, nodes, g.diagonal, go)) group[static_cast<size_t>(root(e.a))] = root(e.b);
-    for (const json& e : s["symmetry"]) EXPECT_EQ(root(e[0].get<int>()), root(e[1].get<int>())) << e.dump();
+    std::function<int(int)> root = [&](int x) {
+      return group[static_cast<size_t>(x)] == x ? x : root(group[static_cast<size_t>(x)]);
+    };
+    for (const SymmetryEdge& e : find_symmetry(g.mesh, nodes, g.diagonal, go))
+      group[static_cast<size_t>(root(e.a))] = root(e.b);
+    for (const json& e : s["symmetry"])
+      EXPECT_EQ(root(e[0].get<int>()), root(e[1].get<int>())) << e.dump();
     // sources: the GLB's provenance names at least two collection shapes.
     std::set<std::string> sources;
     const json gltf = glb_json(slurp(file));
     for (const json& node : gltf["nodes"])
       if (node.contains("extras") && node["extras"].contains("partsynth_provenance"))
-        for (const json& run : node["extras"]["partsynth_provenance"]) sources.insert(run[0].get<std::string>());
+        for (const json& run : node["extras"]["partsynth_provenance"])
+          sources.insert(run[0].get<std::string>());
     EXPECT_GE(static_cast<int>(sources.size()), t.min_sources);
     EXPECT_EQ(sources, s["sources"].get<std::set<std::string>>());
     // novelty: no collection shape closer than the bound.
     const Eigen::MatrixXd mine = surface_samples(g.mesh, o.samples);
     double nearest = INFINITY;
     for (size_t c = 0; c < collection_samples.size(); ++c)
-      nearest = std::min(nearest, brute_chamfer(mine, g.diagonal, collection_samples[c], collection_diag[c]));
+      nearest = std::min(
+          nearest, brute_chamfer(mine, g.diagonal, collection_samples[c], collection_diag[c]));
     EXPECT_GE(nearest, t.novelty);
     EXPECT_NEAR(nearest, checks["novelty"]["value"].get<double>(), 1e-4);
     // diversity: no kept shape closer than the bound.
@@ -325,9 +340,9 @@ TEST(RemixCli, ScriptsReplayToTheSameGlbAndTheSheetOpensFromDisk) {
   REQUIRE_REMIX_BINARY();
   const auto dir = testing::scratch_dir();
   const auto out = dir / "remix";
-  const auto r = testing::run_cli("-q remix " + testing::q(remix_db()) + " --count 2 --seed 3 --html -o " +
-                                      testing::q(out),
-                                  dir);
+  const auto r = testing::run_cli(
+      "-q remix " + testing::q(remix_db()) + " --count 2 --seed 3 --html -o " + testing::q(out),
+      dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("kept 2 of"), std::string::npos) << r.out;
   const json doc = json::parse(slurp(out / "remix.json"));
@@ -347,8 +362,8 @@ TEST(RemixCli, ScriptsReplayToTheSameGlbAndTheSheetOpensFromDisk) {
     if (std::system("node --version >/dev/null 2>&1") == 0 &&
         fs::exists(fs::path(PARTSYNTH_SOURCE_DIR) / "node_modules" / "gltf-validator")) {
       const std::string cmd = "cd " + testing::q(PARTSYNTH_SOURCE_DIR) +
-                              " && node tools/validate-gltf.mjs " + testing::q(out / (name + ".glb")) +
-                              " >/dev/null 2>&1";
+                              " && node tools/validate-gltf.mjs " +
+                              testing::q(out / (name + ".glb")) + " >/dev/null 2>&1";
       EXPECT_EQ(std::system(cmd.c_str()), 0) << "the Khronos validator rejects " << name;
     }
   }
@@ -358,17 +373,21 @@ TEST(RemixCli, BadInputIsAUsageErrorAndWritesNothing) {
   REQUIRE_REMIX_BINARY();
   const auto dir = testing::scratch_dir();
   const std::string db = testing::q(remix_db());
-  const auto bad_label = testing::run_cli("remix " + db + " --relations legs:nope -o " + testing::q(dir / "a"), dir);
+  const auto bad_label =
+      testing::run_cli("remix " + db + " --relations legs:nope -o " + testing::q(dir / "a"), dir);
   EXPECT_EQ(bad_label.exit_code, 2);
   EXPECT_NE(bad_label.err.find("nope"), std::string::npos) << bad_label.err;
-  const auto bad_pair = testing::run_cli("remix " + db + " --relations legs -o " + testing::q(dir / "a"), dir);
+  const auto bad_pair =
+      testing::run_cli("remix " + db + " --relations legs -o " + testing::q(dir / "a"), dir);
   EXPECT_EQ(bad_pair.exit_code, 2);
   EXPECT_NE(bad_pair.err.find("MOVING:STAYING"), std::string::npos) << bad_pair.err;
-  const auto bad_standing = testing::run_cli("remix " + db + " --standing maybe -o " + testing::q(dir / "a"), dir);
+  const auto bad_standing =
+      testing::run_cli("remix " + db + " --standing maybe -o " + testing::q(dir / "a"), dir);
   EXPECT_EQ(bad_standing.exit_code, 2);
   EXPECT_FALSE(fs::exists(dir / "a"));
   fs::create_directories(dir / "taken");
-  const auto exists = testing::run_cli("remix " + db + " --count 1 -o " + testing::q(dir / "taken"), dir);
+  const auto exists =
+      testing::run_cli("remix " + db + " --count 1 -o " + testing::q(dir / "taken"), dir);
   EXPECT_EQ(exists.exit_code, 2);
   EXPECT_NE(exists.err.find("exists"), std::string::npos) << exists.err;
   EXPECT_TRUE(fs::is_empty(dir / "taken"));

@@ -11,9 +11,9 @@
 namespace partsynth::server {
 
 struct ClientLimitOptions {
-  int connections = 16;               ///< open connections per client address
-  double requests_per_second = 300;   ///< sustained request rate per client address
-  double burst = 1000;                ///< requests a client may send at once (bucket size)
+  int connections = 16;              ///< open connections per client address
+  double requests_per_second = 300;  ///< sustained request rate per client address
+  double burst = 1000;               ///< requests a client may send at once (bucket size)
 };
 
 class ClientLimits {
@@ -60,8 +60,8 @@ class ClientLimits {
 
   ClientLimitOptions options_;
   std::mutex mutex_;
-  std::unordered_map<std::string, int> open_;         ///< open connections per address
-  std::unordered_map<std::string, Bucket> buckets_;   ///< request buckets per address
+  std::unordered_map<std::string, int> open_;        ///< open connections per address
+  std::unordered_map<std::string, Bucket> buckets_;  ///< request buckets per address
 };
 
 }  // namespace partsynth::server

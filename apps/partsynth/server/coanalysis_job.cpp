@@ -45,13 +45,17 @@ void run_coanalysis_job(ServerState& state, const CoanalysisOptions& options,
     // A cancel is not passed on to the step's counter (ForwardCancel): the feature loop's
     // bodies run nested TBB loops (agd_feature), which TBB cancels silently when a sibling body
     // throws, so they would go on with half-computed data. The job stops at the next step.
-    watch = std::make_unique<ProgressWatch>(counter, [&progress, range](long count, long total) {
-      const double f =
-          total > 0 ? std::min(1.0, static_cast<double>(count) / static_cast<double>(total)) : 1.0;
-      progress.report(range.from + (range.to - range.from) * f,
-                      std::string(range.what) + ": " + std::to_string(std::min(count, total)) +
-                          "/" + std::to_string(total));
-    }, state.progress_interval);
+    watch = std::make_unique<ProgressWatch>(
+        counter,
+        [&progress, range](long count, long total) {
+          const double f =
+              total > 0 ? std::min(1.0, static_cast<double>(count) / static_cast<double>(total))
+                        : 1.0;
+          progress.report(range.from + (range.to - range.from) * f,
+                          std::string(range.what) + ": " + std::to_string(std::min(count, total)) +
+                              "/" + std::to_string(total));
+        },
+        state.progress_interval);
   };
   steps.end = [&](const std::string&) { watch.reset(); };
   CoanalyzeReport r;
@@ -65,8 +69,8 @@ void run_coanalysis_job(ServerState& state, const CoanalysisOptions& options,
   watch.reset();
   state.collection.shapes_changed();
   progress.report(1.0, std::to_string(r.num_labels) + " labels written to " +
-                           std::to_string(r.shapes) + " shapes: " +
-                           describe_label_diagnostics(r.diagnostics));
+                           std::to_string(r.shapes) +
+                           " shapes: " + describe_label_diagnostics(r.diagnostics));
 }
 
 }  // namespace partsynth::server

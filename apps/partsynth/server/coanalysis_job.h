@@ -14,8 +14,8 @@ namespace partsynth::server {
 /// features (0.05–0.4, per shape), segmentation (0.4–0.6, per shape), clustering (0.6),
 /// refinement (0.7–0.9, per shape and round), writing the labels (0.9), a summary at 1.
 /// A cancel (checked between the steps, last just before the commit) or any failure leaves the
-/// database as it was: the whole job is one transaction. On success the labels are "label0".."label{k-1}" (or the
-/// stored names they overlap most with options.keep_names) and the
+/// database as it was: the whole job is one transaction. On success the labels are
+/// "label0".."label{k-1}" (or the stored names they overlap most with options.keep_names) and the
 /// collection state is told that the shapes changed (the /api/collection answer is rebuilt
 /// with the new labels; a stored parameterization becomes stale).
 /// @throws JobCancelled, UsageError / InputError as the stage's steps, StoreError.

@@ -8,7 +8,9 @@ namespace partsynth::server {
 
 std::string color_hex(const Color& c) {
   char buf[8];
-  auto byte = [](float x) { return static_cast<int>(std::lround(std::clamp(x, 0.0f, 1.0f) * 255)); };
+  auto byte = [](float x) {
+    return static_cast<int>(std::lround(std::clamp(x, 0.0f, 1.0f) * 255));
+  };
   std::snprintf(buf, sizeof buf, "#%02x%02x%02x", byte(c[0]), byte(c[1]), byte(c[2]));
   return buf;
 }

@@ -17,7 +17,8 @@ inline constexpr size_t k_mesh_body_limit = size_t{64} << 20;
 /// A request that is answered with an HTTP error status and a readable message.
 class HttpError : public std::runtime_error {
  public:
-  HttpError(int status, const std::string& message) : std::runtime_error(message), status_(status) {}
+  HttpError(int status, const std::string& message)
+      : std::runtime_error(message), status_(status) {}
   int status() const { return status_; }
 
  private:

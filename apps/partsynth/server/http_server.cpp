@@ -24,11 +24,10 @@ class CurrentConnection {
 /// A complete 429 answer for a client over its connection limit, written before its request
 /// is read (the JSON error of docs/API.md "Conventions").
 std::string too_many_connections(int limit) {
-  const std::string body =
-      nlohmann::json{{"error", "too many connections from this address (at most " +
-                                   std::to_string(limit) + " at once)"},
-                     {"status", 429}}
-          .dump();
+  const std::string body = nlohmann::json{
+      {"error",
+       "too many connections from this address (at most " + std::to_string(limit) + " at once)"},
+      {"status", 429}}.dump();
   return "HTTP/1.1 429 Too Many Requests\r\nContent-Type: application/json; charset=utf-8\r\n"
          "Content-Length: " +
          std::to_string(body.size()) + "\r\nRetry-After: 1\r\nConnection: close\r\n\r\n" + body;

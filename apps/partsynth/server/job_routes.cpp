@@ -31,13 +31,16 @@ void analyze_job(ServerState& state, JobProgress& progress) {
     // it at once, so the loop stops at its next tick.
     Progress counter("analyze", n, /*visible=*/false);
     const ForwardCancel forward(progress, counter);
-    ProgressWatch watch(counter, [&progress](long count, long total) {
-      const double f = total > 0 ? std::min(1.0, static_cast<double>(count) / total) : 1.0;
-      progress.report(k_shape_share * f,
-                      count < total ? "analyzing shapes: " + std::to_string(count) + "/" +
-                                          std::to_string(total)
-                                    : "fitting the relations");
-    }, state.progress_interval);
+    ProgressWatch watch(
+        counter,
+        [&progress](long count, long total) {
+          const double f = total > 0 ? std::min(1.0, static_cast<double>(count) / total) : 1.0;
+          progress.report(k_shape_share * f, count < total
+                                                 ? "analyzing shapes: " + std::to_string(count) +
+                                                       "/" + std::to_string(total)
+                                                 : "fitting the relations");
+        },
+        state.progress_interval);
     report = analyze_database(db, options, &counter);
     watch.stop();
     progress.check_cancelled();  // a cancel while the relations were fitted: the last chance
@@ -54,8 +57,9 @@ void add_job_routes(Router& router, ServerState& state) {
   router.add("POST", "/api/jobs", [&state](const httplib::Request& req, httplib::Response& res) {
     const nlohmann::json body = parse_json_body(req);
     if (!body.is_object() || !body.contains("kind") || !body["kind"].is_string())
-      throw HttpError(400, "'kind' is missing or not a string: the body must be "
-                           "{\"kind\": \"analyze\"} or {\"kind\": \"coanalyze\", ...}");
+      throw HttpError(400,
+                      "'kind' is missing or not a string: the body must be "
+                      "{\"kind\": \"analyze\"} or {\"kind\": \"coanalyze\", ...}");
     const std::string kind = body["kind"].get<std::string>();
     if (kind == "coanalyze") {
       send_json(res, {{"job", start_coanalysis_job(state, body)}}, 202);

@@ -9,8 +9,13 @@
 namespace partsynth::server {
 
 nlohmann::json JobStatus::to_json() const {
-  return {{"job", id},           {"kind", kind},   {"state", state}, {"progress", progress},
-          {"message", message}, {"error", error}, {"cancel_requested", cancel_requested}};
+  return {{"job", id},
+          {"kind", kind},
+          {"state", state},
+          {"progress", progress},
+          {"message", message},
+          {"error", error},
+          {"cancel_requested", cancel_requested}};
 }
 
 void JobProgress::check_cancelled() const {

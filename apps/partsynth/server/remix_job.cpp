@@ -50,17 +50,19 @@ namespace {
 int int_field(const json& body, const char* name, int fallback, int lo, int hi) {
   if (!body.contains(name)) return fallback;
   if (!body[name].is_number_integer() || body[name].get<long>() < lo || body[name].get<long>() > hi)
-    throw HttpError(400, std::string("'") + name + "' must be an integer in [" + std::to_string(lo) +
-                             ", " + std::to_string(hi) + "]");
+    throw HttpError(400, std::string("'") + name + "' must be an integer in [" +
+                             std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return body[name].get<int>();
 }
 
 std::vector<std::string> names_field(const json& body, const char* name) {
   std::vector<std::string> out;
   if (!body.contains(name)) return out;
-  if (!body[name].is_array()) throw HttpError(400, std::string("'") + name + "' must be an array of strings");
+  if (!body[name].is_array())
+    throw HttpError(400, std::string("'") + name + "' must be an array of strings");
   for (const json& v : body[name]) {
-    if (!v.is_string()) throw HttpError(400, std::string("'") + name + "' must be an array of strings");
+    if (!v.is_string())
+      throw HttpError(400, std::string("'") + name + "' must be an array of strings");
     out.push_back(v.get<std::string>());
   }
   return out;
@@ -69,8 +71,8 @@ std::vector<std::string> names_field(const json& body, const char* name) {
 }  // namespace
 
 std::string start_remix_job(ServerState& state, const json& body) {
-  static const std::vector<std::string> known{"kind", "count", "seed", "max_relations",
-                                              "relations", "from"};
+  static const std::vector<std::string> known{"kind",          "count",     "seed",
+                                              "max_relations", "relations", "from"};
   for (auto it = body.begin(); it != body.end(); ++it)
     if (std::find(known.begin(), known.end(), it.key()) == known.end())
       throw HttpError(400, "unknown field '" + it.key() + "'");
@@ -80,11 +82,14 @@ std::string start_remix_job(ServerState& state, const json& body) {
   o.seed = static_cast<std::uint64_t>(int_field(body, "seed", 1, 0, 1 << 30));
   o.plan.max_relations = int_field(body, "max_relations", o.plan.max_relations, 1, 8);
   try {
-    for (const std::string& n : names_field(body, "from")) o.plan.from.push_back(ctx->shape_index(n));
+    for (const std::string& n : names_field(body, "from"))
+      o.plan.from.push_back(ctx->shape_index(n));
     for (const std::string& r : names_field(body, "relations")) {
       const auto c = r.find(':');
-      if (c == std::string::npos) throw HttpError(400, "'relations': '" + r + "' is not MOVING:STAYING");
-      o.plan.relations.push_back({ctx->label_index(r.substr(0, c)), ctx->label_index(r.substr(c + 1))});
+      if (c == std::string::npos)
+        throw HttpError(400, "'relations': '" + r + "' is not MOVING:STAYING");
+      o.plan.relations.push_back(
+          {ctx->label_index(r.substr(0, c)), ctx->label_index(r.substr(c + 1))});
     }
   } catch (const UsageError& e) {
     throw HttpError(400, e.what());

@@ -20,7 +20,8 @@ std::shared_ptr<RemixOutput> ready_output(ServerState& state, const std::string&
 std::string shape_name(const std::string& s) {
   if (s.size() < 7 || s.rfind("remix_", 0) != 0) throw HttpError(404, "no remixed shape " + s);
   for (size_t i = 6; i < s.size(); ++i)
-    if (!std::isdigit(static_cast<unsigned char>(s[i]))) throw HttpError(404, "no remixed shape " + s);
+    if (!std::isdigit(static_cast<unsigned char>(s[i])))
+      throw HttpError(404, "no remixed shape " + s);
   return s;
 }
 

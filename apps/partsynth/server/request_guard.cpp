@@ -74,8 +74,8 @@ void RequestGuard::set_port(int port) {
   port_ = port;
   hosts_.clear();
   const std::string p = port_suffix(port);
-  for (const std::string& h : {url_host(host_), std::string("localhost"),
-                               std::string("127.0.0.1"), std::string("[::1]")}) {
+  for (const std::string& h : {url_host(host_), std::string("localhost"), std::string("127.0.0.1"),
+                               std::string("[::1]")}) {
     hosts_.push_back(lower(h) + p);
     if (port == 80) hosts_.push_back(lower(h));
   }
@@ -85,8 +85,9 @@ bool RequestGuard::host_allowed(const std::string& host_header) const {
   const std::string h = lower(host_header);
   if (any_host_) {
     const std::string p = port_suffix(port_);
-    return !h.empty() && ((h.size() > p.size() && h.compare(h.size() - p.size(), p.size(), p) == 0) ||
-                          (port_ == 80 && h.find(':') == std::string::npos));
+    return !h.empty() &&
+           ((h.size() > p.size() && h.compare(h.size() - p.size(), p.size(), p) == 0) ||
+            (port_ == 80 && h.find(':') == std::string::npos));
   }
   return std::find(hosts_.begin(), hosts_.end(), h) != hosts_.end();
 }
@@ -104,15 +105,15 @@ httplib::Server::HandlerResponse RequestGuard::check(const httplib::Request& req
   };
   if (count && !clients_.take_request(req.remote_addr)) {
     res.set_header("Retry-After", "1");
-    return refuse(429, "too many requests from this address (at most " +
-                           std::to_string(static_cast<long>(clients_.options().requests_per_second)) +
-                           " a second); slow down");
+    return refuse(429,
+                  "too many requests from this address (at most " +
+                      std::to_string(static_cast<long>(clients_.options().requests_per_second)) +
+                      " a second); slow down");
   }
   const std::string host = req.get_header_value("Host");
   if (!host_allowed(host))
-    return refuse(403, "Host '" + host.substr(0, 100) + "' is not this server (" +
-                           url_host(host_) + port_suffix(port_) +
-                           "): open the URL partsynth serve printed");
+    return refuse(403, "Host '" + host.substr(0, 100) + "' is not this server (" + url_host(host_) +
+                           port_suffix(port_) + "): open the URL partsynth serve printed");
   if (state_changing(req.method) && req.has_header("Origin")) {
     const std::string origin = req.get_header_value("Origin");
     if (lower(origin) != "http://" + lower(host))
@@ -122,9 +123,10 @@ httplib::Server::HandlerResponse RequestGuard::check(const httplib::Request& req
   if (req.path == "/api" || req.path.rfind("/api/", 0) == 0) {
     if (!tokens_equal(request_token(req), token_)) {
       res.set_header("WWW-Authenticate", "Bearer realm=\"partsynth\"");
-      return refuse(401, "missing or wrong access token: open the URL `partsynth serve` printed "
-                         "(http://HOST:PORT/?token=...), or send the header "
-                         "'Authorization: Bearer TOKEN'");
+      return refuse(401,
+                    "missing or wrong access token: open the URL `partsynth serve` printed "
+                    "(http://HOST:PORT/?token=...), or send the header "
+                    "'Authorization: Bearer TOKEN'");
     }
   }
   try {

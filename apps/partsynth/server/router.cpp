@@ -39,11 +39,16 @@ void Router::add(const std::string& method, const std::string& pattern, Handler 
       handler(r, s);
     });
   };
-  if (method == "GET") http_.Get(pattern, wrapped);
-  else if (method == "POST") http_.Post(pattern, wrapped);
-  else if (method == "PUT") http_.Put(pattern, wrapped);
-  else if (method == "DELETE") http_.Delete(pattern, wrapped);
-  else throw std::logic_error("Router: unsupported method " + method);
+  if (method == "GET")
+    http_.Get(pattern, wrapped);
+  else if (method == "POST")
+    http_.Post(pattern, wrapped);
+  else if (method == "PUT")
+    http_.Put(pattern, wrapped);
+  else if (method == "DELETE")
+    http_.Delete(pattern, wrapped);
+  else
+    throw std::logic_error("Router: unsupported method " + method);
 }
 
 namespace {
@@ -66,8 +71,8 @@ Router::BodyCheck Router::body_check() const {
     const std::string length_text = req.get_header_value("Content-Length");
     unsigned long long length = 0;
     if (!length_text.empty()) {
-      const auto [end, ec] = std::from_chars(length_text.data(),
-                                             length_text.data() + length_text.size(), length);
+      const auto [end, ec] =
+          std::from_chars(length_text.data(), length_text.data() + length_text.size(), length);
       if (ec != std::errc() || end != length_text.data() + length_text.size())
         throw HttpError(400, "Content-Length '" + length_text + "' is not a byte count");
     }
@@ -83,11 +88,11 @@ Router::BodyCheck Router::body_check() const {
     const char* wanted = json ? "application/json" : "application/octet-stream";
     const std::string given = req.get_header_value("Content-Type");
     if (media_type(given) != wanted)
-      throw HttpError(415, req.method + " " + req.path + " takes " +
-                               (json ? "a JSON body" : "the file's bytes") +
-                               " with Content-Type: " + wanted + ", not " +
-                               (given.empty() ? "a body without a Content-Type"
-                                              : "'" + given.substr(0, 100) + "'"));
+      throw HttpError(
+          415,
+          req.method + " " + req.path + " takes " + (json ? "a JSON body" : "the file's bytes") +
+              " with Content-Type: " + wanted + ", not " +
+              (given.empty() ? "a body without a Content-Type" : "'" + given.substr(0, 100) + "'"));
     if (length > route->body_limit)
       throw HttpError(413, "the request body has " + std::to_string(length) +
                                " bytes, this endpoint takes at most " +
@@ -103,8 +108,8 @@ void Router::finish(std::function<bool(const httplib::Request&, httplib::Respons
         allowed += (allowed.empty() ? "" : ", ") + r.method;
     if (!allowed.empty()) {
       res.set_header("Allow", allowed);
-      send_error(res, 405, req.method + " is not allowed on " + req.path + " (allowed: " +
-                               allowed + ")");
+      send_error(res, 405,
+                 req.method + " is not allowed on " + req.path + " (allowed: " + allowed + ")");
     } else {
       send_error(res, 404, "not found: " + req.path);
     }
@@ -114,11 +119,11 @@ void Router::finish(std::function<bool(const httplib::Request&, httplib::Respons
       if (!static_get(r, s)) unmatched(r, s);
     });
   });
-  using Register = httplib::Server& (httplib::Server::*)(const std::string&,
-                                                        httplib::Server::Handler);
-  for (Register reg : std::initializer_list<Register>{
-           &httplib::Server::Post, &httplib::Server::Put, &httplib::Server::Delete,
-           &httplib::Server::Patch})
+  using Register =
+      httplib::Server& (httplib::Server::*)(const std::string&, httplib::Server::Handler);
+  for (Register reg :
+       std::initializer_list<Register>{&httplib::Server::Post, &httplib::Server::Put,
+                                       &httplib::Server::Delete, &httplib::Server::Patch})
     (http_.*reg)(".*", [unmatched](const httplib::Request& req, httplib::Response& res) {
       guarded(req, res, unmatched);
     });

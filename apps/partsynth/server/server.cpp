@@ -49,7 +49,8 @@ std::filesystem::path default_node_modules_dir() {
 std::vector<std::string> missing_viewer_files(const std::filesystem::path& web_dir,
                                               const std::filesystem::path& node_modules_dir) {
   std::vector<std::string> missing;
-  for (const fs::path& f : {web_dir / "index.html", node_modules_dir / "three" / "build" / "three.module.js"})
+  for (const fs::path& f :
+       {web_dir / "index.html", node_modules_dir / "three" / "build" / "three.module.js"})
     if (!fs::is_regular_file(f)) missing.push_back(f.string());
   return missing;
 }
@@ -124,16 +125,15 @@ ViewerServer::ViewerServer(ServerOptions options)
     return serve_static(state_->files, req, res);
   });
   // Rate, Host, Origin, token and body type: before routing and before the body is read.
-  guard_ = std::make_unique<RequestGuard>(options_.host, options_.token, clients_,
-                                          router.body_check());
+  guard_ =
+      std::make_unique<RequestGuard>(options_.host, options_.token, clients_, router.body_check());
   if (options_.port > 0) guard_->set_port(options_.port);  // bind() confirms it
-  http_.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    return (*guard_)(req, res);
-  });
-  http_.set_expect_100_continue_handler([this](const httplib::Request& req,
-                                               httplib::Response& res) {
-    return guard_->expect_continue(req, res);
-  });
+  http_.set_pre_routing_handler(
+      [this](const httplib::Request& req, httplib::Response& res) { return (*guard_)(req, res); });
+  http_.set_expect_100_continue_handler(
+      [this](const httplib::Request& req, httplib::Response& res) {
+        return guard_->expect_continue(req, res);
+      });
   // Errors httplib answers itself (413 over the upload limit, 400 unparsable requests) and
   // exceptions that escaped a handler also get a JSON body.
   http_.set_error_handler([](const httplib::Request&, httplib::Response& res) {

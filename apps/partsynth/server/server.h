@@ -27,15 +27,15 @@ namespace partsynth::server {
 struct ServerOptions {
   std::filesystem::path db;
   std::string host = "127.0.0.1";
-  int port = 8080;                        ///< 0: any free port
-  std::filesystem::path web_dir;          ///< empty: default_web_dir()
-  std::filesystem::path node_modules_dir; ///< empty: default_node_modules_dir()
-  SpatialFeatureOptions features;         ///< the settings the database is analyzed with (--up)
+  int port = 8080;                         ///< 0: any free port
+  std::filesystem::path web_dir;           ///< empty: default_web_dir()
+  std::filesystem::path node_modules_dir;  ///< empty: default_node_modules_dir()
+  SpatialFeatureOptions features;          ///< the settings the database is analyzed with (--up)
   /// The access token every /api request must carry (docs/API.md "Trust model"); empty: a
   /// random one is generated (allowed only on a loopback host, see check_trust_settings).
   std::string token;
-  ClientLimitOptions clients;             ///< per-client connection and request-rate limits
-  ConnectionTimeouts timeouts;            ///< header / body / keep-alive deadlines
+  ClientLimitOptions clients;   ///< per-client connection and request-rate limits
+  ConnectionTimeouts timeouts;  ///< header / body / keep-alive deadlines
   /// Worker threads: many more than a client may hold connections (clients.connections).
   size_t threads = 96;
   /// Longest time an uploaded mesh file may take to read (UploadReader).

@@ -66,8 +66,9 @@ std::set<int> preview_have(const std::string& have) {
     const std::string item = have.substr(start, end - start);
     if (!item.empty()) {
       if (item.size() > 9 || item.find_first_not_of("0123456789") != std::string::npos)
-        throw HttpError(400, "X-Preview-Mesh must list shape indices (\"3,17,42\" or \"none\"), not '" +
-                                 item.substr(0, 20) + "'");
+        throw HttpError(400,
+                        "X-Preview-Mesh must list shape indices (\"3,17,42\" or \"none\"), not '" +
+                            item.substr(0, 20) + "'");
       known.insert(std::stoi(item));
     }
     start = end + 1;
@@ -104,12 +105,12 @@ void run_steps(ServerState& state, const httplib::Request& req, httplib::Respons
   const auto t_start = std::chrono::steady_clock::now();
   const std::vector<ScriptStep> steps = request_steps(req);
   const bool want_mesh = req.has_header("X-Preview-Mesh");
-  const std::set<int> have = want_mesh ? preview_have(req.get_header_value("X-Preview-Mesh"))
-                                       : std::set<int>{};
+  const std::set<int> have =
+      want_mesh ? preview_have(req.get_header_value("X-Preview-Mesh")) : std::set<int>{};
   const std::string gesture = req.get_header_value("X-Gesture");
   if (gesture.size() > 64 ||
-      gesture.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") !=
-          std::string::npos)
+      gesture.find_first_not_of(
+          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") != std::string::npos)
     throw HttpError(400, "X-Gesture must be an id of at most 64 letters, digits, '-' or '_'");
   const auto vs = find_session(state, req);
   std::lock_guard<std::mutex> lock(vs->mutex());
@@ -128,8 +129,8 @@ void run_steps(ServerState& state, const httplib::Request& req, httplib::Respons
       failure = e.what();
       failed = step.index;
     }
-    engine_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
-                     .count();
+    engine_ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (failed >= 0) break;
   }
   vs->end_request();
@@ -147,7 +148,9 @@ void run_steps(ServerState& state, const httplib::Request& req, httplib::Respons
   }
   send_json(res, out, failed >= 0 ? 422 : 200);
   // Server time of the request, for the viewer's timing figures (docs/BENCHMARKS.md).
-  const auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  const auto ms = [](auto a, auto b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
   const auto t_end = std::chrono::steady_clock::now();
   char timing[160];
   std::snprintf(timing, sizeof timing, "engine;dur=%.3f, state;dur=%.3f, total;dur=%.3f", engine_ms,

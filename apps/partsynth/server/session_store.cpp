@@ -27,11 +27,10 @@ StepReport ViewerSession::run_step(const ScriptStep& step,
 
 void ViewerSession::begin_request(const std::string& gesture) {
   const Session& s = *session_;
-  continues_gesture_ = !gesture.empty() && gesture == last_gesture_.id &&
-                       last_gesture_.session == &s &&
-                       last_gesture_.states_added == s.states_added() &&
-                       last_gesture_.cursor == s.cursor() &&
-                       last_gesture_.history == s.history_size();
+  continues_gesture_ =
+      !gesture.empty() && gesture == last_gesture_.id && last_gesture_.session == &s &&
+      last_gesture_.states_added == s.states_added() && last_gesture_.cursor == s.cursor() &&
+      last_gesture_.history == s.history_size();
   request_gesture_ = gesture;
   request_session_ = &s;
   added_before_ = s.states_added();
@@ -44,11 +43,10 @@ void ViewerSession::end_request() {
     return;
   }
   const int added = static_cast<int>(s.states_added() - added_before_);
-  if (!request_gesture_.empty() && added > 0)
-    s.merge_last(continues_gesture_ ? added : added - 1);
-  last_gesture_ = request_gesture_.empty()
-                      ? Gesture{}
-                      : Gesture{request_gesture_, &s, s.states_added(), s.cursor(), s.history_size()};
+  if (!request_gesture_.empty() && added > 0) s.merge_last(continues_gesture_ ? added : added - 1);
+  last_gesture_ = request_gesture_.empty() ? Gesture{}
+                                           : Gesture{request_gesture_, &s, s.states_added(),
+                                                     s.cursor(), s.history_size()};
 }
 
 nlohmann::json ViewerSession::state_json() {

@@ -30,7 +30,8 @@ class ViewerSession {
   /// collection context than `current` (an analyze job finished since) runs on a fresh session
   /// over `current`, which replaces this one only when the step succeeds (the history restarts).
   /// @throws UsageError as ScriptRunner::run_step.
-  StepReport run_step(const ScriptStep& step, const std::shared_ptr<const CollectionContext>& current);
+  StepReport run_step(const ScriptStep& step,
+                      const std::shared_ptr<const CollectionContext>& current);
 
   /// Around the steps of one request: `gesture` is its X-Gesture header ("" without). When a
   /// request continues the gesture of the request before it on this session (same id, and

@@ -10,8 +10,7 @@ namespace {
 Eigen::VectorXi analyzed_parts(const CollectionContext* ctx, const Shape& shape) {
   if (!ctx) return {};
   for (size_t i = 0; i < ctx->shapes.size(); ++i)
-    if (ctx->shapes[i].name == shape.name &&
-        ctx->part_of_face[i].size() == shape.num_faces() &&
+    if (ctx->shapes[i].name == shape.name && ctx->part_of_face[i].size() == shape.num_faces() &&
         ctx->shapes[i].mesh.V.rows() == shape.mesh.V.rows())
       return ctx->part_of_face[i];
   return {};

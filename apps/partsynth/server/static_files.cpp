@@ -14,18 +14,30 @@ namespace fs = std::filesystem;
 // charset parameter, which httplib's exact match does not compress.
 std::string mime_type(const fs::path& file) {
   static const std::map<std::string, std::string> types = {
-      {".html", "text/html; charset=utf-8"}, {".htm", "text/html; charset=utf-8"},
-      {".js", "application/javascript; charset=utf-8"}, {".mjs", "application/javascript; charset=utf-8"},
-      {".css", "text/css; charset=utf-8"},     {".json", "application/json; charset=utf-8"},
-      {".map", "application/json; charset=utf-8"},            {".txt", "text/plain; charset=utf-8"},
-      {".md", "text/plain; charset=utf-8"},    {".svg", "image/svg+xml"},
-      {".png", "image/png"},                   {".jpg", "image/jpeg"},
-      {".jpeg", "image/jpeg"},                 {".gif", "image/gif"},
-      {".ico", "image/x-icon"},                {".webp", "image/webp"},
-      {".wasm", "application/wasm"},           {".glb", "model/gltf-binary"},
-      {".gltf", "model/gltf+json"},            {".woff", "font/woff"},
-      {".woff2", "font/woff2"},                {".ttf", "font/ttf"},
-      {".hdr", "application/octet-stream"},    {".ktx2", "image/ktx2"},
+      {".html", "text/html; charset=utf-8"},
+      {".htm", "text/html; charset=utf-8"},
+      {".js", "application/javascript; charset=utf-8"},
+      {".mjs", "application/javascript; charset=utf-8"},
+      {".css", "text/css; charset=utf-8"},
+      {".json", "application/json; charset=utf-8"},
+      {".map", "application/json; charset=utf-8"},
+      {".txt", "text/plain; charset=utf-8"},
+      {".md", "text/plain; charset=utf-8"},
+      {".svg", "image/svg+xml"},
+      {".png", "image/png"},
+      {".jpg", "image/jpeg"},
+      {".jpeg", "image/jpeg"},
+      {".gif", "image/gif"},
+      {".ico", "image/x-icon"},
+      {".webp", "image/webp"},
+      {".wasm", "application/wasm"},
+      {".glb", "model/gltf-binary"},
+      {".gltf", "model/gltf+json"},
+      {".woff", "font/woff"},
+      {".woff2", "font/woff2"},
+      {".ttf", "font/ttf"},
+      {".hdr", "application/octet-stream"},
+      {".ktx2", "image/ktx2"},
   };
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -37,7 +49,8 @@ std::string mime_type(const fs::path& file) {
 StaticFiles::StaticFiles(fs::path web_dir, fs::path node_modules_dir)
     : roots_{{"/", std::move(web_dir)},
              {"/node_modules/three/build/", node_modules_dir / "three" / "build"},
-             {"/node_modules/three/examples/jsm/", node_modules_dir / "three" / "examples" / "jsm"}},
+             {"/node_modules/three/examples/jsm/",
+              node_modules_dir / "three" / "examples" / "jsm"}},
       last_rescan_(std::chrono::steady_clock::now()) {
   std::lock_guard<std::mutex> lock(mutex_);
   for (const Root& r : roots_) scan(r);
@@ -47,8 +60,7 @@ void StaticFiles::scan(const Root& root) {
   std::error_code ec;
   if (!fs::is_directory(root.dir, ec) || fs::is_symlink(root.dir, ec)) return;
   // The default options do not follow directory symlinks; file symlinks are skipped below.
-  for (fs::recursive_directory_iterator it(root.dir, ec), end; !ec && it != end;
-       it.increment(ec)) {
+  for (fs::recursive_directory_iterator it(root.dir, ec), end; !ec && it != end; it.increment(ec)) {
     const fs::path rel = it->path().lexically_relative(root.dir);
     const bool hidden = std::any_of(rel.begin(), rel.end(),
                                     [](const fs::path& part) { return part.string()[0] == '.'; });

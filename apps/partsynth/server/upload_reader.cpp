@@ -63,8 +63,10 @@ MeshFile UploadReader::read(const std::string& name, const std::string& format,
       slot->busy = false;
     }
     slot->free.notify_one();
-    if (error) job->result.set_exception(error);
-    else job->result.set_value(std::move(mesh));
+    if (error)
+      job->result.set_exception(error);
+    else
+      job->result.set_value(std::move(mesh));
   }).detach();
   if (outcome.wait_for(budget_) != std::future_status::ready)
     throw HttpError(400, name + "." + format + ": reading the file takes longer than " +
@@ -76,9 +78,11 @@ MeshFile UploadReader::read(const std::string& name, const std::string& format,
     std::string msg = e.what();
     const std::string copy = job->file.string();
     const std::string upload = name + "." + format;
-    for (size_t at; (at = msg.find(copy)) != std::string::npos;) msg.replace(at, copy.size(), upload);
+    for (size_t at; (at = msg.find(copy)) != std::string::npos;)
+      msg.replace(at, copy.size(), upload);
     const std::string folder = job->folder.path().string();
-    for (size_t at; (at = msg.find(folder)) != std::string::npos;) msg.replace(at, folder.size(), "");
+    for (size_t at; (at = msg.find(folder)) != std::string::npos;)
+      msg.replace(at, folder.size(), "");
     throw HttpError(400, msg);
   }
 }

@@ -24,8 +24,7 @@ class UploadReader {
   /// @throws HttpError 400 with the reader's message (naming NAME.FORMAT, never a temporary
   /// path) or when reading takes longer than the budget, 503 when an earlier upload is still
   /// being read after the budget, 500 when the temporary copy cannot be written.
-  MeshFile read(const std::string& name, const std::string& format,
-                const std::string& bytes) const;
+  MeshFile read(const std::string& name, const std::string& format, const std::string& bytes) const;
 
  private:
   struct Slot {

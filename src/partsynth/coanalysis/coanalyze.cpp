@@ -32,8 +32,9 @@ int densify(std::vector<std::vector<int>>& labels) {
 }
 
 /// "label0".."label{k-1}", or with keep_names the stored name overlapping each label most.
-std::vector<std::string> label_names(const Collection& c, const std::vector<std::vector<int>>& labels,
-                                     int k, bool keep_names) {
+std::vector<std::string> label_names(const Collection& c,
+                                     const std::vector<std::vector<int>>& labels, int k,
+                                     bool keep_names) {
   std::vector<std::string> names;
   for (int i = 0; i < k; ++i) names.push_back("label" + std::to_string(i));
   if (!keep_names || c.labels.size() == 0) return names;
@@ -42,17 +43,20 @@ std::vector<std::string> label_names(const Collection& c, const std::vector<std:
   for (size_t s = 0; s < c.shapes.size(); ++s)
     for (int f = 0; f < c.shapes[s].num_faces(); ++f) {
       const int old = c.shapes[s].labels[f];
-      if (old >= 0 && old < c.labels.size()) overlap(labels[s][static_cast<size_t>(f)], old) += areas[s][f];
+      if (old >= 0 && old < c.labels.size())
+        overlap(labels[s][static_cast<size_t>(f)], old) += areas[s][f];
     }
   const std::vector<int> match = min_cost_assignment(-overlap);
   for (int i = 0; i < k; ++i) {
     const int m = match[static_cast<size_t>(i)];
-    if (m >= 0 && overlap(i, m) > 0) names[static_cast<size_t>(i)] = c.labels.names[static_cast<size_t>(m)];
+    if (m >= 0 && overlap(i, m) > 0)
+      names[static_cast<size_t>(i)] = c.labels.names[static_cast<size_t>(m)];
   }
   // A kept name may collide with a generated "labelN": make every name unique.
   for (int i = 0; i < k; ++i)
     for (int j = 0; j < i; ++j)
-      if (names[static_cast<size_t>(i)] == names[static_cast<size_t>(j)]) names[static_cast<size_t>(i)].append("_").append(std::to_string(i));
+      if (names[static_cast<size_t>(i)] == names[static_cast<size_t>(j)])
+        names[static_cast<size_t>(i)].append("_").append(std::to_string(i));
   return names;
 }
 
@@ -119,7 +123,8 @@ CoanalysisResult cluster_and_refine(const std::vector<Shape>& shapes,
   in.segments = &r.segments;
   in.n_clusters = options.clusters;
   in.auto_clusters = options.auto_clusters;
-  if (!r.features.empty()) in.feature_weights = clustering_weights(r.features.front(), options.features);
+  if (!r.features.empty())
+    in.feature_weights = clustering_weights(r.features.front(), options.features);
   r.clusters = clustering->cluster(in);
   r.num_labels = densify(r.clusters);
   r.labels = r.clusters;

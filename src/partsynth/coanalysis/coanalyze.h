@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "partsynth/coanalysis/features/compute_features.h"
 #include "partsynth/coanalysis/evaluation/label_diagnostics.h"
+#include "partsynth/coanalysis/features/compute_features.h"
 #include "partsynth/coanalysis/refinement/refine_labels.h"
 #include "partsynth/core/progress.h"
 #include "partsynth/core/shape.h"
@@ -42,11 +42,11 @@ struct CoanalysisOptions {
   /// many-component shapes as segments, ncuts inside large pieces (auto_segmentation.h); on a
   /// clean single-shell mesh it is exactly "ncuts".
   std::string segmentation = "auto";
-  int segments = 8;                    ///< segments per shape (a budget for "auto"; ignored by
-                                       ///< data-driven methods)
+  int segments = 8;                      ///< segments per shape (a budget for "auto"; ignored by
+                                         ///< data-driven methods)
   std::string clustering = "histogram";  ///< make_clustering_algorithm name
-  int clusters = 3;                    ///< k (ignored with auto_clusters or passthrough)
-  bool auto_clusters = false;          ///< estimate k from the eigengap
+  int clusters = 3;                      ///< k (ignored with auto_clusters or passthrough)
+  bool auto_clusters = false;            ///< estimate k from the eigengap
   /// Run the label refinement after clustering (default on: on the 23 COSEG chairs 88.4 % → 95.9 %;
   /// `--no-refine` on the command line). Never with the passthrough clustering: an imported
   /// segmentation passed through is kept exactly (thesis §4.2.3).
@@ -61,7 +61,8 @@ struct CoanalysisOptions {
   /// chairs (docs/BENCHMARKS.md "Co-analysis"): a normal weight above 1 is what lets a stool's
   /// seat (horizontal, but at the top like a back) be labeled seat; with the smoothed label
   /// model (LabelModelOptions::kernel_bins) accuracy with refinement is 0.959 at 2, 0.94–0.966
-  /// over 1.75–2.5; 1.25 falls back to 0.88; Shape Context at 0.5 0.88 (measured with an earlier SDF).
+  /// over 1.75–2.5; 1.25 falls back to 0.88; Shape Context at 0.5 0.88 (measured with an earlier
+  /// SDF).
   std::map<std::string, double> refinement_weights{
       {"agd", 0}, {"gc", 0}, {"cf", 0}, {"sc", 0}, {"normal", 2.0}};
   /// Name each new label after the stored label it overlaps most (by area, one-to-one), when the
@@ -131,15 +132,14 @@ struct CoanalysisSteps {
 
 /// The whole stage over a collection database: features from the result cache or computed
 /// (load_or_compute_features), segmentations from the result cache or computed and stored
-/// (segment_database / load_segmentations, segmentation_store.h), clustering, refinement, then the label set and every
-/// shape's per-face labels written in ONE transaction (a failure leaves the database as it was).
-/// Writing the labels changes the shapes' content hashes, so a stored parameterization becomes
-/// stale and `analyze` must run again. A progress bar per step is drawn when `show_progress`;
-/// `steps` (optional) is told about each step.
+/// (segment_database / load_segmentations, segmentation_store.h), clustering, refinement, then the
+/// label set and every shape's per-face labels written in ONE transaction (a failure leaves the
+/// database as it was). Writing the labels changes the shapes' content hashes, so a stored
+/// parameterization becomes stale and `analyze` must run again. A progress bar per step is drawn
+/// when `show_progress`; `steps` (optional) is told about each step.
 /// @throws UsageError / InputError as the steps, StoreError for database failures, and
 ///         whatever `steps` throws.
 CoanalyzeReport coanalyze_database(Database& db, const CoanalysisOptions& options,
-                                   bool show_progress = true,
-                                   const CoanalysisSteps& steps = {});
+                                   bool show_progress = true, const CoanalysisSteps& steps = {});
 
 }  // namespace partsynth

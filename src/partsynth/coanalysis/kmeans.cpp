@@ -62,7 +62,10 @@ int distinct_rows(const Eigen::MatrixXd& X, int cap) {
   for (Eigen::Index i = 0; i < X.rows() && static_cast<int>(reps.size()) < cap; ++i) {
     bool seen = false;
     for (Eigen::Index r : reps)
-      if (X.row(i) == X.row(r)) { seen = true; break; }
+      if (X.row(i) == X.row(r)) {
+        seen = true;
+        break;
+      }
     if (!seen) reps.push_back(i);
   }
   return static_cast<int>(reps.size());

@@ -9,8 +9,8 @@ namespace partsynth {
 
 struct KMeansOptions {
   int max_iterations = 100;
-  int restarts = 3;          ///< best of several seedings (lowest within-cluster sum of squares)
-  std::uint64_t seed = 1;    ///< deterministic for a given seed
+  int restarts = 3;        ///< best of several seedings (lowest within-cluster sum of squares)
+  std::uint64_t seed = 1;  ///< deterministic for a given seed
 };
 
 struct KMeansResult {

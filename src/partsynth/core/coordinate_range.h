@@ -17,7 +17,8 @@ namespace partsynth {
 inline constexpr double k_max_abs_coordinate = 1e12;
 
 /// Row of the first vertex with a coordinate that is not finite or lies outside
-/// ±k_max_abs_coordinate (NaN and the infinities included), or -1 when every coordinate is in range.
+/// ±k_max_abs_coordinate (NaN and the infinities included), or -1 when every coordinate is in
+/// range.
 inline int first_vertex_out_of_range(const Eigen::MatrixXd& V) {
   for (Eigen::Index v = 0; v < V.rows(); ++v)
     for (Eigen::Index k = 0; k < V.cols(); ++k)

@@ -17,11 +17,11 @@ int LabelSet::add(const std::string& name) {
 
 Color palette_color(int i) {
   // Tableau 10, a qualitative palette that stays distinguishable on screen and in print.
-  static const Color k_palette[] = {
-      {0.306f, 0.475f, 0.655f}, {0.949f, 0.557f, 0.169f}, {0.882f, 0.341f, 0.349f},
-      {0.463f, 0.718f, 0.698f}, {0.349f, 0.631f, 0.310f}, {0.929f, 0.788f, 0.282f},
-      {0.690f, 0.478f, 0.631f}, {1.000f, 0.616f, 0.655f}, {0.612f, 0.459f, 0.373f},
-      {0.729f, 0.690f, 0.675f}};
+  static const Color k_palette[] = {{0.306f, 0.475f, 0.655f}, {0.949f, 0.557f, 0.169f},
+                                    {0.882f, 0.341f, 0.349f}, {0.463f, 0.718f, 0.698f},
+                                    {0.349f, 0.631f, 0.310f}, {0.929f, 0.788f, 0.282f},
+                                    {0.690f, 0.478f, 0.631f}, {1.000f, 0.616f, 0.655f},
+                                    {0.612f, 0.459f, 0.373f}, {0.729f, 0.690f, 0.675f}};
   constexpr int n = sizeof(k_palette) / sizeof(k_palette[0]);
   if (i < 0) return {0.5f, 0.5f, 0.5f};
   return k_palette[i % n];

@@ -11,7 +11,7 @@ namespace partsynth {
 
 struct MeshCheck {
   std::vector<int> degenerate_faces;  ///< zero area (repeated index or collinear corners)
-  std::vector<int> duplicate_faces;   ///< same vertex set as an earlier face (any order/orientation)
+  std::vector<int> duplicate_faces;  ///< same vertex set as an earlier face (any order/orientation)
   /// #F mask: 1 where the face is usable (neither degenerate nor a duplicate), else 0.
   Eigen::VectorXi usable;
   bool clean() const { return degenerate_faces.empty() && duplicate_faces.empty(); }

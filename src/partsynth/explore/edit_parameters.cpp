@@ -119,8 +119,8 @@ ParameterEdit parameters_from_obb(SessionShape& shape, const CollectionContext& 
   const Relation& rel = ctx.analysis.relations[static_cast<size_t>(r)];
   if (rel.num_params == 0)
     throw UsageError("relation " + ctx.relation_name(r) + " has no exploration parameters");
-  if (!moved.center.array().isFinite().all() || !moved.axes.array().isFinite().all() || !moved.half_extents.array().isFinite().all() ||
-      !(moved.diameter() > 0.0))
+  if (!moved.center.array().isFinite().all() || !moved.axes.array().isFinite().all() ||
+      !moved.half_extents.array().isFinite().all() || !(moved.diameter() > 0.0))
     throw UsageError("gizmo: the transformed OBB must be finite with a non-zero size");
   const AdjacencyEdge& a = shape.graph.adjacency[se];
   const int anchor = sel.reversed ? a.p : a.q;

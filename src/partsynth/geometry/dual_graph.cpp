@@ -37,8 +37,8 @@ DualGraph dual_graph(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
     const Eigen::Vector3d p0 = V.row(F(f, 0)), p1 = V.row(F(f, 1)), p2 = V.row(F(f, 2));
     const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
     const double len = n.norm();
-    const double scale = std::max({(p1 - p0).squaredNorm(), (p2 - p0).squaredNorm(),
-                                   (p2 - p1).squaredNorm()});
+    const double scale =
+        std::max({(p1 - p0).squaredNorm(), (p2 - p0).squaredNorm(), (p2 - p1).squaredNorm()});
     if (len > 1e-14 * scale && std::isfinite(len)) N.row(f) = n / len;
   }
 

@@ -180,8 +180,8 @@ ObbTree ObbTree::build(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
     P.reserve(uniq.size());
     for (int v : uniq) P.emplace_back(V.row(v).transpose());
     for (size_t c = 0; c < corners.size(); ++c)
-      local[c] = static_cast<int>(std::lower_bound(uniq.begin(), uniq.end(), corners[c]) -
-                                  uniq.begin());
+      local[c] =
+          static_cast<int>(std::lower_bound(uniq.begin(), uniq.end(), corners[c]) - uniq.begin());
   }
   for (size_t p = 0; p < P.size(); ++p)
     if (!P[p].array().isFinite().all())
@@ -224,9 +224,8 @@ ObbTree ObbTree::build(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
     Item* mid = std::partition(first, last, [&](const Item& it) { return axis.dot(it.c) < split; });
     if (mid == first || mid == last) {  // degenerate: split at the median centroid
       mid = first + (last - first) / 2;
-      std::nth_element(first, mid, last, [&](const Item& x, const Item& y) {
-        return axis.dot(x.c) < axis.dot(y.c);
-      });
+      std::nth_element(first, mid, last,
+                       [&](const Item& x, const Item& y) { return axis.dot(x.c) < axis.dot(y.c); });
     }
     const int left = static_cast<int>(tree.nodes_.size());
     const int begin = node.begin, end = node.end;

@@ -20,7 +20,6 @@ void canonical_axis_sign(Eigen::Vector3d& v) {
 
 namespace {
 
-
 /// A unit vector orthogonal to unit vector a: a × (coordinate axis least aligned with a).
 Eigen::Vector3d canonical_orthogonal(const Eigen::Vector3d& a) {
   int k = 0;
@@ -88,7 +87,8 @@ Pca3 pca3_from_covariance_direct(const Eigen::Vector3d& mean, const Eigen::Matri
   check_moments(mean, covariance);
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
   es.computeDirect(covariance);
-  if (!es.eigenvalues().array().isFinite().all() || !es.eigenvectors().array().isFinite().all()) es.compute(covariance);
+  if (!es.eigenvalues().array().isFinite().all() || !es.eigenvectors().array().isFinite().all())
+    es.compute(covariance);
   return from_eigen(mean, es);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
-/// Principal component analysis of 3D point sets (thesis §4.3.1: OBB axes of parts, contact vectors).
+/// Principal component analysis of 3D point sets (thesis §4.3.1: OBB axes of parts, contact
+/// vectors).
 #include <vector>
 
 #include <Eigen/Core>

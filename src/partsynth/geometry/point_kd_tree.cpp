@@ -42,7 +42,8 @@ const Eigen::MatrixXd& PointKdTree::points() const { return impl_->cloud.P; }
 int PointKdTree::nearest(const Eigen::Vector3d& p, int k, int* index, double* distance2) const {
   if (k <= 0 || size() == 0) return 0;
   std::vector<size_t> idx(static_cast<size_t>(k));
-  const size_t found = impl_->tree.knnSearch(p.data(), static_cast<size_t>(k), idx.data(), distance2);
+  const size_t found =
+      impl_->tree.knnSearch(p.data(), static_cast<size_t>(k), idx.data(), distance2);
   for (size_t i = 0; i < found; ++i) index[i] = static_cast<int>(idx[i]);
   return static_cast<int>(found);
 }

@@ -53,7 +53,8 @@ PointTriangleResult closest_point_on_triangle(const Vec& p, const Vec& a, const 
                                               const Vec& c) {
   const Vec ab = b - a, ac = c - a;
   const double scale2 = std::max({ab.squaredNorm(), ac.squaredNorm(), (c - b).squaredNorm()});
-  if (!(ab.cross(ac).squaredNorm() > 1e-28 * scale2 * scale2)) return degenerate_closest(p, a, b, c);
+  if (!(ab.cross(ac).squaredNorm() > 1e-28 * scale2 * scale2))
+    return degenerate_closest(p, a, b, c);
 
   const Vec ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
@@ -131,8 +132,8 @@ SegmentSegmentResult closest_points_between_segments(const Vec& p1, const Vec& q
   return out;
 }
 
-TriangleDistanceResult triangle_distance(const Vec& a0, const Vec& a1, const Vec& a2,
-                                         const Vec& b0, const Vec& b1, const Vec& b2) {
+TriangleDistanceResult triangle_distance(const Vec& a0, const Vec& a1, const Vec& a2, const Vec& b0,
+                                         const Vec& b1, const Vec& b2) {
   TriangleDistanceResult out;
   const TriTriResult x = tri_tri_intersection(a0, a1, a2, b0, b1, b2);
   if (x.intersect) {

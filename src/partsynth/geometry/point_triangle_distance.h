@@ -39,9 +39,9 @@ SegmentSegmentResult closest_points_between_segments(const Eigen::Vector3d& p1,
                                                      const Eigen::Vector3d& q2);
 
 struct TriangleDistanceResult {
-  double distance = 0.0;                             ///< >= 0
-  Eigen::Vector3d on_a = Eigen::Vector3d::Zero();    ///< closest point on triangle A
-  Eigen::Vector3d on_b = Eigen::Vector3d::Zero();    ///< closest point on triangle B
+  double distance = 0.0;                           ///< >= 0
+  Eigen::Vector3d on_a = Eigen::Vector3d::Zero();  ///< closest point on triangle A
+  Eigen::Vector3d on_b = Eigen::Vector3d::Zero();  ///< closest point on triangle B
 };
 
 /// Distance between triangles A = (a0, a1, a2) and B = (b0, b1, b2) with a closest pair.

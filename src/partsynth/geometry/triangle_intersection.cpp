@@ -71,7 +71,8 @@ TriTriResult coplanar_overlap(const Vec* A, const Vec* B, const Vec& nB, double 
   double best = -1.0;
   for (int i = 0; i < m; ++i)
     for (int j = i + 1; j < m; ++j) {
-      const double d2 = (r.points[static_cast<size_t>(i)] - r.points[static_cast<size_t>(j)]).squaredNorm();
+      const double d2 =
+          (r.points[static_cast<size_t>(i)] - r.points[static_cast<size_t>(j)]).squaredNorm();
       if (d2 > best) {
         best = d2;
         r.p0 = r.points[static_cast<size_t>(i)];

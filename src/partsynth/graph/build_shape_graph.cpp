@@ -55,11 +55,13 @@ ShapeGraph build_shape_graph(const Shape& shape, const GraphOptions& options,
   const Eigen::MatrixXi adjacency = face_adjacency(shape.mesh.F);
   g.shape_diagonal = shape.mesh.num_vertices() > 0 ? bounding_box_diagonal(shape.mesh.V) : 0.0;
   g.parts = shape_graph_parts(shape, options, &part_of_face, &g.notes, &adjacency);
-  g.adjacency = find_adjacency(shape, g.parts, part_of_face, adjacency, g.shape_diagonal, options,
-                               g.notes);
+  g.adjacency =
+      find_adjacency(shape, g.parts, part_of_face, adjacency, g.shape_diagonal, options, g.notes);
   g.symmetry = find_symmetry(shape.mesh, g.parts, g.shape_diagonal, options);
-  if (g.labels_present().size() < 2) g.notes.push_back("fewer than two labels: no adjacency");
-  else if (g.adjacency.empty()) g.notes.push_back("no adjacent parts found");
+  if (g.labels_present().size() < 2)
+    g.notes.push_back("fewer than two labels: no adjacency");
+  else if (g.adjacency.empty())
+    g.notes.push_back("no adjacent parts found");
   if (part_of_face_out) *part_of_face_out = std::move(part_of_face);
   return g;
 }

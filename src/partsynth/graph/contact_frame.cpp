@@ -32,8 +32,9 @@ Contact contact_from_points(const std::vector<Eigen::Vector3d>& points,
   const Pca3 pca = pca3(P);
   c.center = pca.mean;
   c.eigenvalues = pca.eigenvalues;
-  Eigen::Vector3d hint = p_minus_q.array().isFinite().all() && p_minus_q.norm() > 0 ? p_minus_q.normalized()
-                                                                        : Eigen::Vector3d::UnitY();
+  Eigen::Vector3d hint = p_minus_q.array().isFinite().all() && p_minus_q.norm() > 0
+                             ? p_minus_q.normalized()
+                             : Eigen::Vector3d::UnitY();
   const double l0 = pca.eigenvalues[0], l1 = pca.eigenvalues[1];
   Eigen::Vector3d v0, v1, n;
   if (l0 <= 0.0) {

@@ -57,7 +57,8 @@ std::map<PartPair, std::vector<Eigen::Vector3d>> shared_edge_contacts(
 
 std::vector<AdjacencyEdge> find_adjacency(const Shape& shape, const std::vector<PartNode>& parts,
                                           const Eigen::VectorXi& part_of_face,
-                                          const Eigen::MatrixXi& adjacency, double shape_diagonal, const GraphOptions& options,
+                                          const Eigen::MatrixXi& adjacency, double shape_diagonal,
+                                          const GraphOptions& options,
                                           std::vector<std::string>& notes) {
   const Eigen::MatrixXd& V = shape.mesh.V;
   const Eigen::MatrixXi& F = shape.mesh.F;
@@ -76,15 +77,16 @@ std::vector<AdjacencyEdge> find_adjacency(const Shape& shape, const std::vector<
       // (b) Separate meshes: all triangle–triangle intersection points (Möller 1997).
       std::vector<Eigen::Vector3d> pts;
       {
-        for_each_intersecting_face_pair(
-            cand.tree_a, cand.tree_b, V, F, V, F, [&](int, int, const TriTriResult& hit) {
-              if (hit.coplanar) {
-                for (int i = 0; i < hit.num_points; ++i) pts.push_back(hit.points[i]);
-              } else {
-                pts.push_back(hit.p0);
-                if (hit.num_points > 1) pts.push_back(hit.p1);
-              }
-            });
+        for_each_intersecting_face_pair(cand.tree_a, cand.tree_b, V, F, V, F,
+                                        [&](int, int, const TriTriResult& hit) {
+                                          if (hit.coplanar) {
+                                            for (int i = 0; i < hit.num_points; ++i)
+                                              pts.push_back(hit.points[i]);
+                                          } else {
+                                            pts.push_back(hit.p0);
+                                            if (hit.num_points > 1) pts.push_back(hit.p1);
+                                          }
+                                        });
       }
       if (!pts.empty()) {
         found[{a, b}] = {AdjacencyKind::intersection, std::move(pts)};

@@ -20,8 +20,8 @@ namespace partsynth {
 /// @param adjacency  face_adjacency(F) of the shape.
 std::vector<AdjacencyEdge> find_adjacency(const Shape& shape, const std::vector<PartNode>& parts,
                                           const Eigen::VectorXi& part_of_face,
-                                          const Eigen::MatrixXi& adjacency,
-                                          double shape_diagonal, const GraphOptions& options,
+                                          const Eigen::MatrixXi& adjacency, double shape_diagonal,
+                                          const GraphOptions& options,
                                           std::vector<std::string>& notes);
 
 }  // namespace partsynth

@@ -51,7 +51,8 @@ bool extents_similar(const Obb& a, const Obb& b, double tol) {
 }
 
 /// Mean distance from transformed samples to the nearest vertex of b.
-double transfer_error(const Eigen::MatrixXd& samples, const Transform& T, const PointKdTree& tree_b) {
+double transfer_error(const Eigen::MatrixXd& samples, const Transform& T,
+                      const PointKdTree& tree_b) {
   double sum = 0;
   for (Eigen::Index i = 0; i < samples.rows(); ++i) {
     double d2 = 0;
@@ -104,7 +105,8 @@ std::vector<SymmetryEdge> find_symmetry(const Mesh& mesh, const std::vector<Part
           best = SymmetryEdge{a, b, kind, err / shape_diagonal};
       };
       consider(
-          SymmetryKind::translational, [t](const Eigen::Vector3d& x) { return Eigen::Vector3d(x + t); },
+          SymmetryKind::translational,
+          [t](const Eigen::Vector3d& x) { return Eigen::Vector3d(x + t); },
           [t](const Eigen::Vector3d& x) { return Eigen::Vector3d(x - t); });
       const Eigen::Vector3d n = t.normalized(), mid = 0.5 * (ca + cb);
       const Transform mirror = [n, mid](const Eigen::Vector3d& x) {

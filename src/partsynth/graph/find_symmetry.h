@@ -15,11 +15,12 @@ namespace partsynth {
 /// rotation about the axis of the circle through c_a, c_b and the center of a third same-label
 /// part — and the pair is symmetric under a transform T when T(c_a) lands on c_b (within
 /// tolerance) and keeps up (GraphOptions::up: mirror planes and rotation axes within
-/// options.symmetry_up_tolerance_degrees of vertical; translations always), and both sample points of a mapped by T and sample points of b mapped by T⁻¹ lie on
-/// average within options.symmetry_tolerance · shape_diagonal of the other part's vertices (a
-/// geometric check that does not rely on the possibly unstable OBB axes; both ways, so a part
-/// that fits inside a larger one is not taken for its mirror image). The transform with the
-/// smallest error (the larger of the two directions) is recorded. Edges are sorted by (a, b).
+/// options.symmetry_up_tolerance_degrees of vertical; translations always), and both sample points
+/// of a mapped by T and sample points of b mapped by T⁻¹ lie on average within
+/// options.symmetry_tolerance · shape_diagonal of the other part's vertices (a geometric check that
+/// does not rely on the possibly unstable OBB axes; both ways, so a part that fits inside a larger
+/// one is not taken for its mirror image). The transform with the smallest error (the larger of the
+/// two directions) is recorded. Edges are sorted by (a, b).
 ///
 /// Modelled parts that are meant to be symmetric are rarely equal: on the COSEG chairs the four
 /// legs of a chair differ by up to 19 % of their size in an OBB extent (a back leg that reaches

@@ -53,7 +53,9 @@ Obb obb_from_json(const nlohmann::json& j) {
 nlohmann::json graph_to_json(const ShapeGraph& g) {
   nlohmann::json parts = nlohmann::json::array();
   for (const PartNode& p : g.parts)
-    parts.push_back({{"label", p.label}, {"component", p.component}, {"faces", p.faces},
+    parts.push_back({{"label", p.label},
+                     {"component", p.component},
+                     {"faces", p.faces},
                      {"obb", obb_to_json(p.obb)}});
   nlohmann::json adjacency = nlohmann::json::array();
   for (const AdjacencyEdge& e : g.adjacency)
@@ -69,7 +71,8 @@ nlohmann::json graph_to_json(const ShapeGraph& g) {
                            {"degenerate", e.contact.degenerate}}}});
   nlohmann::json symmetry = nlohmann::json::array();
   for (const SymmetryEdge& s : g.symmetry)
-    symmetry.push_back({{"a", s.a}, {"b", s.b}, {"kind", symmetry_kind_name(s.kind)}, {"error", s.error}});
+    symmetry.push_back(
+        {{"a", s.a}, {"b", s.b}, {"kind", symmetry_kind_name(s.kind)}, {"error", s.error}});
   return {{"parts", parts},
           {"adjacency", adjacency},
           {"symmetry", symmetry},

@@ -9,8 +9,8 @@ namespace partsynth {
 /// A part: a maximal set of faces with one label, connected through shared mesh edges
 /// within one component.
 struct Part {
-  int label = -1;      ///< label index (-1 = unlabeled faces form parts too)
-  int component = 0;   ///< component id of its faces
+  int label = -1;          ///< label index (-1 = unlabeled faces form parts too)
+  int component = 0;       ///< component id of its faces
   std::vector<int> faces;  ///< face indices, ascending
 };
 

@@ -11,19 +11,26 @@ namespace partsynth {
 
 const char* adjacency_kind_name(AdjacencyKind kind) {
   switch (kind) {
-    case AdjacencyKind::shared_edges: return "shared_edges";
-    case AdjacencyKind::intersection: return "intersection";
-    case AdjacencyKind::near_gap: return "near_gap";
-    case AdjacencyKind::user: return "user";
+    case AdjacencyKind::shared_edges:
+      return "shared_edges";
+    case AdjacencyKind::intersection:
+      return "intersection";
+    case AdjacencyKind::near_gap:
+      return "near_gap";
+    case AdjacencyKind::user:
+      return "user";
   }
   return "?";
 }
 
 const char* symmetry_kind_name(SymmetryKind kind) {
   switch (kind) {
-    case SymmetryKind::translational: return "translational";
-    case SymmetryKind::reflective: return "reflective";
-    case SymmetryKind::rotational: return "rotational";
+    case SymmetryKind::translational:
+      return "translational";
+    case SymmetryKind::reflective:
+      return "reflective";
+    case SymmetryKind::rotational:
+      return "rotational";
   }
   return "?";
 }

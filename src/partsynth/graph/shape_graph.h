@@ -35,7 +35,7 @@ struct PartNode {
   int label = -1;
   int component = 0;
   std::vector<int> faces;  ///< ascending face indices
-  Obb obb;  ///< PCA box of the part's vertices (variances = PCA eigenvalues)
+  Obb obb;                 ///< PCA box of the part's vertices (variances = PCA eigenvalues)
 };
 
 /// An undirected bottom-level adjacency edge between parts of different labels; stored with
@@ -53,7 +53,8 @@ const char* symmetry_kind_name(SymmetryKind kind);
 struct SymmetryEdge {
   int a = -1, b = -1;  ///< a < b
   SymmetryKind kind = SymmetryKind::reflective;
-  double error = 0.0;  ///< mean distance of transformed sample points to the other part, / shape size
+  double error =
+      0.0;  ///< mean distance of transformed sample points to the other part, / shape size
 };
 
 /// The shape graph. The top level has one node per label present; enclosure edges are implicit
@@ -62,7 +63,7 @@ struct ShapeGraph {
   std::vector<PartNode> parts;
   std::vector<AdjacencyEdge> adjacency;
   std::vector<SymmetryEdge> symmetry;
-  double shape_diagonal = 0.0;  ///< bounding-box diagonal of the shape: the unit of tolerances
+  double shape_diagonal = 0.0;     ///< bounding-box diagonal of the shape: the unit of tolerances
   std::vector<std::string> notes;  ///< what was skipped or fell back, and why
 
   /// Labels present, ascending (the top-level nodes).

@@ -14,8 +14,8 @@ const char* feature_name(int feature) {
 }
 
 double bounded_relative_scale(double diam_p, double diam_q, bool p_first) {
-  const double s_r = diam_p / diam_q;           // s_r(p, q)
-  const double s_o = p_first ? s_r : 1.0 / s_r;  // eq. 4.4
+  const double s_r = diam_p / diam_q;              // s_r(p, q)
+  const double s_o = p_first ? s_r : 1.0 / s_r;    // eq. 4.4
   return s_o > 1.0 ? 1.0 - 1.0 / s_o : s_o - 1.0;  // eq. 4.5
 }
 
@@ -50,8 +50,10 @@ Eigen::Vector4d spatial_features(const Obb& obb_p, const Obb& obb_q,
   const Eigen::Vector3d d = obb_p.center - obb_q.center;
   const double dy = d.dot(up);
   const double dxz = (d - dy * up).norm();
-  const Eigen::Vector3d u_p = obb_p.best_aligned_direction(contact_normal, options.isotropy_tolerance);
-  const Eigen::Vector3d u_q = obb_q.best_aligned_direction(contact_normal, options.isotropy_tolerance);
+  const Eigen::Vector3d u_p =
+      obb_p.best_aligned_direction(contact_normal, options.isotropy_tolerance);
+  const Eigen::Vector3d u_q =
+      obb_q.best_aligned_direction(contact_normal, options.isotropy_tolerance);
   Eigen::Vector4d x;
   x[0] = merged_diameter > 0 ? dy / merged_diameter : 0.0;
   x[1] = merged_diameter > 0 ? dxz / merged_diameter : 0.0;

@@ -27,7 +27,8 @@ void write_folder_atomically(const fs::path& given, bool force,
   const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
   if (!fs::is_directory(parent))
     throw UsageError(given.string() + ": parent folder " + parent.string() + " does not exist");
-  const fs::path tmp = parent / (dir.filename().string() + ".partial-" + std::to_string(::getpid()));
+  const fs::path tmp =
+      parent / (dir.filename().string() + ".partial-" + std::to_string(::getpid()));
   fs::remove_all(tmp);
   try {
     fs::create_directories(tmp);

@@ -46,8 +46,8 @@ struct ImportOptions {
 /// One shape of a collection folder or manifest.
 struct CollectionEntry {
   std::filesystem::path mesh;
-  std::filesystem::path labels;  ///< .seg file, empty when none
-  std::string name;              ///< unique shape name (file stem, or the manifest's "name")
+  std::filesystem::path labels;      ///< .seg file, empty when none
+  std::string name;                  ///< unique shape name (file stem, or the manifest's "name")
   std::filesystem::path components;  ///< per-face component ids (.seg layout), empty when none
   std::vector<std::string> component_names;  ///< replaces the file's names when non-empty
 };

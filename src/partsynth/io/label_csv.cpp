@@ -79,7 +79,8 @@ void scan_csv(std::string_view data, const std::string& file,
     if (!have_header) {
       bool ok = fields.size() == header.size();
       for (size_t k = 0; ok && k < header.size(); ++k) ok = lower(fields[k]) == header[k];
-      if (!ok) fail("expected the header line '" + names + "', got " + text::quoted(text::trim(line)));
+      if (!ok)
+        fail("expected the header line '" + names + "', got " + text::quoted(text::trim(line)));
       have_header = true;
       continue;
     }
@@ -106,23 +107,24 @@ LabelNameTable read_label_csv(const std::filesystem::path& csv) {
 LabelNameTable parse_label_csv(std::string_view data, const std::string& file) {
   LabelNameTable table;
   table.file = file;
-  scan_csv(data, file, {"shape", "label", "name"},
-           [&](const std::vector<std::string>& fields, long line_no, const Fail& fail) {
-             const std::string element = "line " + std::to_string(line_no);
-             int label = 0;
-             if (fields[0].empty()) fail("empty shape name");
-             check_name(fields[0], table.file, element, "shape name");
-             if (!text::parse_int(std::string_view(fields[1]), label) || label < 0)
-               fail("label " + text::quoted(fields[1]) + " is not a non-negative integer below 2^31");
-             if (fields[2].empty()) fail("empty label name");
-             check_name(fields[2], table.file, element, "label name");
-             auto [it, inserted] = table.rows.emplace(std::make_pair(fields[0], label),
-                                                      std::make_pair(fields[2], line_no));
-             if (!inserted && it->second.first != fields[2])
-               fail("shape '" + fields[0] + "' label " + std::to_string(label) + " is named '" +
-                    fields[2] + "' here but '" + it->second.first + "' at line " +
-                    std::to_string(it->second.second));
-           });
+  scan_csv(
+      data, file, {"shape", "label", "name"},
+      [&](const std::vector<std::string>& fields, long line_no, const Fail& fail) {
+        const std::string element = "line " + std::to_string(line_no);
+        int label = 0;
+        if (fields[0].empty()) fail("empty shape name");
+        check_name(fields[0], table.file, element, "shape name");
+        if (!text::parse_int(std::string_view(fields[1]), label) || label < 0)
+          fail("label " + text::quoted(fields[1]) + " is not a non-negative integer below 2^31");
+        if (fields[2].empty()) fail("empty label name");
+        check_name(fields[2], table.file, element, "label name");
+        auto [it, inserted] = table.rows.emplace(std::make_pair(fields[0], label),
+                                                 std::make_pair(fields[2], line_no));
+        if (!inserted && it->second.first != fields[2])
+          fail("shape '" + fields[0] + "' label " + std::to_string(label) + " is named '" +
+               fields[2] + "' here but '" + it->second.first + "' at line " +
+               std::to_string(it->second.second));
+      });
   return table;
 }
 
@@ -147,7 +149,8 @@ NameMapTable parse_name_map_csv(std::string_view data, const std::string& file,
              if (fields[1].empty()) fail("empty " + std::string(value_header));
              check_name(fields[0], table.file, element, std::string(key_header));
              check_name(fields[1], table.file, element, "label name");
-             auto [it, inserted] = table.rows.emplace(fields[0], std::make_pair(fields[1], line_no));
+             auto [it, inserted] =
+                 table.rows.emplace(fields[0], std::make_pair(fields[1], line_no));
              if (!inserted && it->second.first != fields[1])
                fail("'" + fields[0] + "' is named '" + fields[1] + "' here but '" +
                     it->second.first + "' at line " + std::to_string(it->second.second));

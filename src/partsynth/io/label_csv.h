@@ -33,7 +33,7 @@ LabelNameTable parse_label_csv(std::string_view data, const std::string& file);
 /// A two-column CSV mapping keys to label names (PartNet "path,label", ShapeNet-Part
 /// "label,name").
 struct NameMapTable {
-  std::string file;  ///< the CSV path, for messages
+  std::string file;                                          ///< the CSV path, for messages
   std::map<std::string, std::pair<std::string, long>> rows;  ///< key -> (name, line number)
   /// The name for `key`, or nullptr.
   const std::string* find(const std::string& key) const;

@@ -28,7 +28,8 @@ void take_labels_from(MeshFile& file, LabelSource source, const std::filesystem:
   file.raw_label_names.clear();
   if (source == LabelSource::color) {
     if (file.face_colors.empty())
-      throw InputError(path.string(), "", "--labels-from color: the file has no vertex or face colours");
+      throw InputError(path.string(), "",
+                       "--labels-from color: the file has no vertex or face colours");
     std::map<int, int> raw;
     for (int c : file.face_colors)
       if (c >= 0) raw.emplace(c, 0);

@@ -43,14 +43,13 @@ std::string lower_extension(const std::filesystem::path& path);
 
 /// Final checks and defaults shared by all readers: sets shape.name (stem) and source_path,
 /// fills missing labels with -1 and missing components with 0, and verifies that the mesh has
-/// faces, that face indices are in range, coordinates finite and within ±k_max_abs_coordinate (core/coordinate_range.h),
-/// labels >= -1, components >= 0, face_colors / face_materials empty or one per face (material
-/// indices below material_names.size()), and that every label, component and material name the
-/// file records passes check_name. Component ids are renumbered 0..k-1 (in increasing id order, names
-/// following their ids) when an id is not below the number of faces, so that a shape never has
-/// more component ids than faces.
-/// Throws InputError(path, "face K" / "vertex K" / "label K" / "component K" / "", problem)
-/// otherwise.
+/// faces, that face indices are in range, coordinates finite and within ±k_max_abs_coordinate
+/// (core/coordinate_range.h), labels >= -1, components >= 0, face_colors / face_materials empty or
+/// one per face (material indices below material_names.size()), and that every label, component and
+/// material name the file records passes check_name. Component ids are renumbered 0..k-1 (in
+/// increasing id order, names following their ids) when an id is not below the number of faces, so
+/// that a shape never has more component ids than faces. Throws InputError(path, "face K" / "vertex
+/// K" / "label K" / "component K" / "", problem) otherwise.
 void finish_mesh_file(MeshFile& file, const std::filesystem::path& path);
 
 }  // namespace partsynth

@@ -1,9 +1,9 @@
 #include "partsynth/io/partnet_reader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <climits>
 #include <cstdint>
-#include <cctype>
 #include <map>
 #include <optional>
 #include <set>
@@ -86,8 +86,7 @@ void collect_leaves(const json& root, const std::string& file, std::vector<PartN
           fail_here("obj name '" + printable_name(obj) + "' is not a plain file name");
         check_name(obj, file, "node " + path, "obj name");
         auto [at, inserted] = owner.emplace(obj, path);
-        if (!inserted)
-          fail_here("obj '" + obj + "' also belongs to the leaf " + at->second);
+        if (!inserted) fail_here("obj '" + obj + "' also belongs to the leaf " + at->second);
         leaf.objs.push_back(obj);
       }
     }
@@ -168,7 +167,8 @@ NameMapTable read_partnet_mapping(const fs::path& file) {
     text::Tokens t(line);
     std::string_view id, path, kind, extra;
     long long number;
-    if (!t.next(id) || !t.next(path) || !text::parse_int(id, number) || (t.next(kind) && t.next(extra)))
+    if (!t.next(id) || !t.next(path) || !text::parse_int(id, number) ||
+        (t.next(kind) && t.next(extra)))
       throw InputError(fname, element,
                        "expected '<id> <path> [<kind>]' (a PartNet level file such as "
                        "Chair-level-1.txt) or a CSV with the header 'path,label'");
@@ -198,8 +198,8 @@ std::vector<PartNetLeaf> parse_partnet_hierarchy(std::string_view json_text,
 std::vector<fs::path> list_partnet(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw InputError(dir.string(), "", "cannot open folder: " +
-                                           (ec ? ec.message() : std::string("not a folder")));
+    throw InputError(dir.string(), "",
+                     "cannot open folder: " + (ec ? ec.message() : std::string("not a folder")));
   if (is_annotation(dir)) return {dir};
   std::vector<fs::path> out;
   fs::directory_iterator it(dir, ec), end;
@@ -245,14 +245,15 @@ DatasetCollection read_partnet(const fs::path& dir, const PartNetOptions& option
     std::error_code ec;
     if (!fs::is_regular_file(hierarchy, ec)) hierarchy = anno / "result.json";
     const std::string hfile = hierarchy.string();
-    const std::vector<PartNetLeaf> leaves = parse_partnet_hierarchy(read_file_bytes(hierarchy), hfile);
+    const std::vector<PartNetLeaf> leaves =
+        parse_partnet_hierarchy(read_file_bytes(hierarchy), hfile);
     size_t depth = 0;
     for (const PartNetLeaf& l : leaves) depth = std::max(depth, l.path.size() - 1);
     if (!mapping && static_cast<size_t>(options.level) > depth)
       throw InputError(hfile, "--level " + std::to_string(options.level),
-                       "no part at depth " + std::to_string(options.level) +
-                           ": the hierarchy is " + std::to_string(depth) +
-                           (depth == 1 ? " level" : " levels") + " deep (0 = the object)");
+                       "no part at depth " + std::to_string(options.level) + ": the hierarchy is " +
+                           std::to_string(depth) + (depth == 1 ? " level" : " levels") +
+                           " deep (0 = the object)");
 
     Shape shape;
     shape.name = meta.anno_id;
@@ -300,13 +301,17 @@ DatasetCollection read_partnet(const fs::path& dir, const PartNetOptions& option
           throw InputError(anno.string(), "", "mesh too large");
       }
     }
-    const auto nv = static_cast<Eigen::Index>(V.size() / 3), nf = static_cast<Eigen::Index>(F.size() / 3);
-    shape.mesh.V = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(V.data(), nv, 3);
-    shape.mesh.F = Eigen::Map<const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>>(F.data(), nf, 3);
+    const auto nv = static_cast<Eigen::Index>(V.size() / 3),
+               nf = static_cast<Eigen::Index>(F.size() / 3);
+    shape.mesh.V = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(
+        V.data(), nv, 3);
+    shape.mesh.F =
+        Eigen::Map<const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>>(F.data(), nf, 3);
     shape.labels = Eigen::Map<const Eigen::VectorXi>(labels.data(), nf);
     shape.components = Eigen::Map<const Eigen::VectorXi>(components.data(), nf);
     warn_mesh_check(anno.string(), check_mesh(shape.mesh));
-    if (!meta.model_id.empty()) out.meta[shape_meta_key(shape.name, "shapenet_model_id")] = meta.model_id;
+    if (!meta.model_id.empty())
+      out.meta[shape_meta_key(shape.name, "shapenet_model_id")] = meta.model_id;
     if (!meta.model_cat.empty()) {
       out.meta[shape_meta_key(shape.name, "partnet_category")] = meta.model_cat;
       categories.insert(meta.model_cat);
@@ -315,8 +320,9 @@ DatasetCollection read_partnet(const fs::path& dir, const PartNetOptions& option
     if (progress) progress->tick();
   }
   if (c.shapes.empty())
-    throw InputError(dir.string(), "", "no PartNet annotation of category '" + options.category +
-                                           "' (meta.json \"model_cat\")");
+    throw InputError(
+        dir.string(), "",
+        "no PartNet annotation of category '" + options.category + "' (meta.json \"model_cat\")");
   const fs::path folder = dir.filename().empty() ? dir.parent_path() : dir;
   c.family = categories.size() == 1 ? *categories.begin() : folder.filename().string();
   out.report = {{"format", "partnet"},

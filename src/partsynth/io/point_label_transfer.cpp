@@ -17,7 +17,8 @@ LabelTransfer transfer_point_labels(const Mesh& mesh, const Eigen::MatrixXd& poi
     if (point_labels[i] >= 0) keep.push_back(static_cast<int>(i));
   if (keep.empty()) return out;
   Eigen::MatrixXd P(static_cast<Eigen::Index>(keep.size()), 3);
-  for (size_t i = 0; i < keep.size(); ++i) P.row(static_cast<Eigen::Index>(i)) = points.row(keep[i]);
+  for (size_t i = 0; i < keep.size(); ++i)
+    P.row(static_cast<Eigen::Index>(i)) = points.row(keep[i]);
   const PointKdTree tree(std::move(P));
   const double far2 = far_distance * far_distance;
   constexpr double a = 2.0 / 3.0, b = 1.0 / 6.0;

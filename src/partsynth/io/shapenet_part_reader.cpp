@@ -53,7 +53,8 @@ LabeledPoints parse_point_lines(std::string_view data, const std::string& file, 
         labels.push_back(l);
       } else if (n < 3) {
         double x;
-        if (!text::parse_double(tok, x)) fail("coordinate " + text::quoted(tok) + " is not a number");
+        if (!text::parse_double(tok, x))
+          fail("coordinate " + text::quoted(tok) + " is not a number");
         if (!std::isfinite(x) || std::fabs(x) > k_max_abs_coordinate)
           fail("coordinate " + text::quoted(tok) + " is not finite or outside [-1e12, 1e12]");
         xyz.push_back(x);
@@ -70,8 +71,8 @@ LabeledPoints parse_point_lines(std::string_view data, const std::string& file, 
   LabeledPoints out;
   const auto np = static_cast<Eigen::Index>(xyz.size() / 3);
   if (np == 0) throw InputError(file, "", "no points");
-  out.points =
-      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(xyz.data(), np, 3);
+  out.points = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(
+      xyz.data(), np, 3);
   if (label_col >= 0) out.labels = Eigen::Map<const Eigen::VectorXi>(labels.data(), np);
   return out;
 }
@@ -88,8 +89,8 @@ bool is_point_synset(const fs::path& dir) {
 std::vector<PointSource> list_points(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw InputError(dir.string(), "", "cannot open folder: " +
-                                           (ec ? ec.message() : std::string("not a folder")));
+    throw InputError(dir.string(), "",
+                     "cannot open folder: " + (ec ? ec.message() : std::string("not a folder")));
   std::vector<fs::path> synsets;
   if (fs::is_directory(dir / "points", ec)) {
     synsets.push_back(dir);
@@ -123,9 +124,9 @@ std::vector<PointSource> list_points(const fs::path& dir) {
       if (pts_layout) {
         src.labels = s / "points_label" / (src.model + ".seg");
         if (!fs::is_regular_file(src.labels, ec))
-          throw InputError(p.string(), "",
-                           "a point file without labels: points_label/" + src.model +
-                               ".seg is missing");
+          throw InputError(
+              p.string(), "",
+              "a point file without labels: points_label/" + src.model + ".seg is missing");
       }
       out.push_back(std::move(src));
     }
@@ -177,17 +178,19 @@ int count_shapenet_part(const fs::path& dir) { return static_cast<int>(list_poin
 DatasetCollection read_shapenet_part(const fs::path& dir, const ShapeNetPartOptions& options,
                                      Progress* progress) {
   if (options.meshes.empty())
-    throw UsageError("--format shapenet-part needs --meshes SHAPENETCORE_FOLDER (the meshes the "
-                     "points were sampled from)");
+    throw UsageError(
+        "--format shapenet-part needs --meshes SHAPENETCORE_FOLDER (the meshes the "
+        "points were sampled from)");
   std::vector<PointSource> sources = list_points(dir);
   if (!options.taxonomy.empty()) {
     for (const std::string& t : options.taxonomy)
       if (std::none_of(sources.begin(), sources.end(),
                        [&](const PointSource& s) { return s.synset == t; }))
         throw InputError(dir.string(), "taxonomy id " + t, "no point files of this synset");
-    sources.erase(std::remove_if(sources.begin(), sources.end(),
-                                 [&](const PointSource& s) { return !options.taxonomy.count(s.synset); }),
-                  sources.end());
+    sources.erase(
+        std::remove_if(sources.begin(), sources.end(),
+                       [&](const PointSource& s) { return !options.taxonomy.count(s.synset); }),
+        sources.end());
   }
   std::set<std::string> synsets;
   for (const PointSource& s : sources) synsets.insert(s.synset);
@@ -224,7 +227,8 @@ DatasetCollection read_shapenet_part(const fs::path& dir, const ShapeNetPartOpti
     for (Eigen::Index f = 0; f < t.labels.size(); ++f) {
       const int raw = t.labels[f];
       if (raw < 0 || mapped.count(raw)) continue;
-      std::string name = synsets.size() > 1 ? s.synset + "_" + std::to_string(raw) : std::to_string(raw);
+      std::string name =
+          synsets.size() > 1 ? s.synset + "_" + std::to_string(raw) : std::to_string(raw);
       if (names)
         if (const std::string* n = names->find(name)) name = *n;
       mapped[raw] = c.labels.add(name);

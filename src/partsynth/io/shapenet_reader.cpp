@@ -27,11 +27,12 @@ fs::path model_folder(const fs::path& file) {
 
 }  // namespace
 
-std::vector<ShapeNetModel> list_shapenet(const fs::path& dir, const std::set<std::string>& taxonomy) {
+std::vector<ShapeNetModel> list_shapenet(const fs::path& dir,
+                                         const std::set<std::string>& taxonomy) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
-    throw InputError(dir.string(), "", "cannot open folder: " +
-                                           (ec ? ec.message() : std::string("not a folder")));
+    throw InputError(dir.string(), "",
+                     "cannot open folder: " + (ec ? ec.message() : std::string("not a folder")));
   std::vector<ShapeNetModel> models;
   std::map<std::string, fs::path> seen;  // model folder -> mesh (v2 wins over v1)
   fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec), end;
@@ -72,7 +73,8 @@ std::vector<ShapeNetModel> list_shapenet(const fs::path& dir, const std::set<std
   for (const std::string& t : taxonomy)
     if (std::none_of(models.begin(), models.end(),
                      [&](const ShapeNetModel& m) { return m.synset == t; }))
-      throw InputError(dir.string(), "taxonomy id " + t, "no models of this synset under the folder");
+      throw InputError(dir.string(), "taxonomy id " + t,
+                       "no models of this synset under the folder");
   std::sort(models.begin(), models.end(), [](const ShapeNetModel& a, const ShapeNetModel& b) {
     return a.synset != b.synset ? a.synset < b.synset : a.model < b.model;
   });

@@ -39,8 +39,8 @@ std::vector<ShapeNetModel> list_shapenet(const std::filesystem::path& dir,
 /// "shape/<name>/shapenet_synset" (and "shapenet_model_id" when the name is not the model id).
 /// Throws what list_shapenet and read_collection throw.
 DatasetCollection read_shapenet(const std::filesystem::path& dir,
-                                const std::set<std::string>& taxonomy,
-                                const ImportOptions& options, Progress* progress = nullptr);
+                                const std::set<std::string>& taxonomy, const ImportOptions& options,
+                                Progress* progress = nullptr);
 
 /// The category name taxonomy.json (ShapeNetCore v2's root, a list of {"synsetId", "name"})
 /// gives `synset` ("chair" for "chair,seat" — the first name), or "" when there is no such

@@ -59,10 +59,10 @@ class Welder {
   void store(Mesh& m) const {
     const auto nv = static_cast<Eigen::Index>(V_.size() / 3);
     const auto nf = static_cast<Eigen::Index>(F_.size() / 3);
-    m.V = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(V_.data(),
-                                                                                       nv, 3);
-    m.F = Eigen::Map<const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>>(F_.data(), nf,
-                                                                                    3);
+    m.V = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(V_.data(), nv,
+                                                                                      3);
+    m.F =
+        Eigen::Map<const Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>>(F_.data(), nf, 3);
   }
 
  private:
@@ -96,8 +96,8 @@ MeshFile parse_binary(std::string_view data, const std::string& fname, uint32_t 
     const unsigned attr = static_cast<unsigned>(p[48]) | static_cast<unsigned>(p[49]) << 8;
     if (attr & 0x8000u) {
       const auto expand = [](unsigned v5) { return static_cast<int>((v5 << 3) | (v5 >> 2)); };
-      colors[i] = expand((attr >> 10) & 31u) << 16 | expand((attr >> 5) & 31u) << 8 |
-                  expand(attr & 31u);
+      colors[i] =
+          expand((attr >> 10) & 31u) << 16 | expand((attr >> 5) & 31u) << 8 | expand(attr & 31u);
       any_color = true;
     }
   }
@@ -120,7 +120,8 @@ class AsciiStl {
     bool in_solid = false;
     while (next(tok)) {
       if (tok == "solid") {
-        if (in_solid) fail("'solid' inside solid '" + solid_names.back() + "' (missing 'endsolid')");
+        if (in_solid)
+          fail("'solid' inside solid '" + solid_names.back() + "' (missing 'endsolid')");
         in_solid = true;
         solid_names.emplace_back(tokens_.rest());
         tokens_ = text::Tokens(std::string_view());
@@ -160,9 +161,9 @@ class AsciiStl {
       expect_line("endfacet", {});
     }
     if (in_solid)
-      throw InputError(fname_, "line " + std::to_string(lines_.line_no()),
-                       "unexpected end of file: no 'endsolid' for solid '" + solid_names.back() +
-                           "'");
+      throw InputError(
+          fname_, "line " + std::to_string(lines_.line_no()),
+          "unexpected end of file: no 'endsolid' for solid '" + solid_names.back() + "'");
     if (w.num_triangles() == 0) throw InputError(fname_, "", "the mesh has no faces (no facets)");
     MeshFile out;
     w.store(out.shape.mesh);
@@ -218,7 +219,8 @@ class AsciiStl {
     double x;
     if (!text::parse_double(tok, x))
       fail(std::string(what) + " coordinate " + quoted(tok) + " is not a number");
-    if (!std::isfinite(x)) fail(std::string(what) + " coordinate " + quoted(tok) + " is not finite");
+    if (!std::isfinite(x))
+      fail(std::string(what) + " coordinate " + quoted(tok) + " is not finite");
     return x;
   }
 

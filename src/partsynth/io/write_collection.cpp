@@ -86,8 +86,9 @@ std::string mesh_extension(MeshFormat format) {
 }
 
 std::string csv_field(std::string_view text) {
-  const bool quote = text.find_first_of(",\"") != std::string_view::npos ||
-                     (!text.empty() && (text::is_blank(text.front()) || text::is_blank(text.back())));
+  const bool quote =
+      text.find_first_of(",\"") != std::string_view::npos ||
+      (!text.empty() && (text::is_blank(text.front()) || text::is_blank(text.back())));
   if (!quote) return std::string(text);
   std::string out = "\"";
   for (char c : text) {
@@ -138,9 +139,8 @@ void write_collection(const fs::path& dir, const Collection& c, const Collection
           s.labels.size() ? s.labels : Eigen::VectorXi::Constant(s.num_faces(), -1);
       write_mesh(tmp / "shapes" / (stem + ext), s, c.labels, o);
       write_seg(tmp / "gt" / (stem + ".seg"), labels);
-      json entry = {{"name", s.name},
-                    {"mesh", "shapes/" + stem + ext},
-                    {"labels", "gt/" + stem + ".seg"}};
+      json entry = {
+          {"name", s.name}, {"mesh", "shapes/" + stem + ext}, {"labels", "gt/" + stem + ".seg"}};
       if (o.format == MeshFormat::off) {
         write_seg(tmp / "components" / (stem + ".seg"),
                   s.components.size() ? s.components : Eigen::VectorXi::Zero(s.num_faces()));
@@ -162,7 +162,8 @@ void write_collection(const fs::path& dir, const Collection& c, const Collection
     fs::rename(tmp, target);
   } catch (const fs::filesystem_error& e) {
     fs::remove_all(tmp, ec);
-    throw InputError(target.string(), "", std::string("cannot write folder: ") + e.code().message());
+    throw InputError(target.string(), "",
+                     std::string("cannot write folder: ") + e.code().message());
   } catch (...) {
     fs::remove_all(tmp, ec);
     throw;

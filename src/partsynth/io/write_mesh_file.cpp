@@ -2,9 +2,9 @@
 
 #include "partsynth/core/error.h"
 #include "partsynth/io/mesh_file.h"
-#include "partsynth/io/write_glb.h"
 #include "partsynth/io/seg_file.h"
 #include "partsynth/io/shape_parts.h"
+#include "partsynth/io/write_glb.h"
 #include "partsynth/io/write_obj.h"
 #include "partsynth/io/write_off.h"
 #include "partsynth/io/write_ply.h"
@@ -22,8 +22,8 @@ void write_mesh_file(const std::filesystem::path& path, const Shape& shape,
     std::filesystem::path seg = path;
     seg.replace_extension(".seg");
     check_writable(shape, labels);
-    write_seg(seg, shape.labels.size() ? shape.labels
-                                       : Eigen::VectorXi::Constant(shape.num_faces(), -1));
+    write_seg(
+        seg, shape.labels.size() ? shape.labels : Eigen::VectorXi::Constant(shape.num_faces(), -1));
     return write_off(path, shape, labels);
   }
   throw UsageError("cannot write '" + path.string() + "': unsupported output format '" +

@@ -1,11 +1,11 @@
 #include "partsynth/io/write_ply.h"
 
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <cstring>
 #include <string>
 #include <vector>
-#include <array>
 
 #include "partsynth/core/byte_order.h"
 #include "partsynth/io/atomic_write.h"
@@ -22,7 +22,8 @@ void write_ply(const std::filesystem::path& path, const Shape& shape, const Labe
   const int nv = m.num_vertices(), nf = m.num_faces();
   // Face colours: the label's colour, so that viewers (MeshLab, Blender) show the labels.
   std::vector<std::array<int, 3>> rgb(static_cast<size_t>(labels.size()) + 1);
-  for (int l = -1; l < labels.size(); ++l) rgb[static_cast<size_t>(l + 1)] = color_bytes(label_color(labels, l));
+  for (int l = -1; l < labels.size(); ++l)
+    rgb[static_cast<size_t>(l + 1)] = color_bytes(label_color(labels, l));
   std::string out;
   out += "ply\n";
   out += ascii ? "format ascii 1.0\n" : "format binary_little_endian 1.0\n";

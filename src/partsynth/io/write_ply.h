@@ -10,10 +10,10 @@ namespace partsynth {
 /// Write `shape` as PLY, atomically: binary_little_endian (default) or ascii. Vertices are
 /// "double x, y, z"; faces are "list uchar int vertex_indices" plus "int label" (-1 = unlabeled)
 /// and "int component", then the label's colour as the standard face properties "uchar red,
-/// green, blue" (grey for unlabeled) that MeshLab and Blender display. Header comments "partsynth-label <i> <name>" and
-/// "partsynth-component <c> <name>" carry the names. Vertex and face order are kept.
-/// Throws UsageError when the shape is inconsistent (see check_writable), InputError on I/O
-/// failure.
+/// green, blue" (grey for unlabeled) that MeshLab and Blender display. Header comments
+/// "partsynth-label <i> <name>" and "partsynth-component <c> <name>" carry the names. Vertex and
+/// face order are kept. Throws UsageError when the shape is inconsistent (see check_writable),
+/// InputError on I/O failure.
 void write_ply(const std::filesystem::path& path, const Shape& shape, const LabelSet& labels,
                bool ascii = false);
 

@@ -57,9 +57,9 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
       // hold such a vertex, and its bounding box would overflow to infinity.
       const Eigen::MatrixXd& V = shapes[i - start].mesh.V;
       if (const int v = first_vertex_out_of_range(V); v >= 0)
-        throw InputError(rows[i].name, "vertex " + std::to_string(v),
-                         coordinate_range_problem(V, v) +
-                             "; nothing was stored — fix or remove the shape");
+        throw InputError(
+            rows[i].name, "vertex " + std::to_string(v),
+            coordinate_range_problem(V, v) + "; nothing was stored — fix or remove the shape");
       todo.push_back(i);
     }
     tbb::parallel_for(size_t(0), todo.size(), [&](size_t t) {
@@ -73,7 +73,8 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
     if (!todo.empty()) {
       std::vector<std::string> blobs;
       for (int i : todo)
-        blobs.push_back(encode_shape_analysis(rows[i].name, {analysis.graphs[i], analysis.features[i]}));
+        blobs.push_back(
+            encode_shape_analysis(rows[i].name, {analysis.graphs[i], analysis.features[i]}));
       db.transaction([&] {
         for (size_t t = 0; t < todo.size(); ++t)
           db.put_result(k_graph_stage, rows[todo[t]].name, shash, rows[todo[t]].content_hash,
@@ -97,8 +98,8 @@ AnalyzeReport analyze_database(Database& db, const AnalysisOptions& options, Pro
   for (const Relation& r : analysis.relations) {
     rel["relations"].push_back(relation_to_json(r, &labels));
     if (r.mode == ParameterMode::none && r.label_a < labels.size() && r.label_b < labels.size())
-      report.notes.push_back("relation " + labels.names[r.label_a] + "-" +
-                             labels.names[r.label_b] + ": not explorable (" + r.note + ")");
+      report.notes.push_back("relation " + labels.names[r.label_a] + "-" + labels.names[r.label_b] +
+                             ": not explorable (" + r.note + ")");
   }
   const std::string bad = first_non_finite(rel);
   if (!bad.empty())

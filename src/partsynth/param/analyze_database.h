@@ -12,8 +12,8 @@
 namespace partsynth {
 
 struct AnalyzeReport {
-  int computed = 0;  ///< shapes whose graph was (re)computed
-  int reused = 0;    ///< shapes whose stored graph was still valid
+  int computed = 0;                ///< shapes whose graph was (re)computed
+  int reused = 0;                  ///< shapes whose stored graph was still valid
   std::vector<std::string> notes;  ///< "shape: note" for everything skipped or degenerate
 };
 

@@ -24,8 +24,8 @@ std::vector<Eigen::Vector4d> edge_features(const ShapeGraph& graph,
   std::vector<Eigen::Vector4d> out;
   out.reserve(graph.adjacency.size());
   for (const AdjacencyEdge& e : graph.adjacency)
-    out.push_back(spatial_features(graph.parts[e.p].obb, graph.parts[e.q].obb,
-                                   e.contact.normal(), options));
+    out.push_back(
+        spatial_features(graph.parts[e.p].obb, graph.parts[e.q].obb, e.contact.normal(), options));
   return out;
 }
 

@@ -9,11 +9,16 @@ namespace partsynth {
 
 const char* parameter_mode_name(ParameterMode mode) {
   switch (mode) {
-    case ParameterMode::none: return "none";
-    case ParameterMode::one_feature: return "one_feature";
-    case ParameterMode::one_pc: return "one_pc";
-    case ParameterMode::two_pcs: return "two_pcs";
-    case ParameterMode::two_features: return "two_features";
+    case ParameterMode::none:
+      return "none";
+    case ParameterMode::one_feature:
+      return "one_feature";
+    case ParameterMode::one_pc:
+      return "one_pc";
+    case ParameterMode::two_pcs:
+      return "two_pcs";
+    case ParameterMode::two_features:
+      return "two_features";
   }
   return "?";
 }
@@ -94,7 +99,8 @@ Relation fit_relation(int label_a, int label_b, std::vector<RelationEdge> edges,
     for (int b = 0; b < m; ++b) S(a, b) = r.covariance(idx[a], idx[b]);
   }
   // Correlation matrix when standardized (THESIS-NOTES 1), raw covariance otherwise.
-  const Eigen::MatrixXd R = sigma.cwiseInverse().asDiagonal() * S * sigma.cwiseInverse().asDiagonal();
+  const Eigen::MatrixXd R =
+      sigma.cwiseInverse().asDiagonal() * S * sigma.cwiseInverse().asDiagonal();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(R);
   Eigen::MatrixXd W = eig.eigenvectors().rowwise().reverse();  // descending eigenvalues
   Eigen::VectorXd lambda = eig.eigenvalues().reverse();

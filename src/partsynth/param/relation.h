@@ -34,17 +34,18 @@ struct Relation {
   int label_a = -1, label_b = -1;  ///< label indices, label_a < label_b
   std::vector<RelationEdge> edges;
 
-  Eigen::Vector4d mean = Eigen::Vector4d::Zero();      ///< x̄_lk
-  Eigen::Vector4d variance = Eigen::Vector4d::Zero();  ///< per feature, n−1 (MATLAB var)
+  Eigen::Vector4d mean = Eigen::Vector4d::Zero();        ///< x̄_lk
+  Eigen::Vector4d variance = Eigen::Vector4d::Zero();    ///< per feature, n−1 (MATLAB var)
   Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();  ///< Table B.1's form, n−1
-  std::array<bool, 4> kept{};  ///< variance ≥ min_variance
-  bool standardized = true;    ///< PCA of the correlation matrix (THESIS-NOTES 1) or raw covariance
+  std::array<bool, 4> kept{};                            ///< variance ≥ min_variance
+  bool standardized = true;  ///< PCA of the correlation matrix (THESIS-NOTES 1) or raw covariance
 
   std::vector<double> pc_variances;  ///< eigenvalues over the kept features, descending
-  Eigen::MatrixXd pc_directions;     ///< 4 × m eigenvectors in the (standardized) kept-feature space
+  Eigen::MatrixXd pc_directions;  ///< 4 × m eigenvectors in the (standardized) kept-feature space
   ParameterMode mode = ParameterMode::none;
   int num_params = 0;  ///< 0, 1 or 2
-  /// 4 × num_params: Δx = coefficients · Δy (eq. 4.7); in feature units (σ_j·v_j when standardized).
+  /// 4 × num_params: Δx = coefficients · Δy (eq. 4.7); in feature units (σ_j·v_j when
+  /// standardized).
   Eigen::MatrixXd coefficients;
   /// 4 × num_params: y = projectionᵀ (x − mean) (eq. 4.6). Rows of dropped features are zero.
   Eigen::MatrixXd projection;
@@ -52,8 +53,9 @@ struct Relation {
   Eigen::MatrixXd scores;  ///< #edges × num_params, y of every edge
   Eigen::Vector4d feature_min = Eigen::Vector4d::Zero(), feature_max = Eigen::Vector4d::Zero();
   Eigen::VectorXd score_min, score_max;  ///< num_params each
-  int edges_per_shape_min = 0, edges_per_shape_max = 0;  ///< A_min, A_max over all shapes (eq. 4.12)
-  std::string note;  ///< why the relation is not explorable, or other fallbacks taken
+  int edges_per_shape_min = 0,
+      edges_per_shape_max = 0;  ///< A_min, A_max over all shapes (eq. 4.12)
+  std::string note;             ///< why the relation is not explorable, or other fallbacks taken
 
   /// Scores of a feature vector: y = projectionᵀ (x − mean) (eq. 4.6).
   Eigen::VectorXd project(const Eigen::Vector4d& x) const;
@@ -71,9 +73,9 @@ struct Relation {
 
 /// Options of the relation analysis (thesis §4.3.3 and docs/THESIS-NOTES.md).
 struct RelationOptions {
-  double min_variance = 0.005;  ///< features with smaller variance are dropped (thesis: 0.005)
-  bool standardized = true;     ///< PCA on standardized features (THESIS-NOTES 1)
-  double second_pc_ratio = 0.5; ///< use a second PC when λ2 > ratio · λ1 (thesis: 1/2)
+  double min_variance = 0.005;   ///< features with smaller variance are dropped (thesis: 0.005)
+  bool standardized = true;      ///< PCA on standardized features (THESIS-NOTES 1)
+  double second_pc_ratio = 0.5;  ///< use a second PC when λ2 > ratio · λ1 (thesis: 1/2)
 };
 
 /// Fit the PCA of one relation from its edges (thesis §4.3.3). `edges_per_shape` holds

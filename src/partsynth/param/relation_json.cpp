@@ -5,7 +5,9 @@
 namespace partsynth {
 namespace {
 
-nlohmann::json vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+nlohmann::json vec(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
 
 /// Matrix as an array of rows.
 nlohmann::json rows(const Eigen::MatrixXd& m) {
@@ -105,9 +107,12 @@ Relation relation_from_json(const nlohmann::json& j) {
     r.mode = mode_from(j.at("mode"));
     r.num_params = j.at("num_params");
     const Eigen::Index m = static_cast<Eigen::Index>(r.pc_variances.size());
-    r.pc_directions = j.at("pc_directions").empty() ? Eigen::MatrixXd(4, m) : to_rows(j.at("pc_directions"), m);
-    r.coefficients = j.at("coefficients").empty() ? Eigen::MatrixXd(4, r.num_params) : to_rows(j.at("coefficients"), r.num_params);
-    r.projection = j.at("projection").empty() ? Eigen::MatrixXd(4, r.num_params) : to_rows(j.at("projection"), r.num_params);
+    r.pc_directions =
+        j.at("pc_directions").empty() ? Eigen::MatrixXd(4, m) : to_rows(j.at("pc_directions"), m);
+    r.coefficients = j.at("coefficients").empty() ? Eigen::MatrixXd(4, r.num_params)
+                                                  : to_rows(j.at("coefficients"), r.num_params);
+    r.projection = j.at("projection").empty() ? Eigen::MatrixXd(4, r.num_params)
+                                              : to_rows(j.at("projection"), r.num_params);
     r.feature_min = to_vec4(j.at("feature_min"));
     r.feature_max = to_vec4(j.at("feature_max"));
     r.score_min = to_vec(j.at("score_min"));

@@ -114,10 +114,10 @@ Collection generate_collection(Family family, const SampleOptions& options) {
   c.shapes.reserve(count);
   if (options.messy.level != 0) messy_intensity(options.messy.level);  // validates the level
   for (int i = 0; i < count; ++i)
-    c.shapes.push_back(
-        options.messy.active()
-            ? generate_messy_shape(family, options.seed, i, options.resolution, c.labels, options.messy)
-            : generate_shape(family, options.seed, i, options.resolution, c.labels));
+    c.shapes.push_back(options.messy.active()
+                           ? generate_messy_shape(family, options.seed, i, options.resolution,
+                                                  c.labels, options.messy)
+                           : generate_shape(family, options.seed, i, options.resolution, c.labels));
   return c;
 }
 

@@ -5,18 +5,30 @@ namespace {
 
 DefectStep* defect_step(Defect d) {
   switch (d) {
-    case Defect::missing_parts: return remove_missing_part;
-    case Defect::extra_parts: return add_extra_part;
-    case Defect::split: return split_parts;
-    case Defect::small_parts: return add_small_parts;
-    case Defect::internal: return add_internal_faces;
-    case Defect::slivers: return split_sliver_edges;
-    case Defect::dense: return subdivide_dense_patches;
-    case Defect::non_manifold: return add_fins;
-    case Defect::double_sided: return add_double_sided_faces;
-    case Defect::seams: return unweld_seams;
-    case Defect::flip: return flip_windings;
-    case Defect::transform: return transform_shape;
+    case Defect::missing_parts:
+      return remove_missing_part;
+    case Defect::extra_parts:
+      return add_extra_part;
+    case Defect::split:
+      return split_parts;
+    case Defect::small_parts:
+      return add_small_parts;
+    case Defect::internal:
+      return add_internal_faces;
+    case Defect::slivers:
+      return split_sliver_edges;
+    case Defect::dense:
+      return subdivide_dense_patches;
+    case Defect::non_manifold:
+      return add_fins;
+    case Defect::double_sided:
+      return add_double_sided_faces;
+    case Defect::seams:
+      return unweld_seams;
+    case Defect::flip:
+      return flip_windings;
+    case Defect::transform:
+      return transform_shape;
   }
   return nullptr;
 }

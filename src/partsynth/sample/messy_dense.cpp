@@ -16,7 +16,9 @@ std::vector<int> subdivide(MessyMesh& m, const std::vector<int>& faces) {
     const std::pair<int, int> key{std::min(a, b), std::max(a, b)};
     auto it = mid.find(key);
     if (it == mid.end())
-      it = mid.emplace(key, m.add_vertex(0.5 * (m.V[static_cast<size_t>(a)] + m.V[static_cast<size_t>(b)]))).first;
+      it = mid.emplace(key, m.add_vertex(
+                                0.5 * (m.V[static_cast<size_t>(a)] + m.V[static_cast<size_t>(b)])))
+               .first;
     return it->second;
   };
   std::vector<int> out;
@@ -26,8 +28,9 @@ std::vector<int> subdivide(MessyMesh& m, const std::vector<int>& faces) {
     const int label = m.label[static_cast<size_t>(f)], comp = m.component[static_cast<size_t>(f)];
     m.F[static_cast<size_t>(f)] = {a, ab, ca};
     out.push_back(f);
-    for (const std::array<int, 3>& t : {std::array<int, 3>{ab, b, bc}, std::array<int, 3>{ca, bc, c},
-                                        std::array<int, 3>{ab, bc, ca}}) {
+    for (const std::array<int, 3>& t :
+         {std::array<int, 3>{ab, b, bc}, std::array<int, 3>{ca, bc, c},
+          std::array<int, 3>{ab, bc, ca}}) {
       m.add_face(t[0], t[1], t[2], label, comp);
       out.push_back(m.num_faces() - 1);
     }

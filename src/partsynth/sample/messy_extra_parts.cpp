@@ -20,7 +20,8 @@ void add_extra_part(MessyMesh& m, Rng& rng, const MessyIntensity& in, MessyRepor
   if (!rng.chance(in.extra_part_probability)) return;
   const std::vector<std::vector<int>> repeated = repeated_label_components(m);
   if (repeated.empty()) return;
-  const auto& comps = repeated[static_cast<size_t>(rng.integer(0, static_cast<int>(repeated.size()) - 1))];
+  const auto& comps =
+      repeated[static_cast<size_t>(rng.integer(0, static_cast<int>(repeated.size()) - 1))];
   const int a = comps[static_cast<size_t>(rng.integer(0, static_cast<int>(comps.size()) - 1))];
   const std::vector<int> fa = m.faces_of(a);
   const Eigen::Vector3d ca = component_centre(m, fa);

@@ -11,9 +11,11 @@ void add_fins(MessyMesh& m, Rng& rng, const MessyIntensity& in, MessyReport& r) 
     if (m.removed[static_cast<size_t>(m.component[static_cast<size_t>(f)])]) continue;
     const Eigen::Vector3d n = m.normal(f);
     if (n.isZero()) continue;
-    const int a = m.F[static_cast<size_t>(f)][static_cast<size_t>(k)], b = m.F[static_cast<size_t>(f)][static_cast<size_t>((k + 1) % 3)];
+    const int a = m.F[static_cast<size_t>(f)][static_cast<size_t>(k)],
+              b = m.F[static_cast<size_t>(f)][static_cast<size_t>((k + 1) % 3)];
     const double len = (m.V[static_cast<size_t>(b)] - m.V[static_cast<size_t>(a)]).norm();
-    const Eigen::Vector3d tip = 0.5 * (m.V[static_cast<size_t>(a)] + m.V[static_cast<size_t>(b)]) - rng.uniform(0.3, 0.8) * len * n;
+    const Eigen::Vector3d tip = 0.5 * (m.V[static_cast<size_t>(a)] + m.V[static_cast<size_t>(b)]) -
+                                rng.uniform(0.3, 0.8) * len * n;
     const int p = m.add_vertex(tip);
     m.add_face(b, a, p, m.label[static_cast<size_t>(f)], m.component[static_cast<size_t>(f)]);
     r.counts["non-manifold"] += 1;

@@ -16,7 +16,8 @@ void flip_windings(MessyMesh& m, Rng& rng, const MessyIntensity& in, MessyReport
     if (m.removed[static_cast<size_t>(c)] || !rng.chance(in.flip_component_probability)) continue;
     int n = 0;
     for (int f = 0; f < nf; ++f)
-      if (m.component[static_cast<size_t>(f)] == c) std::swap(m.F[static_cast<size_t>(f)][1], m.F[static_cast<size_t>(f)][2]), ++n;
+      if (m.component[static_cast<size_t>(f)] == c)
+        std::swap(m.F[static_cast<size_t>(f)][1], m.F[static_cast<size_t>(f)][2]), ++n;
     if (n > 0) r.counts["flipped-components"] += 1;
   }
 }

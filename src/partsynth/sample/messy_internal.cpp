@@ -15,7 +15,8 @@ void add_internal_faces(MessyMesh& m, Rng& rng, const MessyIntensity& in, MessyR
     for (int f : faces)
       for (int v : m.F[static_cast<size_t>(f)]) by_vertex[v].push_back(f);
     const size_t limit = std::max<size_t>(4, faces.size() / 4);
-    std::vector<int> patch{faces[static_cast<size_t>(rng.integer(0, static_cast<int>(faces.size()) - 1))]};
+    std::vector<int> patch{
+        faces[static_cast<size_t>(rng.integer(0, static_cast<int>(faces.size()) - 1))]};
     std::map<int, char> in_patch{{patch[0], 1}};
     for (size_t q = 0; q < patch.size() && patch.size() < limit; ++q)
       for (int v : m.F[static_cast<size_t>(patch[q])])
@@ -25,7 +26,9 @@ void add_internal_faces(MessyMesh& m, Rng& rng, const MessyIntensity& in, MessyR
     for (const auto& [v, fs] : by_vertex) centre += m.V[static_cast<size_t>(v)];
     centre /= static_cast<double>(by_vertex.size());
     std::map<int, int> copy;
-    auto shrunk = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d { return centre + 0.8 * (p - centre); };
+    auto shrunk = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+      return centre + 0.8 * (p - centre);
+    };
     for (int f : patch) {
       const int a = copy_corner(m, f, 0, copy, shrunk), b = copy_corner(m, f, 1, copy, shrunk),
                 d = copy_corner(m, f, 2, copy, shrunk);

@@ -60,10 +60,13 @@ double MessyMesh::diagonal() const {
 
 std::map<int, std::vector<int>> components_by_label(const MessyMesh& m) {
   std::vector<int> label(static_cast<size_t>(m.num_components()), -1);
-  for (int f = 0; f < m.num_faces(); ++f) label[static_cast<size_t>(m.component[static_cast<size_t>(f)])] = m.label[static_cast<size_t>(f)];
+  for (int f = 0; f < m.num_faces(); ++f)
+    label[static_cast<size_t>(m.component[static_cast<size_t>(f)])] =
+        m.label[static_cast<size_t>(f)];
   std::map<int, std::vector<int>> out;
   for (int c = 0; c < m.num_components(); ++c)
-    if (label[static_cast<size_t>(c)] >= 0 && !m.removed[static_cast<size_t>(c)]) out[label[static_cast<size_t>(c)]].push_back(c);
+    if (label[static_cast<size_t>(c)] >= 0 && !m.removed[static_cast<size_t>(c)])
+      out[label[static_cast<size_t>(c)]].push_back(c);
   return out;
 }
 
@@ -76,7 +79,8 @@ std::vector<std::vector<int>> repeated_label_components(const MessyMesh& m) {
 
 std::vector<std::vector<int>> faces_by_component(const MessyMesh& m) {
   std::vector<std::vector<int>> out(static_cast<size_t>(m.num_components()));
-  for (int f = 0; f < m.num_faces(); ++f) out[static_cast<size_t>(m.component[static_cast<size_t>(f)])].push_back(f);
+  for (int f = 0; f < m.num_faces(); ++f)
+    out[static_cast<size_t>(m.component[static_cast<size_t>(f)])].push_back(f);
   return out;
 }
 
@@ -96,8 +100,9 @@ MessyMesh to_messy_mesh(const Shape& shape) {
   for (int v = 0; v < mesh.num_vertices(); ++v) m.V.push_back(mesh.V.row(v).transpose());
   const int ncomp = shape.num_faces() ? shape.components.maxCoeff() + 1 : 0;
   for (int c = 0; c < ncomp; ++c)
-    m.add_component(static_cast<size_t>(c) < shape.component_names.size() ? shape.component_names[c]
-                                                                           : "part_" + std::to_string(c));
+    m.add_component(static_cast<size_t>(c) < shape.component_names.size()
+                        ? shape.component_names[c]
+                        : "part_" + std::to_string(c));
   for (int f = 0; f < mesh.num_faces(); ++f)
     m.add_face(mesh.F(f, 0), mesh.F(f, 1), mesh.F(f, 2), shape.labels[f], shape.components[f]);
   return m;

@@ -21,7 +21,7 @@ struct MessyMesh {
   std::vector<int> label;      ///< per face
   std::vector<int> component;  ///< per face
   std::vector<std::string> component_names;
-  std::vector<char> removed;   ///< per component: dropped by to_shape
+  std::vector<char> removed;  ///< per component: dropped by to_shape
 
   int num_faces() const { return static_cast<int>(F.size()); }
   int num_components() const { return static_cast<int>(component_names.size()); }
@@ -54,7 +54,8 @@ template <typename Where>
 int copy_corner(MessyMesh& m, int f, int k, std::map<int, int>& copies, const Where& at) {
   const int v = m.F[static_cast<size_t>(f)][static_cast<size_t>(k)];
   auto it = copies.find(v);
-  if (it == copies.end()) it = copies.emplace(v, m.add_vertex(at(m.V[static_cast<size_t>(v)]))).first;
+  if (it == copies.end())
+    it = copies.emplace(v, m.add_vertex(at(m.V[static_cast<size_t>(v)]))).first;
   return it->second;
 }
 

@@ -7,45 +7,69 @@
 namespace partsynth::sample {
 
 const std::vector<Defect>& all_defects() {
-  static const std::vector<Defect> d{Defect::missing_parts, Defect::extra_parts, Defect::split,
-                                     Defect::small_parts,   Defect::internal,    Defect::slivers,
-                                     Defect::dense,         Defect::non_manifold, Defect::double_sided,
-                                     Defect::seams,         Defect::flip,        Defect::transform};
+  static const std::vector<Defect> d{
+      Defect::missing_parts, Defect::extra_parts, Defect::split, Defect::small_parts,
+      Defect::internal,      Defect::slivers,     Defect::dense, Defect::non_manifold,
+      Defect::double_sided,  Defect::seams,       Defect::flip,  Defect::transform};
   return d;
 }
 
 std::string defect_name(Defect d) {
   switch (d) {
-    case Defect::split: return "split";
-    case Defect::small_parts: return "small-parts";
-    case Defect::seams: return "seams";
-    case Defect::flip: return "flip";
-    case Defect::internal: return "internal";
-    case Defect::double_sided: return "double-sided";
-    case Defect::non_manifold: return "non-manifold";
-    case Defect::slivers: return "slivers";
-    case Defect::dense: return "dense";
-    case Defect::transform: return "transform";
-    case Defect::extra_parts: return "extra-parts";
-    case Defect::missing_parts: return "missing-parts";
+    case Defect::split:
+      return "split";
+    case Defect::small_parts:
+      return "small-parts";
+    case Defect::seams:
+      return "seams";
+    case Defect::flip:
+      return "flip";
+    case Defect::internal:
+      return "internal";
+    case Defect::double_sided:
+      return "double-sided";
+    case Defect::non_manifold:
+      return "non-manifold";
+    case Defect::slivers:
+      return "slivers";
+    case Defect::dense:
+      return "dense";
+    case Defect::transform:
+      return "transform";
+    case Defect::extra_parts:
+      return "extra-parts";
+    case Defect::missing_parts:
+      return "missing-parts";
   }
   return "unknown";
 }
 
 std::string defect_description(Defect d) {
   switch (d) {
-    case Defect::split: return "parts cut into 2..N separate components along their longest axis";
-    case Defect::small_parts: return "bolts and caps on part surfaces, glides under parts on the ground";
-    case Defect::seams: return "unwelded planar seams and polygon-soup components (duplicated vertices)";
-    case Defect::flip: return "single faces and whole components with reversed winding";
-    case Defect::internal: return "hidden inner copies of face patches inside parts";
-    case Defect::double_sided: return "faces repeated with the opposite winding on the same vertices";
-    case Defect::non_manifold: return "fins: a third face on existing edges";
-    case Defect::slivers: return "edges split into fans of long thin triangles";
-    case Defect::dense: return "patches subdivided twice, T-junctions at their border";
-    case Defect::transform: return "random uniform scale and a small rotation about the up axis";
-    case Defect::extra_parts: return "a copy of a repeated part placed between two of them";
-    case Defect::missing_parts: return "one part of a label with several parts removed";
+    case Defect::split:
+      return "parts cut into 2..N separate components along their longest axis";
+    case Defect::small_parts:
+      return "bolts and caps on part surfaces, glides under parts on the ground";
+    case Defect::seams:
+      return "unwelded planar seams and polygon-soup components (duplicated vertices)";
+    case Defect::flip:
+      return "single faces and whole components with reversed winding";
+    case Defect::internal:
+      return "hidden inner copies of face patches inside parts";
+    case Defect::double_sided:
+      return "faces repeated with the opposite winding on the same vertices";
+    case Defect::non_manifold:
+      return "fins: a third face on existing edges";
+    case Defect::slivers:
+      return "edges split into fans of long thin triangles";
+    case Defect::dense:
+      return "patches subdivided twice, T-junctions at their border";
+    case Defect::transform:
+      return "random uniform scale and a small rotation about the up axis";
+    case Defect::extra_parts:
+      return "a copy of a repeated part placed between two of them";
+    case Defect::missing_parts:
+      return "one part of a label with several parts removed";
   }
   return "";
 }
@@ -66,7 +90,8 @@ std::vector<Defect> parse_defects(std::string_view list) {
     if (!found) {
       std::string names;
       for (Defect d : all_defects()) names += (names.empty() ? "" : ", ") + defect_name(d);
-      throw UsageError("unknown defect '" + std::string(name) + "' (expected all or " + names + ")");
+      throw UsageError("unknown defect '" + std::string(name) + "' (expected all or " + names +
+                       ")");
     }
     at = comma + 1;
   }

@@ -32,7 +32,8 @@ void unweld_seams(MessyMesh& m, Rng& rng, const MessyIntensity& in, MessyReport&
         for (int& v : m.F[static_cast<size_t>(f)]) {
           if (!negative_side.count(v)) continue;
           auto it = copy.find(v);
-          if (it == copy.end()) it = copy.emplace(v, m.add_vertex(m.V[static_cast<size_t>(v)])).first;
+          if (it == copy.end())
+            it = copy.emplace(v, m.add_vertex(m.V[static_cast<size_t>(v)])).first;
           v = it->second;
         }
       if (!copy.empty()) {

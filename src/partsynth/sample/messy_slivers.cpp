@@ -12,7 +12,8 @@ void split_sliver_edges(MessyMesh& m, Rng& rng, const MessyIntensity& in, MessyR
   std::map<std::pair<int, int>, std::vector<int>> by_edge;
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) {
-      const int a = m.F[static_cast<size_t>(f)][static_cast<size_t>(k)], b = m.F[static_cast<size_t>(f)][static_cast<size_t>((k + 1) % 3)];
+      const int a = m.F[static_cast<size_t>(f)][static_cast<size_t>(k)],
+                b = m.F[static_cast<size_t>(f)][static_cast<size_t>((k + 1) % 3)];
       by_edge[{std::min(a, b), std::max(a, b)}].push_back(f);
     }
   std::vector<char> touched(static_cast<size_t>(nf), 0);
@@ -22,11 +23,14 @@ void split_sliver_edges(MessyMesh& m, Rng& rng, const MessyIntensity& in, MessyR
     int best = 0;
     double len = -1;
     for (int k = 0; k < 3; ++k) {
-      const double l = (m.V[static_cast<size_t>(m.F[static_cast<size_t>(f)][static_cast<size_t>(k)])] -
-                        m.V[static_cast<size_t>(m.F[static_cast<size_t>(f)][static_cast<size_t>((k + 1) % 3)])]).norm();
+      const double l =
+          (m.V[static_cast<size_t>(m.F[static_cast<size_t>(f)][static_cast<size_t>(k)])] -
+           m.V[static_cast<size_t>(m.F[static_cast<size_t>(f)][static_cast<size_t>((k + 1) % 3)])])
+              .norm();
       if (l > len) len = l, best = k;
     }
-    const int a0 = m.F[static_cast<size_t>(f)][static_cast<size_t>(best)], b0 = m.F[static_cast<size_t>(f)][static_cast<size_t>((best + 1) % 3)];
+    const int a0 = m.F[static_cast<size_t>(f)][static_cast<size_t>(best)],
+              b0 = m.F[static_cast<size_t>(f)][static_cast<size_t>((best + 1) % 3)];
     const int a = std::min(a0, b0), b = std::max(a0, b0);
     const std::vector<int>& on_edge = by_edge[{a, b}];
     bool free = true;
@@ -36,7 +40,8 @@ void split_sliver_edges(MessyMesh& m, Rng& rng, const MessyIntensity& in, MessyR
     std::vector<int> along;  // from a to b, exclusive
     for (int i = 1; i <= points; ++i) {
       const double t = static_cast<double>(i) / (points + 1);
-      along.push_back(m.add_vertex((1 - t) * m.V[static_cast<size_t>(a)] + t * m.V[static_cast<size_t>(b)]));
+      along.push_back(
+          m.add_vertex((1 - t) * m.V[static_cast<size_t>(a)] + t * m.V[static_cast<size_t>(b)]));
     }
     for (int g : on_edge) {
       touched[static_cast<size_t>(g)] = 1;
@@ -45,7 +50,8 @@ void split_sliver_edges(MessyMesh& m, Rng& rng, const MessyIntensity& in, MessyR
       while (!((t[static_cast<size_t>(k)] == a && t[static_cast<size_t>((k + 1) % 3)] == b) ||
                (t[static_cast<size_t>(k)] == b && t[static_cast<size_t>((k + 1) % 3)] == a)))
         ++k;
-      const int x = t[static_cast<size_t>(k)], y = t[static_cast<size_t>((k + 1) % 3)], c = t[static_cast<size_t>((k + 2) % 3)];
+      const int x = t[static_cast<size_t>(k)], y = t[static_cast<size_t>((k + 1) % 3)],
+                c = t[static_cast<size_t>((k + 2) % 3)];
       std::vector<int> chain{x};
       if (x == a)
         chain.insert(chain.end(), along.begin(), along.end());
@@ -54,7 +60,8 @@ void split_sliver_edges(MessyMesh& m, Rng& rng, const MessyIntensity& in, MessyR
       chain.push_back(y);
       m.F[static_cast<size_t>(g)] = {chain[0], chain[1], c};
       for (size_t i = 1; i + 1 < chain.size(); ++i)
-        m.add_face(chain[i], chain[i + 1], c, m.label[static_cast<size_t>(g)], m.component[static_cast<size_t>(g)]);
+        m.add_face(chain[i], chain[i + 1], c, m.label[static_cast<size_t>(g)],
+                   m.component[static_cast<size_t>(g)]);
       r.counts["slivers"] += static_cast<int>(chain.size()) - 1;
     }
   }

@@ -34,10 +34,12 @@ void add_small_parts(MessyMesh& m, Rng& rng, const MessyIntensity& in, MessyRepo
     cumulative[static_cast<size_t>(f)] = total;
   }
   if (!(total > 0)) return;
-  const int bolts = in.small_parts_max > 0 ? rng.integer(in.small_parts_min, in.small_parts_max) : 0;
+  const int bolts =
+      in.small_parts_max > 0 ? rng.integer(in.small_parts_min, in.small_parts_max) : 0;
   for (int i = 0; i < bolts; ++i) {
     const double pick = rng.uniform(0, total);
-    const int f = static_cast<int>(std::upper_bound(cumulative.begin(), cumulative.end(), pick) - cumulative.begin());
+    const int f = static_cast<int>(std::upper_bound(cumulative.begin(), cumulative.end(), pick) -
+                                   cumulative.begin());
     const int face = std::min(f, nf - 1);
     const Eigen::Vector3d n = m.normal(face);
     if (n.isZero()) continue;
@@ -54,17 +56,23 @@ void add_small_parts(MessyMesh& m, Rng& rng, const MessyIntensity& in, MessyRepo
   double ground = std::numeric_limits<double>::infinity();
   for (int f = 0; f < nf; ++f)
     if (!m.removed[static_cast<size_t>(m.component[static_cast<size_t>(f)])])
-      for (int k = 0; k < 3; ++k) ground = std::min(ground, m.V[static_cast<size_t>(m.F[static_cast<size_t>(f)][static_cast<size_t>(k)])].y());
+      for (int k = 0; k < 3; ++k)
+        ground = std::min(
+            ground,
+            m.V[static_cast<size_t>(m.F[static_cast<size_t>(f)][static_cast<size_t>(k)])].y());
   const int ncomp = m.num_components();
   int glides = 0;
   for (int c = 0; c < ncomp; ++c) {
-    if (m.removed[static_cast<size_t>(c)] || m.component_names[static_cast<size_t>(c)].rfind("bolt_", 0) == 0) continue;
+    if (m.removed[static_cast<size_t>(c)] ||
+        m.component_names[static_cast<size_t>(c)].rfind("bolt_", 0) == 0)
+      continue;
     const std::vector<int> faces = m.faces_of(c);
     if (faces.empty()) continue;
     Eigen::Vector3d low(0, std::numeric_limits<double>::infinity(), 0);
     for (int f : faces)
       for (int k = 0; k < 3; ++k) {
-        const Eigen::Vector3d& p = m.V[static_cast<size_t>(m.F[static_cast<size_t>(f)][static_cast<size_t>(k)])];
+        const Eigen::Vector3d& p =
+            m.V[static_cast<size_t>(m.F[static_cast<size_t>(f)][static_cast<size_t>(k)])];
         if (p.y() < low.y()) low = p;
       }
     if (low.y() > ground + 1e-3 * diag || !rng.chance(in.glide_probability)) continue;

@@ -29,13 +29,13 @@ void split_parts(MessyMesh& m, Rng& rng, const MessyIntensity& in, MessyReport& 
       const int band = std::min(pieces - 1, static_cast<int>(std::floor(t * pieces)));
       if (band == 0) continue;
       if (piece_component[static_cast<size_t>(band)] < 0) {
-        piece_component[static_cast<size_t>(band)] =
-            m.add_component(m.component_names[static_cast<size_t>(c)] + "_piece" + std::to_string(band));
+        piece_component[static_cast<size_t>(band)] = m.add_component(
+            m.component_names[static_cast<size_t>(c)] + "_piece" + std::to_string(band));
         ++made;
       }
       for (int k = 0; k < 3; ++k)
-        m.F[static_cast<size_t>(f)][static_cast<size_t>(k)] =
-            copy_corner(m, f, k, copies[static_cast<size_t>(band)], [](const Eigen::Vector3d& p) { return p; });
+        m.F[static_cast<size_t>(f)][static_cast<size_t>(k)] = copy_corner(
+            m, f, k, copies[static_cast<size_t>(band)], [](const Eigen::Vector3d& p) { return p; });
       m.component[static_cast<size_t>(f)] = piece_component[static_cast<size_t>(band)];
     }
     if (made > 0) {

@@ -458,8 +458,8 @@ Shape Database::load_shape(const std::string& name) const {
 }
 
 std::string Database::geometry_hash(const std::string& name) const {
-  Statement& q = impl_->stmt(
-      "SELECT num_vertices, num_faces, vertices, faces FROM shapes WHERE name = ?1");
+  Statement& q =
+      impl_->stmt("SELECT num_vertices, num_faces, vertices, faces FROM shapes WHERE name = ?1");
   ResetGuard g(q);
   q.bind_text(1, name);
   if (!q.step()) throw UsageError("no shape named " + name + " in " + impl_->file());

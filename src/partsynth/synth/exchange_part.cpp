@@ -190,9 +190,10 @@ ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& s
     const double k = pl.alignment.scale;
     if (!(k <= options.max_scale && k * options.max_scale >= 1.0))
       throw UsageError("exchange: the " + lname(lm) + " of " + donor_name + " would be scaled " +
-                       format_factor(k) + " to replace part " + std::to_string(replaced[i]) +
-                       " (" + exchange_scale_name(pl.scale_mode) + " scale; the bound is " +
-                       format_factor(options.max_scale) + " either way): try scale \"anchor\" or "
+                       format_factor(k) + " to replace part " + std::to_string(replaced[i]) + " (" +
+                       exchange_scale_name(pl.scale_mode) + " scale; the bound is " +
+                       format_factor(options.max_scale) +
+                       " either way): try scale \"anchor\" or "
                        "\"none\", or another donor");
     pl.mesh = part.mesh;
     transform_points(pl.mesh.V, pl.alignment.transform);
@@ -291,11 +292,11 @@ ExchangeResult exchange_part(const CollectionContext& ctx, const SessionShape& s
                 format_factor(q.size_ratio_min) + "–" + format_factor(q.size_ratio_max);
       out.notices.push_back("part " + std::to_string(q.part) + " (" + lname(lm) + " of " +
                             donor_name + ", scaled " + format_factor(q.scale) + " by " +
-                            exchange_scale_name(q.scale_mode) + ") is out of proportion: " +
-                            format_factor(q.size_ratio) + " the size of the " + lname(la) +
-                            " it sits on, against " + format_factor(q.donor_size_ratio) +
-                            " on " + donor_name + range + " (the replaced part: " +
-                            format_factor(q.replaced_size_ratio) + ")");
+                            exchange_scale_name(q.scale_mode) +
+                            ") is out of proportion: " + format_factor(q.size_ratio) +
+                            " the size of the " + lname(la) + " it sits on, against " +
+                            format_factor(q.donor_size_ratio) + " on " + donor_name + range +
+                            " (the replaced part: " + format_factor(q.replaced_size_ratio) + ")");
     }
     const Similarity& T = pl.alignment.transform;
     q.center_gap = (T.apply(dedge.contact.center) - pl.target.center).norm() / diag;

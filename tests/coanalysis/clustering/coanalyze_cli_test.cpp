@@ -3,8 +3,8 @@
 // a failing co-analysis leaves the database unchanged.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
@@ -26,7 +26,9 @@ class CoanalyzeCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = testing::scratch_dir();
-    ASSERT_EQ(run_cli("-q sample --family chairs --count 5 --seed 3 -o " + q(dir_ / "s"), dir_).exit_code, 0);
+    ASSERT_EQ(
+        run_cli("-q sample --family chairs --count 5 --seed 3 -o " + q(dir_ / "s"), dir_).exit_code,
+        0);
     ASSERT_EQ(run_cli("-q import " + q(dir_ / "s") + " -o " + q(db()), dir_).exit_code, 0);
   }
   fs::path db() const { return dir_ / "c.psdb"; }
@@ -60,14 +62,16 @@ TEST_F(CoanalyzeCli, EvalWarnsOfAnUnusedLabelNameFile) {
     std::ofstream csv(dir_ / "s" / "labels.csv");
     csv << "shape,label,name\n";
     for (const auto& e : fs::directory_iterator(dir_ / "s" / "gt"))
-      for (int l = 0; l < 4; ++l) csv << e.path().stem().string() << "," << l << ",part" << l << "\n";
+      for (int l = 0; l < 4; ++l)
+        csv << e.path().stem().string() << "," << l << ",part" << l << "\n";
   }
   r = run_cli("-q eval " + q(db()) + " --gt " + q(dir_ / "s" / "gt"), dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find((dir_ / "s" / "labels.csv").string()), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("without --label-names"), std::string::npos) << r.err;
   r = run_cli("-q eval " + q(db()) + " --gt " + q(dir_ / "s" / "gt") + " --label-names " +
-                  q(dir_ / "s" / "labels.csv"), dir_);
+                  q(dir_ / "s" / "labels.csv"),
+              dir_);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
 }
@@ -90,7 +94,8 @@ TEST_F(CoanalyzeCli, BadGroundTruthExitsWithCode3) {
   // Bad label-name CSV.
   { std::ofstream(dir_ / "bad.csv") << "shape,label\n1,2\n"; }
   r = run_cli("-q eval " + q(db()) + " --gt " + q(dir_ / "s" / "gt") + " --label-names " +
-                  q(dir_ / "bad.csv"), dir_);
+                  q(dir_ / "bad.csv"),
+              dir_);
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("bad.csv"), std::string::npos) << r.err;
 }

@@ -30,7 +30,8 @@ TEST(CosegChairs, CoSegmentationAccuracyWithRefinement) {
   std::vector<Shape> raw = truth.shapes;
   for (Shape& s : raw) s.labels.setConstant(-1);  // the co-analysis never sees the labels
   std::vector<std::vector<int>> gt;
-  for (const Shape& s : truth.shapes) gt.emplace_back(s.labels.data(), s.labels.data() + s.labels.size());
+  for (const Shape& s : truth.shapes)
+    gt.emplace_back(s.labels.data(), s.labels.data() + s.labels.size());
   const auto areas = collection_face_areas(raw);
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -40,8 +41,11 @@ TEST(CosegChairs, CoSegmentationAccuracyWithRefinement) {
   o.refine = false;
   const CoanalysisResult plain = coanalyze_shapes(raw, features, o);
   const auto t2 = std::chrono::steady_clock::now();
-  const CoanalysisResult refined =
-      cluster_and_refine(raw, features, plain.segments, [&] { auto r = o; r.refine = true; return r; }());
+  const CoanalysisResult refined = cluster_and_refine(raw, features, plain.segments, [&] {
+    auto r = o;
+    r.refine = true;
+    return r;
+  }());
   const auto t3 = std::chrono::steady_clock::now();
 
   const LabelingAccuracy a0 = labeling_accuracy(areas, plain.labels, gt);

@@ -24,7 +24,8 @@ NeighborGraph complete_graph(const Eigen::MatrixXd& D) {
   for (Eigen::Index i = 0; i < D.rows(); ++i) {
     for (Eigen::Index j = 0; j < D.cols(); ++j)
       if (j != i) g.neighbors[static_cast<size_t>(i)].push_back({static_cast<int>(j), D(i, j)});
-    std::sort(g.neighbors[static_cast<size_t>(i)].begin(), g.neighbors[static_cast<size_t>(i)].end(),
+    std::sort(g.neighbors[static_cast<size_t>(i)].begin(),
+              g.neighbors[static_cast<size_t>(i)].end(),
               [](const Neighbor& a, const Neighbor& b) { return a.distance < b.distance; });
   }
   return g;
@@ -144,7 +145,8 @@ TEST(NormalizedCuts, SeparatesBlocksAndEstimatesK) {
 }
 
 /// Every face of the collection gets the label of its half (up to renaming).
-void expect_halves(const testing::SyntheticCollection& c, const std::vector<std::vector<int>>& labels) {
+void expect_halves(const testing::SyntheticCollection& c,
+                   const std::vector<std::vector<int>>& labels) {
   ASSERT_EQ(labels.size(), c.shapes.size());
   int left = -1, right = -1;
   for (size_t s = 0; s < labels.size(); ++s) {

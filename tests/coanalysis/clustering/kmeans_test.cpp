@@ -12,8 +12,7 @@ TEST(KMeans, SeparatesThreeBlobsExactly) {
   Eigen::MatrixXd X(12, 2);
   const double cx[3] = {0, 10, 0}, cy[3] = {0, 0, 10};
   for (int b = 0; b < 3; ++b)
-    for (int j = 0; j < 4; ++j)
-      X.row(4 * b + j) << cx[b] + 0.1 * (j % 2), cy[b] + 0.1 * (j / 2);
+    for (int j = 0; j < 4; ++j) X.row(4 * b + j) << cx[b] + 0.1 * (j % 2), cy[b] + 0.1 * (j / 2);
   const KMeansResult r = kmeans(X, 3);
   ASSERT_EQ(r.assignment.size(), 12);
   for (int b = 0; b < 3; ++b)

@@ -13,7 +13,8 @@ std::vector<std::vector<int>> halves(const std::vector<Shape>& shapes, int left,
   std::vector<std::vector<int>> l;
   for (const Shape& s : shapes) {
     l.emplace_back();
-    for (int f = 0; f < s.num_faces(); ++f) l.back().push_back(testing::grid_half(f, 4) == 0 ? left : right);
+    for (int f = 0; f < s.num_faces(); ++f)
+      l.back().push_back(testing::grid_half(f, 4) == 0 ? left : right);
   }
   return l;
 }

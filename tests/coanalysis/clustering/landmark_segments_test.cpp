@@ -26,7 +26,9 @@ TEST(VoteFromLandmarks, NearestLandmarksDecideAndLandmarksKeepTheirLabel) {
   const std::vector<double> x{0, 1, 10, 11, 2, 0.5, 10.4, 6.5, 5.5};
   Eigen::MatrixXd E(static_cast<Eigen::Index>(x.size()), 1);
   for (size_t i = 0; i < x.size(); ++i) E(static_cast<Eigen::Index>(i), 0) = x[i];
-  const NodeDistance d = [&](int i, int j) { return std::abs(x[static_cast<size_t>(i)] - x[static_cast<size_t>(j)]); };
+  const NodeDistance d = [&](int i, int j) {
+    return std::abs(x[static_cast<size_t>(i)] - x[static_cast<size_t>(j)]);
+  };
   const std::vector<int> landmarks{0, 1, 2, 3, 4};
   Eigen::VectorXi labels(5);
   labels << 0, 0, 1, 1, 1;

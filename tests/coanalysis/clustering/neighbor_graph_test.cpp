@@ -45,7 +45,8 @@ TEST(NeighborGraph, ExactWhenTheEmbeddingKeepsEveryDimension) {
     const auto expected = nearest_by_brute_force(X, i, 8);
     ASSERT_EQ(g.neighbors[static_cast<size_t>(i)].size(), 8u);
     for (int r = 0; r < 8; ++r) {
-      EXPECT_EQ(g.neighbors[static_cast<size_t>(i)][static_cast<size_t>(r)].node, expected[static_cast<size_t>(r)]);
+      EXPECT_EQ(g.neighbors[static_cast<size_t>(i)][static_cast<size_t>(r)].node,
+                expected[static_cast<size_t>(r)]);
       EXPECT_NEAR(g.neighbors[static_cast<size_t>(i)][static_cast<size_t>(r)].distance,
                   dist(i, expected[static_cast<size_t>(r)]), 1e-12);
     }
@@ -73,7 +74,8 @@ TEST(NeighborGraph, ReducedEmbeddingProposesCandidatesTheMetricRanks) {
       EXPECT_NEAR(nb.distance, dist(i, nb.node), 1e-12);  // exact distances, not embedded ones
     }
     const auto expected = nearest_by_brute_force(X, i, 10);
-    for (const Neighbor& nb : list) hits += std::count(expected.begin(), expected.end(), nb.node) > 0;
+    for (const Neighbor& nb : list)
+      hits += std::count(expected.begin(), expected.end(), nb.node) > 0;
   }
   EXPECT_GT(hits, 0.97 * 6000);
 }
@@ -85,10 +87,19 @@ TEST(NeighborGraph, SmallGraphsEvaluateEveryPair) {
   o.candidates = 90;
   int calls = 0;
   const NeighborGraph g = nearest_neighbors(
-      X, [&](int a, int b) { ++calls; return (X.row(a) - X.row(b)).norm(); }, o);
+      X,
+      [&](int a, int b) {
+        ++calls;
+        return (X.row(a) - X.row(b)).norm();
+      },
+      o);
   EXPECT_EQ(calls, 30);  // 6 × 5 ordered pairs
   for (const auto& list : g.neighbors) EXPECT_EQ(list.size(), 5u);
-  EXPECT_EQ(nearest_neighbors(Eigen::MatrixXd(1, 3), [](int, int) { return 0.0; }, o).neighbors[0].size(), 0u);
+  EXPECT_EQ(nearest_neighbors(
+                Eigen::MatrixXd(1, 3), [](int, int) { return 0.0; }, o)
+                .neighbors[0]
+                .size(),
+            0u);
 }
 
 TEST(NeighborGraph, RejectsBadOptions) {

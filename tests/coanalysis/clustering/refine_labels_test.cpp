@@ -15,7 +15,8 @@ namespace {
 TEST(FaceSmoothness, FlatEdgesCostMoreThanConcaveCreases) {
   DualGraph g;
   g.num_faces = 3;
-  g.edges = {{0, 1, 0, 1, 1.0, 0.0, false}, {1, 2, 1, 2, 1.0, 1.5, true}, {1, 2, 2, 3, 1.0, 1.5, false}};
+  g.edges = {
+      {0, 1, 0, 1, 1.0, 0.0, false}, {1, 2, 1, 2, 1.0, 1.5, true}, {1, 2, 2, 3, 1.0, 1.5, false}};
   SmoothnessOptions unit;  // λ = 1: the weights are the bare −log terms
   unit.smoothness = 1;
   const FaceSmoothness s = face_smoothness(g, unit);

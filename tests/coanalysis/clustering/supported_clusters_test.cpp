@@ -102,7 +102,9 @@ Eigen::SparseMatrix<double> block_graph(int b, int m) {
   std::mt19937 rng(11);
   std::uniform_int_distribution<int> pick(0, m - 1);
   std::vector<Eigen::Triplet<double>> t;
-  const auto link = [&](int i, int j, double w) { t.emplace_back(i, j, w), t.emplace_back(j, i, w); };
+  const auto link = [&](int i, int j, double w) {
+    t.emplace_back(i, j, w), t.emplace_back(j, i, w);
+  };
   for (int k = 0; k < b; ++k) {
     for (int i = 0; i < m; ++i)
       for (int d = 0; d < 8; ++d) {
@@ -125,7 +127,8 @@ TEST(LaplacianEigenvectors, SparseSolveMatchesTheDenseOne) {
   ASSERT_EQ(s.eigenvalues.size(), 5);
   for (int c = 0; c < 5; ++c) EXPECT_NEAR(s.eigenvalues[c], d.eigenvalues[c], 1e-7) << c;
   // The first four eigenvectors span the same space (the blocks' indicators, nearly).
-  const Eigen::MatrixXd overlap = d.eigenvectors.leftCols(4).transpose() * s.eigenvectors.leftCols(4);
+  const Eigen::MatrixXd overlap =
+      d.eigenvectors.leftCols(4).transpose() * s.eigenvectors.leftCols(4);
   EXPECT_NEAR(overlap.jacobiSvd().singularValues().minCoeff(), 1.0, 1e-6);
   const NormalizedCutsResult r = normalized_cuts(A, 4, true, sparse);
   EXPECT_EQ(r.k, 4);  // the eigengap after the 4 blocks

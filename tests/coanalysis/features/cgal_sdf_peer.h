@@ -56,7 +56,8 @@ inline double sdf_correlation(const Eigen::VectorXd& ours, const std::vector<dou
   double n = 0, sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
   for (size_t f = 0; f < face_of.size(); ++f) {
     if (face_of[f] < 0 || (skip_missing && theirs[static_cast<size_t>(face_of[f])] < 0)) continue;
-    const double x = ours[static_cast<Eigen::Index>(f)], y = theirs[static_cast<size_t>(face_of[f])];
+    const double x = ours[static_cast<Eigen::Index>(f)],
+                 y = theirs[static_cast<size_t>(face_of[f])];
     n += 1, sx += x, sy += y, sxx += x * x, syy += y * y, sxy += x * y;
   }
   const double cov = sxy - sx * sy / n, vx = sxx - sx * sx / n, vy = syy - sy * sy / n;

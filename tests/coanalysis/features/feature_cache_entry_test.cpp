@@ -17,13 +17,15 @@ using testing::sample_chairs_database;
 
 TEST(FeatureCacheEntry, TheCoanalysisDefaultIsComputedWithEveryFeature) {
   // gc and cf off (inexpensive): computed with all seven, the full entry serving any subset.
-  EXPECT_EQ(feature_options_to_compute(coanalysis_feature_options()).enabled_names(), feature_names());
+  EXPECT_EQ(feature_options_to_compute(coanalysis_feature_options()).enabled_names(),
+            feature_names());
   FeatureOptions no_sdf;
   no_sdf.weights = {{"sdf", 0}};  // an expensive feature off: computed as asked
   EXPECT_EQ(feature_options_to_compute(no_sdf).enabled_names(), no_sdf.enabled_names());
   FeatureOptions weighted;
   weighted.weights = {{"agd", 2}};  // every feature on already
-  EXPECT_EQ(feature_settings_hash(feature_options_to_compute(weighted)), feature_settings_hash(weighted));
+  EXPECT_EQ(feature_settings_hash(feature_options_to_compute(weighted)),
+            feature_settings_hash(weighted));
 }
 
 TEST(FeatureCacheEntry, StoredEntriesAreReadAndEqualTheStagesOwn) {
@@ -66,7 +68,8 @@ TEST(FeatureCacheEntry, AnEntryThatDoesNotFitIsRefusedAndNotStored) {
   const Shape shape = db.load_shape(row.name);
   // Computed with the options as given, not with every feature: the columns do not fit.
   const FaceFeatures subset = compute_shape_features(shape.mesh, o, &prep);
-  EXPECT_THROW(store_computed_features(db, row.name, geometry, row.num_faces, o, subset, prep), InputError);
+  EXPECT_THROW(store_computed_features(db, row.name, geometry, row.num_faces, o, subset, prep),
+               InputError);
   FaceFeatures rows = compute_shape_features(shape.mesh, feature_options_to_compute(o), &prep);
   rows.values.conservativeResize(rows.values.rows() - 1, Eigen::NoChange);
   try {

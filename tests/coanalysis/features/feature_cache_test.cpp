@@ -1,7 +1,6 @@
 // The database cache of features (the thesis's feature export/import, §4.2.1).
 #include <gtest/gtest.h>
 
-
 #include "../../store/store_test_shapes.h"
 #include "feature_meshes.h"
 #include "partsynth/coanalysis/features/compute_features.h"
@@ -92,8 +91,9 @@ TEST(FeatureCache, AFailedRunKeepsItsFinishedBatches) {
   Database db = sample_db(70);
   const std::string name = db.list_shapes()[66].name;
   const Shape good = db.load_shape(name);
-  store_testing::raw_sql(db.path().string(),
-                         "UPDATE shapes SET vertices = substr(vertices, 1, 40) WHERE name = '" + name + "'");
+  store_testing::raw_sql(
+      db.path().string(),
+      "UPDATE shapes SET vertices = substr(vertices, 1, 40) WHERE name = '" + name + "'");
   EXPECT_THROW(load_or_compute_features(db, FeatureOptions{}), StoreError);
   db.remove_shape(name);  // (put_shape would read the broken row to compare)
   db.put_shape(good);     // now the last shape: still in the second batch
@@ -166,7 +166,8 @@ TEST(FeatureCache, SubsetsAreReadFromAFullEntry) {
   const auto read_sc = load_or_compute_features(db, with_sc, nullptr, &r);
   EXPECT_EQ(r.computed, 0);
   const auto direct_sc = compute_collection_features(c.shapes, with_sc);
-  for (size_t i = 0; i < read_sc.size(); ++i) EXPECT_EQ(read_sc[i].values, direct_sc[i].values) << i;
+  for (size_t i = 0; i < read_sc.size(); ++i)
+    EXPECT_EQ(read_sc[i].values, direct_sc[i].values) << i;
 }
 
 TEST(FeatureCache, ASubsetWithoutAnExpensiveFeatureIsComputedAlone) {

@@ -43,8 +43,9 @@ TEST(GaussianCurvature, GaussBonnetOnClosedSurfaces) {
   for (const Mesh& m : {icosphere(2), cylinder(0.5, 1.0, 12, 5), tetrahedron()})
     EXPECT_NEAR(vertex_angle_deficits(m).sum(), 4 * pi, 1e-9);
   // Two spheres: χ = 4.
-  EXPECT_NEAR(vertex_angle_deficits(concat(icosphere(1), icosphere(1, 1, Eigen::Vector3d(3, 0, 0)))).sum(),
-              8 * pi, 1e-9);
+  EXPECT_NEAR(
+      vertex_angle_deficits(concat(icosphere(1), icosphere(1, 1, Eigen::Vector3d(3, 0, 0)))).sum(),
+      8 * pi, 1e-9);
 }
 
 TEST(GaussianCurvature, OpenGridUsesBoundaryDeficits) {
@@ -80,8 +81,9 @@ TEST(ConformalFactor, SphereIsNearlyConstant) {
 }
 
 TEST(ConformalFactor, SolveResidualIsTiny) {
-  for (const Mesh& m : {cylinder(0.3, 2.0, 24, 20), box_mesh(Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 2, 3)),
-                        concat(icosphere(2), cylinder(0.3, 1.0, 12, 6))}) {
+  for (const Mesh& m :
+       {cylinder(0.3, 2.0, 24, 20), box_mesh(Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 2, 3)),
+        concat(icosphere(2), cylinder(0.3, 1.0, 12, 6))}) {
     const ConformalFactorResult r = vertex_conformal_factor(m);
     ASSERT_TRUE(r.solved);
     const double res = (r.L * r.phi - r.rhs).norm() / std::max(1e-300, r.rhs.norm());

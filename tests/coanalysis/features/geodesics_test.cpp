@@ -1,4 +1,5 @@
-// Dijkstra on the vertex graph, the bridged graph, and the sampled AGD (thesis §3.1.1, Hilaga 2001).
+// Dijkstra on the vertex graph, the bridged graph, and the sampled AGD (thesis §3.1.1, Hilaga
+// 2001).
 #include <cmath>
 #include <numbers>
 

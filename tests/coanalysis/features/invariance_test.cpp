@@ -30,10 +30,12 @@ TEST(FeatureInvariance, RigidMotionAndUniformScale) {
   FeatureOptions o;
   o.weights["sc"] = 0;  // categorical; checked through its histograms below
   const FaceFeatures a = compute_shape_features(chair.mesh, o);
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   Mesh moved = chair.mesh;
   for (int v = 0; v < moved.V.rows(); ++v)
-    moved.V.row(v) = (3.5 * (R * chair.mesh.V.row(v).transpose()) + Eigen::Vector3d(10, -4, 2)).transpose();
+    moved.V.row(v) =
+        (3.5 * (R * chair.mesh.V.row(v).transpose()) + Eigen::Vector3d(10, -4, 2)).transpose();
   FeatureOptions p = o;
   p.up = R * o.up;
   const FaceFeatures b = compute_shape_features(moved, p);
@@ -87,7 +89,9 @@ TEST(FeatureInvariance, CylinderValuesDependOnHeightOnly) {
   for (int c = 0; c < f.num_features(); ++c) {
     const std::string& n = f.names[c];
     double lo = 1e300, hi = -1e300;
-    for (int i = 0; i < 24; ++i) lo = std::min(lo, f.values(2 * (5 * 24 + i), c)), hi = std::max(hi, f.values(2 * (5 * 24 + i), c));
+    for (int i = 0; i < 24; ++i)
+      lo = std::min(lo, f.values(2 * (5 * 24 + i), c)),
+      hi = std::max(hi, f.values(2 * (5 * 24 + i), c));
     const double range = std::max(1e-9, f.values.col(c).maxCoeff() - f.values.col(c).minCoeff());
     EXPECT_LT((hi - lo) / range, n == "agd" ? 0.05 : 0.02) << n;
   }

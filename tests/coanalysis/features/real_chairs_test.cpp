@@ -26,7 +26,8 @@ TEST(RealChairs, FeaturesSeparateLegsSeatAndBack) {
   ASSERT_EQ(c.shapes.size(), 23u);
   const FeatureOptions o;  // up = +y
   const std::vector<FaceFeatures> all = compute_collection_features(c.shapes, o);
-  const int legs = *c.labels.find("legs"), seat = *c.labels.find("seat"), back = *c.labels.find("back");
+  const int legs = *c.labels.find("legs"), seat = *c.labels.find("seat"),
+            back = *c.labels.find("back");
   int base_ordered = 0, with_back = 0, sdf_legs_thinner = 0, agd_legs_farther = 0;
   std::map<int, int> sc_used;
   for (size_t i = 0; i < all.size(); ++i) {
@@ -42,9 +43,11 @@ TEST(RealChairs, FeaturesSeparateLegsSeatAndBack) {
     sdf_legs_thinner += label_mean(f, s, sd, legs) < label_mean(f, s, sd, seat);
     agd_legs_farther += label_mean(f, s, ag, legs) > label_mean(f, s, ag, seat);
     for (int r = 0; r < f.num_faces(); ++r) ++sc_used[static_cast<int>(f.values(r, sc))];
-    std::printf("%-4s base legs %.3f seat %.3f back %.3f | sdf legs %.3f seat %.3f | agd legs %.3f seat %.3f\n",
-                s.name.c_str(), bl, bs, bb, label_mean(f, s, sd, legs), label_mean(f, s, sd, seat),
-                label_mean(f, s, ag, legs), label_mean(f, s, ag, seat));
+    std::printf(
+        "%-4s base legs %.3f seat %.3f back %.3f | sdf legs %.3f seat %.3f | agd legs %.3f seat "
+        "%.3f\n",
+        s.name.c_str(), bl, bs, bb, label_mean(f, s, sd, legs), label_mean(f, s, sd, seat),
+        label_mean(f, s, ag, legs), label_mean(f, s, ag, seat));
   }
   EXPECT_EQ(with_back, 21);
   EXPECT_EQ(base_ordered, with_back);  // legs < seat < back along the surface from the floor

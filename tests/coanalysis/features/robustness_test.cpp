@@ -53,20 +53,21 @@ TEST(FeatureRobustness, NonManifoldEdge) {
 }
 
 TEST(FeatureRobustness, SeveralComponents) {
-  expect_finite(concat(icosphere(1), concat(box_mesh(Eigen::Vector3d(3, 0, 0), Eigen::Vector3d::Ones()),
-                                            grid(3))),
-                "three components");
+  expect_finite(
+      concat(icosphere(1),
+             concat(box_mesh(Eigen::Vector3d(3, 0, 0), Eigen::Vector3d::Ones()), grid(3))),
+      "three components");
 }
 
 TEST(FeatureRobustness, DegenerateFaces) {
   Mesh m = box_mesh(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
   m.V.conservativeResize(10, 3);
-  m.V.row(8) << 0.5, 1, 1;   // on the edge between corners 6 and 7 (collinear face)
-  m.V.row(9) << 0, 0, 0;     // unreferenced vertex
+  m.V.row(8) << 0.5, 1, 1;  // on the edge between corners 6 and 7 (collinear face)
+  m.V.row(9) << 0, 0, 0;    // unreferenced vertex
   m.F.conservativeResize(15, 3);
-  m.F.row(12) << 6, 7, 8;    // zero area, collinear
-  m.F.row(13) << 0, 0, 1;    // repeated vertex
-  m.F.row(14) << 3, 3, 3;    // a point
+  m.F.row(12) << 6, 7, 8;  // zero area, collinear
+  m.F.row(13) << 0, 0, 1;  // repeated vertex
+  m.F.row(14) << 3, 3, 3;  // a point
   expect_finite(m, "degenerate faces");
 }
 

@@ -28,8 +28,10 @@ TEST(SdfVsCgal, CorrelatesOnARealChair) {
   int missing = 0;
   for (double x : theirs) missing += x < 0;
   const double r_raw = peer::sdf_correlation(sdf_feature(mesh, raw), theirs, face_of);
-  std::printf("Pearson r vs CGAL sdf_values: %.3f (both postprocessed), %.3f (both raw, %d faces "
-              "without a CGAL value left out)\n", r, r_raw, missing);
+  std::printf(
+      "Pearson r vs CGAL sdf_values: %.3f (both postprocessed), %.3f (both raw, %d faces "
+      "without a CGAL value left out)\n",
+      r, r_raw, missing);
   RecordProperty("pearson", std::to_string(r));
   RecordProperty("pearson_raw", std::to_string(r_raw));
   EXPECT_GE(r, 0.93);

@@ -21,7 +21,8 @@ TEST(PreparationInvariant, CosegChairsAreLeftAsTheyAre) {
     EXPECT_EQ(p.report.orientation_conflicts, 0) << s.name;
     EXPECT_EQ(p.report.components_welded, p.report.components_before) << s.name;
     EXPECT_EQ(p.mesh.num_faces() + p.report.degenerate_faces + p.report.duplicate_faces,
-              s.num_faces()) << s.name;
+              s.num_faces())
+        << s.name;
   }
 }
 

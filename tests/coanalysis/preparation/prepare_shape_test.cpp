@@ -79,7 +79,8 @@ TEST(WeldVertices, TwoTrianglesWithDuplicatedVerticesWeldToFour) {
   EXPECT_EQ(w.vertex_map[3], w.vertex_map[0]);
   EXPECT_EQ(w.vertex_map[4], w.vertex_map[2]);
   // Nothing to weld keeps the order.
-  const WeldResult again = weld_vertices(w.V, (Eigen::MatrixXi(2, 3) << 0, 1, 2, 0, 2, 3).finished(), 1e-9);
+  const WeldResult again =
+      weld_vertices(w.V, (Eigen::MatrixXi(2, 3) << 0, 1, 2, 0, 2, 3).finished(), 1e-9);
   EXPECT_EQ(again.welded, 0);
   EXPECT_EQ(again.vertex_map, (Eigen::VectorXi(4) << 0, 1, 2, 3).finished());
 
@@ -318,7 +319,8 @@ TEST(PrepareShape, HundredThousandFaceSoupWeldsIntoOneShell) {
   };
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
-      const Eigen::RowVector3d p00 = at(i, j), p10 = at(i + 1, j), p01 = at(i, j + 1), p11 = at(i + 1, j + 1);
+      const Eigen::RowVector3d p00 = at(i, j), p10 = at(i + 1, j), p01 = at(i, j + 1),
+                               p11 = at(i + 1, j + 1);
       m.V.row(v) = p00, m.V.row(v + 1) = p10, m.V.row(v + 2) = p11;
       m.F.row(f++) << v, v + 1, v + 2;
       m.V.row(v + 3) = p00, m.V.row(v + 4) = p11, m.V.row(v + 5) = p01;

@@ -51,7 +51,8 @@ TEST(AutoSegmentation, ASoupSegmentsLikeTheWeldedSheet) {
   const Shape soup = unwelded_soup_of(welded);
   const int floor_faces = 2 * 12 * 10;
   // On the soup every face is a component: ncuts can only give one segment per face.
-  EXPECT_EQ(auto_segment_count(make_segmentation_algorithm("ncuts")->segment(soup, 2)), soup.num_faces());
+  EXPECT_EQ(auto_segment_count(make_segmentation_algorithm("ncuts")->segment(soup, 2)),
+            soup.num_faces());
   const auto seg = make_segmentation_algorithm("auto")->segment(soup, 2);
   ASSERT_EQ(static_cast<int>(seg.size()), soup.num_faces());
   EXPECT_EQ(auto_segment_count(seg), 2);
@@ -61,10 +62,11 @@ TEST(AutoSegmentation, ASoupSegmentsLikeTheWeldedSheet) {
 
 TEST(AutoSegmentation, TinyComponentsJoinTheirHostAndPiecesAreSegments) {
   // Three boxes, and a bolt (0.2 % of the area) sitting on the first.
-  const Shape s = shape_of({box_mesh(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1)),
-                            box_mesh(Eigen::Vector3d(5, 0, 0), Eigen::Vector3d(1, 2, 1)),
-                            box_mesh(Eigen::Vector3d(9, 0, 0), Eigen::Vector3d(1, 1, 1)),
-                            box_mesh(Eigen::Vector3d(0, 0, 1.05), Eigen::Vector3d(0.05, 0.05, 0.05))});
+  const Shape s =
+      shape_of({box_mesh(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1)),
+                box_mesh(Eigen::Vector3d(5, 0, 0), Eigen::Vector3d(1, 2, 1)),
+                box_mesh(Eigen::Vector3d(9, 0, 0), Eigen::Vector3d(1, 1, 1)),
+                box_mesh(Eigen::Vector3d(0, 0, 1.05), Eigen::Vector3d(0.05, 0.05, 0.05))});
   const auto algo = make_segmentation_algorithm("auto");
   const auto one = algo->segment(s, 1);
   EXPECT_EQ(auto_segment_count(one), 3);

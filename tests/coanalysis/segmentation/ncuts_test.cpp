@@ -119,7 +119,8 @@ TEST(NCuts, DegenerateAndNonManifoldMeshesGiveValidSegments) {
   s.components.conservativeResize(nf + 1);
   s.components[nf] = 0;
   for (const char* method : {"ncuts", "ncuts-recursive"})
-    for (int n : {1, 2, 3, 7}) expect_valid(s, make_segmentation_algorithm(method)->segment(s, n), n);
+    for (int n : {1, 2, 3, 7})
+      expect_valid(s, make_segmentation_algorithm(method)->segment(s, n), n);
 }
 
 TEST(LabelSegmentations, LabelsSplitAndComponents) {

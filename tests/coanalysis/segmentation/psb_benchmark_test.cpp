@@ -5,9 +5,9 @@
 // PARTSYNTH_PSB_METHODS=a,b,… also reports other methods (only the first is asserted).
 // PARTSYNTH_PSB_EVERY=N segments every N-th mesh only (N = 10: 2 of each category's 20): the
 // sanitizer pass (`make sanitize`) sets it: the 200 meshes are too slow under AddressSanitizer
-// for CI (docs/BENCHMARKS.md "Sanitizer pass"). The subset still checks every mesh's segment count and runs the whole
-// evaluation; the Rand Index goal is a figure of the whole benchmark and is asserted only on all
-// 200 meshes (`make test`).
+// for CI (docs/BENCHMARKS.md "Sanitizer pass"). The subset still checks every mesh's segment count
+// and runs the whole evaluation; the Rand Index goal is a figure of the whole benchmark and is
+// asserted only on all 200 meshes (`make test`).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -38,8 +38,8 @@ std::filesystem::path unpack_psb() {
   const auto root = std::filesystem::path(PARTSYNTH_BINARY_DIR) / "psb";
   if (!std::filesystem::exists(root / "shapes" / "400.off") ||
       !std::filesystem::exists(root / "gt_all" / "400")) {
-    const std::string cmd = "tar xJf '" + archive.string() + "' -C '" +
-                            std::string(PARTSYNTH_BINARY_DIR) + "'";
+    const std::string cmd =
+        "tar xJf '" + archive.string() + "' -C '" + std::string(PARTSYNTH_BINARY_DIR) + "'";
     if (std::system(cmd.c_str()) != 0) return {};
   }
   return root;
@@ -116,8 +116,7 @@ TEST(PsbBenchmark, BestSegmentationMeetsTheRandIndexGoal) {
     EXPECT_EQ(e.shapes.size(), files.size());
     EXPECT_EQ(e.categories.size(), 10u);
     for (size_t i = 0; i < shapes.size(); ++i) {
-      EXPECT_EQ(static_cast<int>(std::set<int>(segs[i].begin(), segs[i].end()).size()),
-                counts[i])
+      EXPECT_EQ(static_cast<int>(std::set<int>(segs[i].begin(), segs[i].end()).size()), counts[i])
           << methods[m] << " mesh " << shapes[i].name;
     }
     if (m == 0 && methods[0] == k_best_method && every == 1) {

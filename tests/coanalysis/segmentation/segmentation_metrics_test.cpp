@@ -84,8 +84,10 @@ TEST(SegmentationMetrics, CutDiscrepancyOfOppositeFaces) {
   EXPECT_FALSE(compare_segmentations(cube(), none, b).cut_discrepancy_defined);
   const SegmentationScores avg = average_scores(cube(), a, {b, none, a});
   EXPECT_NEAR(avg.cut_discrepancy, (2.0 / std::sqrt(3.0) + 0.0) / 2.0, 1e-12);
-  EXPECT_NEAR(avg.rand_index, (compare_segmentations(cube(), a, b).rand_index +
-                               compare_segmentations(cube(), a, none).rand_index) / 3.0,
+  EXPECT_NEAR(avg.rand_index,
+              (compare_segmentations(cube(), a, b).rand_index +
+               compare_segmentations(cube(), a, none).rand_index) /
+                  3.0,
               1e-15);
 }
 

@@ -62,7 +62,12 @@ TEST(SegmentationStore, SegmentsOnceReusesAndDetectsChanges) {
 TEST(SegmentationStore, RelabelingKeepsGeometricSegmentationsOnly) {
   const auto dir = testing::scratch_dir();
   Database db = Database::create_or_open(dir / "r.psdb");
-  db.put_labels([] { LabelSet l; l.add("a"); l.add("b"); return l; }());
+  db.put_labels([] {
+    LabelSet l;
+    l.add("a");
+    l.add("b");
+    return l;
+  }());
   Shape a = folded_sheet(8, 6);
   a.labels.setZero();
   db.put_shape(a);

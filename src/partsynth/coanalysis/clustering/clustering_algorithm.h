@@ -13,7 +13,7 @@ namespace partsynth {
 /// autoclusters). `features` is empty when the algorithm does not require features.
 struct ClusteringInput {
   const std::vector<Shape>* shapes = nullptr;
-  const std::vector<FaceFeatures>* features = nullptr;  ///< per shape (same order) or empty
+  const std::vector<FaceFeatures>* features = nullptr;      ///< per shape (same order) or empty
   const std::vector<std::vector<int>>* segments = nullptr;  ///< per shape: segment id per face
   int n_clusters = 0;
   std::vector<double> feature_weights;  ///< per feature column; 0 disables

@@ -18,9 +18,9 @@ struct FeatureBinningOptions {
 
 /// Per column the value range and bin count.
 struct FeatureBinning {
-  std::vector<double> lo, hi;  ///< range of each continuous column (unused for categorical)
-  std::vector<int> bins;       ///< bins of each column
-  std::vector<int> categories; ///< 0 = continuous, k > 0 = categorical (FaceFeatures::categories)
+  std::vector<double> lo, hi;   ///< range of each continuous column (unused for categorical)
+  std::vector<int> bins;        ///< bins of each column
+  std::vector<int> categories;  ///< 0 = continuous, k > 0 = categorical (FaceFeatures::categories)
 
   int num_columns() const { return static_cast<int>(bins.size()); }
   /// The bin of value v of column c (clamped into range; categorical: the rounded category).

@@ -29,7 +29,8 @@ std::vector<Pair> graph_pairs(const NeighborGraph& g) {
 }
 
 template <class Kernel>
-Eigen::SparseMatrix<double> symmetric_affinity(int n, const std::vector<Pair>& pairs, Kernel kernel) {
+Eigen::SparseMatrix<double> symmetric_affinity(int n, const std::vector<Pair>& pairs,
+                                               Kernel kernel) {
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(pairs.size() * 2);
   for (const Pair& p : pairs) {
@@ -51,7 +52,8 @@ Eigen::SparseMatrix<double> gaussian_affinity(const NeighborGraph& g) {
   for (const Pair& p : pairs) sum += p.d, sum2 += p.d * p.d;
   const double count = static_cast<double>(pairs.size());
   double var = 0;
-  if (pairs.size() > 1) var = std::max(0.0, (sum2 - count * (sum / count) * (sum / count)) / (count - 1));
+  if (pairs.size() > 1)
+    var = std::max(0.0, (sum2 - count * (sum / count) * (sum / count)) / (count - 1));
   return symmetric_affinity(g.size(), pairs, [&](const Pair& p) {
     return var > 1e-300 ? std::exp(-p.d / (2.0 * var)) : 1.0;
   });
@@ -67,7 +69,8 @@ Eigen::SparseMatrix<double> local_scaling_affinity(const NeighborGraph& g, int n
     sigma[static_cast<size_t>(i)] = std::max(list[k].distance, 1e-12);
   }
   return symmetric_affinity(g.size(), graph_pairs(g), [&](const Pair& p) {
-    return std::exp(-p.d * p.d / (sigma[static_cast<size_t>(p.i)] * sigma[static_cast<size_t>(p.j)]));
+    return std::exp(-p.d * p.d /
+                    (sigma[static_cast<size_t>(p.i)] * sigma[static_cast<size_t>(p.j)]));
   });
 }
 

@@ -18,7 +18,8 @@ namespace partsynth {
 Eigen::SparseMatrix<double> gaussian_affinity(const NeighborGraph& g);
 
 /// Self-tuning affinity with local scaling (Zelnik-Manor & Perona 2004):
-///   A_ij = exp(−d_ij² / (σ_i σ_j)),  σ_i = distance from i to its `neighbors`-th nearest other node
+///   A_ij = exp(−d_ij² / (σ_i σ_j)),  σ_i = distance from i to its `neighbors`-th nearest other
+///   node
 /// (its last one when it has fewer). One global σ (eq. 4.3) is dominated by the spread of the whole
 /// collection: segments of a dense cluster (seats, which all look alike) are then nearly equally
 /// similar to everything near them, while a sparse cluster's segments (backs, legs of varied

@@ -20,7 +20,8 @@ SegmentDistances compute_segment_distances(const ClusteringInput& input,
                      std::to_string(shapes.size()) + " shapes)");
   const FaceFeatures& layout = check_feature_columns(*input.features);
   if (layout.num_features() == 0)
-    throw UsageError("segment clustering: the shapes have no feature columns (use --cluster passthrough)");
+    throw UsageError(
+        "segment clustering: the shapes have no feature columns (use --cluster passthrough)");
   for (size_t s = 0; s < shapes.size(); ++s)
     if ((*input.features)[s].num_faces() != shapes[s].num_faces())
       throw UsageError("segment clustering: shape " + shapes[s].name + ": features have " +
@@ -29,7 +30,8 @@ SegmentDistances compute_segment_distances(const ClusteringInput& input,
   if (!input.feature_weights.empty()) {
     if (static_cast<int>(input.feature_weights.size()) != layout.num_features())
       throw UsageError("segment clustering: " + std::to_string(input.feature_weights.size()) +
-                       " feature weights for " + std::to_string(layout.num_features()) + " features");
+                       " feature weights for " + std::to_string(layout.num_features()) +
+                       " features");
     double total = 0;
     for (double w : input.feature_weights) total += w;
     if (!(total > 0)) throw UsageError("segment clustering: every feature weight is zero");
@@ -59,10 +61,12 @@ std::vector<std::vector<int>> cluster_segments(const ClusteringInput& input,
   const int num_shapes = static_cast<int>(input.shapes->size());
   const std::vector<int> chosen = landmark_shapes(num_shapes, options.landmarks.max_shapes);
   std::vector<int> shape_slot(static_cast<size_t>(num_shapes), -1);
-  for (size_t j = 0; j < chosen.size(); ++j) shape_slot[static_cast<size_t>(chosen[j])] = static_cast<int>(j);
+  for (size_t j = 0; j < chosen.size(); ++j)
+    shape_slot[static_cast<size_t>(chosen[j])] = static_cast<int>(j);
   std::vector<int> nodes;
   for (int i = 0; i < n; ++i)
-    if (shape_slot[static_cast<size_t>(sd.segments[static_cast<size_t>(i)].shape)] >= 0) nodes.push_back(i);
+    if (shape_slot[static_cast<size_t>(sd.segments[static_cast<size_t>(i)].shape)] >= 0)
+      nodes.push_back(i);
   const int m = static_cast<int>(nodes.size());
   const bool whole = m == n;
   if (!input.auto_clusters && input.n_clusters > m)
@@ -75,18 +79,21 @@ std::vector<std::vector<int>> cluster_segments(const ClusteringInput& input,
   }
   const NeighborGraph g = nearest_neighbors(
       whole ? embedding : sub,
-      [&](int a, int b) { return distance(nodes[static_cast<size_t>(a)], nodes[static_cast<size_t>(b)]); },
+      [&](int a, int b) {
+        return distance(nodes[static_cast<size_t>(a)], nodes[static_cast<size_t>(b)]);
+      },
       options.search);
-  const Eigen::SparseMatrix<double> affinity = options.affinity_neighbors > 0
-                                                   ? local_scaling_affinity(g, options.affinity_neighbors)
-                                                   : gaussian_affinity(g);
+  const Eigen::SparseMatrix<double> affinity =
+      options.affinity_neighbors > 0 ? local_scaling_affinity(g, options.affinity_neighbors)
+                                     : gaussian_affinity(g);
   const int kmax = options.ncuts.max_auto_clusters;
   const int count = input.auto_clusters ? std::min(m, kmax + 1) : input.n_clusters;
   const SpectralEmbedding e = laplacian_eigenvectors(affinity, count, options.ncuts);
   const int k = input.auto_clusters ? eigengap_clusters(e.eigenvalues, m, kmax) : input.n_clusters;
   std::vector<SupportNode> support_nodes(static_cast<size_t>(m));
   std::vector<double> shape_area(input.shapes->size(), 0.0);
-  for (const CollectionSegment& seg : sd.segments) shape_area[static_cast<size_t>(seg.shape)] += seg.area;
+  for (const CollectionSegment& seg : sd.segments)
+    shape_area[static_cast<size_t>(seg.shape)] += seg.area;
   for (int a = 0; a < m; ++a) {
     const CollectionSegment& seg = sd.segments[static_cast<size_t>(nodes[static_cast<size_t>(a)])];
     const double total = shape_area[static_cast<size_t>(seg.shape)];
@@ -94,8 +101,8 @@ std::vector<std::vector<int>> cluster_segments(const ClusteringInput& input,
                                              total > 0 ? seg.area / total : 1.0};
   }
   const Eigen::VectorXi landmark_labels =
-      supported_clusters(e.eigenvectors.leftCols(k), support_nodes, static_cast<int>(chosen.size()), k,
-                         options.support, options.ncuts.kmeans);
+      supported_clusters(e.eigenvectors.leftCols(k), support_nodes, static_cast<int>(chosen.size()),
+                         k, options.support, options.ncuts.kmeans);
   const Eigen::VectorXi labels =
       whole ? landmark_labels
             : vote_from_landmarks(embedding, distance, nodes, landmark_labels,
@@ -115,8 +122,8 @@ class HistogramClustering : public ClusteringAlgorithm {
   bool requires_features() const override { return true; }
   std::vector<std::vector<int>> cluster(const ClusteringInput& input) const override {
     const SegmentDistances sd = compute_segment_distances(input, options_);
-    return cluster_segments(input, sd, sd.metric.embedding(),
-                            [&](int i, int j) { return sd.metric(i, j); }, options_);
+    return cluster_segments(
+        input, sd, sd.metric.embedding(), [&](int i, int j) { return sd.metric(i, j); }, options_);
   }
 
  private:

@@ -44,11 +44,11 @@ struct HistogramClusteringOptions {
 
 /// Everything the histogram option computes before the affinity (reused by `structural`).
 struct SegmentDistances {
-  std::vector<Eigen::VectorXd> areas;        ///< per shape: face areas
-  std::vector<CollectionSegment> segments;   ///< the collection's non-empty segments
+  std::vector<Eigen::VectorXd> areas;       ///< per shape: face areas
+  std::vector<CollectionSegment> segments;  ///< the collection's non-empty segments
   FeatureBinning binning;
-  SegmentHistograms histograms;              ///< per feature: segments × bins
-  HistogramMetric metric;                    ///< eq. 4.2 for any pair of segments
+  SegmentHistograms histograms;  ///< per feature: segments × bins
+  HistogramMetric metric;        ///< eq. 4.2 for any pair of segments
 };
 
 /// Validate a ClusteringInput for a feature-based algorithm and compute eq. 4.1–4.2.

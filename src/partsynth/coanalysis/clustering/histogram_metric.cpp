@@ -33,7 +33,9 @@ double HistogramMetric::squared(int i, int j) const {
   return sum;
 }
 
-double HistogramMetric::operator()(int i, int j) const { return i == j ? 0.0 : std::sqrt(squared(i, j)); }
+double HistogramMetric::operator()(int i, int j) const {
+  return i == j ? 0.0 : std::sqrt(squared(i, j));
+}
 
 Eigen::MatrixXd HistogramMetric::embedding() const {
   Eigen::Index cols = 0;

@@ -34,19 +34,22 @@ Eigen::VectorXi vote_from_landmarks(const Eigen::MatrixXd& embedding, const Node
   const int n = static_cast<int>(embedding.rows());
   const Eigen::MatrixXd Y = principal_projection(embedding, search.embedding_dims);
   Eigen::MatrixXd L(static_cast<Eigen::Index>(landmarks.size()), Y.cols());
-  for (size_t j = 0; j < landmarks.size(); ++j) L.row(static_cast<Eigen::Index>(j)) = Y.row(landmarks[j]);
+  for (size_t j = 0; j < landmarks.size(); ++j)
+    L.row(static_cast<Eigen::Index>(j)) = Y.row(landmarks[j]);
   using Tree = nanoflann::KDTreeEigenMatrixAdaptor<Eigen::MatrixXd, -1>;
   const Tree tree(static_cast<size_t>(L.cols()), std::cref(L), 16);
-  const size_t want = std::min(landmarks.size(), static_cast<size_t>(std::max(search.candidates, voters)));
+  const size_t want =
+      std::min(landmarks.size(), static_cast<size_t>(std::max(search.candidates, voters)));
   Eigen::VectorXi out = Eigen::VectorXi::Constant(n, -1);
-  for (size_t j = 0; j < landmarks.size(); ++j) out[landmarks[j]] = landmark_labels[static_cast<Eigen::Index>(j)];
+  for (size_t j = 0; j < landmarks.size(); ++j)
+    out[landmarks[j]] = landmark_labels[static_cast<Eigen::Index>(j)];
   tbb::parallel_for(0, n, [&](int i) {
     if (out[i] >= 0 && std::binary_search(landmarks.begin(), landmarks.end(), i)) return;
     std::vector<Eigen::Index> idx(want);
     std::vector<double> d2(want);
     const Eigen::VectorXd q = Y.row(i).transpose();
     tree.query(q.data(), want, idx.data(), d2.data());  // want <= landmarks: always `want`
-    std::vector<std::pair<double, int>> near;  // (exact distance, landmark slot)
+    std::vector<std::pair<double, int>> near;           // (exact distance, landmark slot)
     near.reserve(want);
     for (size_t c = 0; c < want; ++c) {
       const int slot = static_cast<int>(idx[c]);

@@ -1,8 +1,8 @@
 #include "partsynth/coanalysis/clustering/normalized_cuts.h"
 
-#include <Eigen/Eigenvalues>
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymEigsSolver.h>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -19,7 +19,8 @@ using SpMat = Eigen::SparseMatrix<double>;
 SpMat normalized_affinity(const SpMat& A) {
   const Eigen::VectorXd deg = A * Eigen::VectorXd::Ones(A.cols());
   Eigen::VectorXd inv_sqrt(A.rows());
-  for (Eigen::Index i = 0; i < A.rows(); ++i) inv_sqrt[i] = deg[i] > 0 ? 1.0 / std::sqrt(deg[i]) : 0.0;
+  for (Eigen::Index i = 0; i < A.rows(); ++i)
+    inv_sqrt[i] = deg[i] > 0 ? 1.0 / std::sqrt(deg[i]) : 0.0;
   return inv_sqrt.asDiagonal() * A * inv_sqrt.asDiagonal();
 }
 
@@ -33,7 +34,8 @@ SpectralEmbedding dense_eigenvectors(const SpMat& M, int count) {
 
 }  // namespace
 
-SpectralEmbedding laplacian_eigenvectors(const SpMat& A, int count, const NormalizedCutsOptions& options) {
+SpectralEmbedding laplacian_eigenvectors(const SpMat& A, int count,
+                                         const NormalizedCutsOptions& options) {
   const Eigen::Index n = A.rows();
   if (count < 1 || count > n)
     throw UsageError("normalized cuts: " + std::to_string(count) + " eigenvectors of " +
@@ -80,7 +82,8 @@ NormalizedCutsResult normalized_cuts(const SpMat& A, int k, bool auto_k,
   NormalizedCutsResult r;
   SpectralEmbedding e;
   if (auto_k) {
-    e = laplacian_eigenvectors(A, static_cast<int>(std::min<Eigen::Index>(n, options.max_auto_clusters + 1)), options);
+    e = laplacian_eigenvectors(
+        A, static_cast<int>(std::min<Eigen::Index>(n, options.max_auto_clusters + 1)), options);
     k = eigengap_clusters(e.eigenvalues, n, options.max_auto_clusters);
   } else {
     e = laplacian_eigenvectors(A, k, options);
@@ -89,8 +92,10 @@ NormalizedCutsResult normalized_cuts(const SpMat& A, int k, bool auto_k,
   Eigen::MatrixXd U = e.eigenvectors.leftCols(k);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double len = U.row(i).norm();
-    if (len > 1e-12) U.row(i) /= len;
-    else U.row(i).setZero();
+    if (len > 1e-12)
+      U.row(i) /= len;
+    else
+      U.row(i).setZero();
   }
   const KMeansResult km = kmeans(U, k, options.kmeans);
   // Number clusters by first appearance so results read the same across runs.

@@ -9,7 +9,7 @@
 namespace partsynth {
 
 struct NormalizedCutsOptions {
-  int max_auto_clusters = 12;  ///< upper bound of the eigengap estimate
+  int max_auto_clusters = 12;        ///< upper bound of the eigengap estimate
   KMeansOptions kmeans{100, 10, 1};  ///< k-means of the embedded rows (§2.4 step 4)
   /// Up to this many nodes the eigenvectors come from a dense solve (exact, O(n³)); above, from
   /// Spectra's Lanczos solver on the sparse matrix (O(nnz) per iteration).
@@ -32,10 +32,11 @@ SpectralEmbedding laplacian_eigenvectors(const Eigen::SparseMatrix<double>& A, i
                                          const NormalizedCutsOptions& options = {});
 
 struct NormalizedCutsResult {
-  Eigen::VectorXi labels;       ///< cluster 0..k-1 per node, every cluster non-empty
-  int k = 0;                    ///< clusters found (may be below the request when points coincide)
-  Eigen::VectorXd eigenvalues;  ///< ascending smallest eigenvalues of L_sym (k, or the auto range + 1)
-  Eigen::MatrixXd embedding;    ///< n × k: the eigenvector rows normalized to unit length (NJW)
+  Eigen::VectorXi labels;  ///< cluster 0..k-1 per node, every cluster non-empty
+  int k = 0;               ///< clusters found (may be below the request when points coincide)
+  Eigen::VectorXd
+      eigenvalues;  ///< ascending smallest eigenvalues of L_sym (k, or the auto range + 1)
+  Eigen::MatrixXd embedding;  ///< n × k: the eigenvector rows normalized to unit length (NJW)
 };
 
 /// The eigengap estimate of the number of clusters: the k in [2, min(n, kmax)] maximizing

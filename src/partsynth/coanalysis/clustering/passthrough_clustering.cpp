@@ -24,7 +24,9 @@ class PassthroughClustering : public ClusteringAlgorithm {
                          " entries but the mesh has " +
                          std::to_string((*input.shapes)[s].num_faces()) + " faces");
       for (int id : seg) {
-        if (id < 0) throw UsageError("passthrough clustering: shape " + (*input.shapes)[s].name + ": negative segment id");
+        if (id < 0)
+          throw UsageError("passthrough clustering: shape " + (*input.shapes)[s].name +
+                           ": negative segment id");
         dense.emplace(id, 0);
       }
     }

@@ -10,13 +10,15 @@ std::vector<Eigen::RowVectorXd> face_set_histograms(const FaceFeatures& features
                                                     const FeatureBinning& binning) {
   const int nc = binning.num_columns();
   std::vector<Eigen::RowVectorXd> h(static_cast<size_t>(nc));
-  for (int c = 0; c < nc; ++c) h[static_cast<size_t>(c)] = Eigen::RowVectorXd::Zero(binning.bins[static_cast<size_t>(c)]);
+  for (int c = 0; c < nc; ++c)
+    h[static_cast<size_t>(c)] = Eigen::RowVectorXd::Zero(binning.bins[static_cast<size_t>(c)]);
   double total = 0;
   for (int f : faces) total += weights[f];
   const bool by_count = !(total > 0);  // zero-area face set: count faces instead
   for (int f : faces) {
     const double w = by_count ? 1.0 : weights[f];
-    for (int c = 0; c < nc; ++c) h[static_cast<size_t>(c)][binning.bin(c, features.values(f, c))] += w;
+    for (int c = 0; c < nc; ++c)
+      h[static_cast<size_t>(c)][binning.bin(c, features.values(f, c))] += w;
   }
   for (auto& row : h) {
     const double s = row.sum();
@@ -32,7 +34,8 @@ SegmentHistograms segment_histograms(const std::vector<FaceFeatures>& features,
   const int nc = binning.num_columns();
   const auto n = static_cast<Eigen::Index>(segments.size());
   SegmentHistograms H(static_cast<size_t>(nc));
-  for (int c = 0; c < nc; ++c) H[static_cast<size_t>(c)] = Eigen::MatrixXd::Zero(n, binning.bins[static_cast<size_t>(c)]);
+  for (int c = 0; c < nc; ++c)
+    H[static_cast<size_t>(c)] = Eigen::MatrixXd::Zero(n, binning.bins[static_cast<size_t>(c)]);
   for (Eigen::Index i = 0; i < n; ++i) {
     const CollectionSegment& seg = segments[static_cast<size_t>(i)];
     const auto s = static_cast<size_t>(seg.shape);

@@ -16,7 +16,9 @@ void mean_histogram(const SegmentHistograms& H, const std::vector<int>& members,
   for (size_t f = 0; f < H.size(); ++f) {
     Eigen::RowVectorXd h = Eigen::RowVectorXd::Zero(H[f].cols());
     for (int m : members)
-      h += (total > 0 ? segs[static_cast<size_t>(m)].area / total : 1.0 / static_cast<double>(members.size())) * H[f].row(m);
+      h += (total > 0 ? segs[static_cast<size_t>(m)].area / total
+                      : 1.0 / static_cast<double>(members.size())) *
+           H[f].row(m);
     dst[f].row(out) = h;
   }
 }
@@ -25,8 +27,11 @@ void mean_histogram(const SegmentHistograms& H, const std::vector<int>& members,
 
 StructuralMetric::StructuralMetric(const HistogramMetric& own, HistogramMetric context,
                                    HistogramMetric group, Eigen::MatrixXd profile, double beta)
-    : own_(&own), context_(std::move(context)), group_(std::move(group)),
-      profile_(std::move(profile)), beta_(beta) {}
+    : own_(&own),
+      context_(std::move(context)),
+      group_(std::move(group)),
+      profile_(std::move(profile)),
+      beta_(beta) {}
 
 double StructuralMetric::operator()(int i, int j) const {
   if (i == j) return 0.0;
@@ -38,7 +43,8 @@ double StructuralMetric::operator()(int i, int j) const {
 Eigen::MatrixXd StructuralMetric::embedding() const {
   const Eigen::MatrixXd a = own_->embedding(), b = context_.embedding(), c = group_.embedding();
   Eigen::MatrixXd X(a.rows(), a.cols() + b.cols() + c.cols() + profile_.cols());
-  X << std::sqrt(1 - beta_) * a, std::sqrt(beta_) * b, std::sqrt(beta_) * c, std::sqrt(beta_) * profile_;
+  X << std::sqrt(1 - beta_) * a, std::sqrt(beta_) * b, std::sqrt(beta_) * c,
+      std::sqrt(beta_) * profile_;
   return X;
 }
 
@@ -101,8 +107,9 @@ class StructuralClustering : public ClusteringAlgorithm {
   std::vector<std::vector<int>> cluster(const ClusteringInput& input) const override {
     const SegmentDistances sd = compute_segment_distances(input, options_.histogram);
     const StructuralMetric metric = structural_metric(input, sd, options_);
-    return cluster_segments(input, sd, metric.embedding(),
-                            [&](int i, int j) { return metric(i, j); }, options_.histogram);
+    return cluster_segments(
+        input, sd, metric.embedding(), [&](int i, int j) { return metric(i, j); },
+        options_.histogram);
   }
 
  private:

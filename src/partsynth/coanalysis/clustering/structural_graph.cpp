@@ -29,7 +29,8 @@ StructuralGraph build_structural_graph(const Shape& shape, const std::vector<int
       const int h = adj(f, k);
       if (h < 0) continue;
       const int a = segments[static_cast<size_t>(f)], b = segments[static_cast<size_t>(h)];
-      if (a != b) adj_sets[static_cast<size_t>(a)].insert(b), adj_sets[static_cast<size_t>(b)].insert(a);
+      if (a != b)
+        adj_sets[static_cast<size_t>(a)].insert(b), adj_sets[static_cast<size_t>(b)].insert(a);
     }
   for (size_t a = 0; a < ns; ++a) g.adjacent[a].assign(adj_sets[a].begin(), adj_sets[a].end());
 
@@ -54,12 +55,14 @@ StructuralGraph build_structural_graph(const Shape& shape, const std::vector<int
     for (int b = a + 1; b < num_segments; ++b) offdiag.push_back(distances(a, b));
   double median = 0;
   if (!offdiag.empty()) {
-    std::nth_element(offdiag.begin(), offdiag.begin() + static_cast<long>(offdiag.size() / 2), offdiag.end());
+    std::nth_element(offdiag.begin(), offdiag.begin() + static_cast<long>(offdiag.size() / 2),
+                     offdiag.end());
     median = offdiag[offdiag.size() / 2];
   }
   for (int a = 0; a < num_segments; ++a)
     for (int b = a + 1; b < num_segments; ++b) {
-      const double lo = std::min(seg_areas[a], seg_areas[b]), hi = std::max(seg_areas[a], seg_areas[b]);
+      const double lo = std::min(seg_areas[a], seg_areas[b]),
+                   hi = std::max(seg_areas[a], seg_areas[b]);
       if (!(hi > 0) || lo / hi < options.min_area_ratio) continue;
       if (distances(a, b) > options.max_distance_fraction * median) continue;
       bool mirrored = false;
@@ -67,7 +70,8 @@ StructuralGraph build_structural_graph(const Shape& shape, const std::vector<int
         const Eigen::Vector3d n = pca.axes.col(p);
         const Eigen::Vector3d ca = seg_c.row(a).transpose();
         const Eigen::Vector3d reflected = ca - 2.0 * (ca - pca.mean).dot(n) * n;
-        mirrored = (reflected - seg_c.row(b).transpose()).norm() <= options.position_tolerance * diag;
+        mirrored =
+            (reflected - seg_c.row(b).transpose()).norm() <= options.position_tolerance * diag;
       }
       if (mirrored) {
         g.symmetric[static_cast<size_t>(a)].push_back(b);

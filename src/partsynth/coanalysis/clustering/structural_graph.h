@@ -24,11 +24,11 @@ struct StructuralGraphOptions {
 };
 
 struct StructuralGraph {
-  int num_segments = 0;                          ///< level-0 nodes (local indices)
-  std::vector<std::vector<int>> adjacent;        ///< per segment: adjacent segments
-  std::vector<std::vector<int>> symmetric;       ///< per segment: symmetric segments
-  std::vector<std::vector<int>> groups;          ///< level-1 nodes: member segments
-  std::vector<int> group_of;                     ///< per segment: its group or -1
+  int num_segments = 0;                     ///< level-0 nodes (local indices)
+  std::vector<std::vector<int>> adjacent;   ///< per segment: adjacent segments
+  std::vector<std::vector<int>> symmetric;  ///< per segment: symmetric segments
+  std::vector<std::vector<int>> groups;     ///< level-1 nodes: member segments
+  std::vector<int> group_of;                ///< per segment: its group or -1
 };
 
 /// Build the graph of one shape.

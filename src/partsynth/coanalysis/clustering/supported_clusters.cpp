@@ -14,8 +14,9 @@ int required_support(int num_shapes, double share) {
   return std::max(floor, static_cast<int>(std::ceil(share * num_shapes - 1e-9)));
 }
 
-Eigen::VectorXi supported_clusters(const Eigen::MatrixXd& U_in, const std::vector<SupportNode>& nodes,
-                                   int num_shapes, int k, const SupportOptions& options,
+Eigen::VectorXi supported_clusters(const Eigen::MatrixXd& U_in,
+                                   const std::vector<SupportNode>& nodes, int num_shapes, int k,
+                                   const SupportOptions& options,
                                    const KMeansOptions& kmeans_options) {
   const Eigen::Index n = U_in.rows();
   if (k < 1) throw UsageError("segment clustering: the number of clusters must be >= 1");
@@ -26,12 +27,15 @@ Eigen::VectorXi supported_clusters(const Eigen::MatrixXd& U_in, const std::vecto
   Eigen::MatrixXd U = U_in;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double len = U.row(i).norm();
-    if (len > 1e-12) U.row(i) /= len;
-    else U.row(i).setZero();
+    if (len > 1e-12)
+      U.row(i) /= len;
+    else
+      U.row(i).setZero();
   }
   std::vector<int> active;
   for (Eigen::Index i = 0; i < n; ++i)
-    if (nodes[static_cast<size_t>(i)].area_share >= options.small_segment_share) active.push_back(static_cast<int>(i));
+    if (nodes[static_cast<size_t>(i)].area_share >= options.small_segment_share)
+      active.push_back(static_cast<int>(i));
   if (static_cast<int>(active.size()) < k) {
     active.resize(static_cast<size_t>(n));
     for (Eigen::Index i = 0; i < n; ++i) active[static_cast<size_t>(i)] = static_cast<int>(i);
@@ -41,12 +45,14 @@ Eigen::VectorXi supported_clusters(const Eigen::MatrixXd& U_in, const std::vecto
   std::vector<char> supported;
   for (int round = 0;; ++round) {
     Eigen::MatrixXd X(static_cast<Eigen::Index>(active.size()), U.cols());
-    for (size_t a = 0; a < active.size(); ++a) X.row(static_cast<Eigen::Index>(a)) = U.row(active[a]);
+    for (size_t a = 0; a < active.size(); ++a)
+      X.row(static_cast<Eigen::Index>(a)) = U.row(active[a]);
     const KMeansResult km = kmeans(X, k, kmeans_options);
     const Eigen::Index kk = km.centers.rows();
     std::vector<std::set<int>> shapes(static_cast<size_t>(kk));
     for (size_t a = 0; a < active.size(); ++a)
-      shapes[static_cast<size_t>(km.assignment[static_cast<Eigen::Index>(a)])].insert(nodes[static_cast<size_t>(active[a])].shape);
+      shapes[static_cast<size_t>(km.assignment[static_cast<Eigen::Index>(a)])].insert(
+          nodes[static_cast<size_t>(active[a])].shape);
     std::vector<char> ok(static_cast<size_t>(kk));
     bool all_ok = true;
     for (Eigen::Index c = 0; c < kk; ++c) {
@@ -55,14 +61,16 @@ Eigen::VectorXi supported_clusters(const Eigen::MatrixXd& U_in, const std::vecto
     }
     std::vector<int> rest;
     for (size_t a = 0; a < active.size(); ++a)
-      if (ok[static_cast<size_t>(km.assignment[static_cast<Eigen::Index>(a)])]) rest.push_back(active[a]);
+      if (ok[static_cast<size_t>(km.assignment[static_cast<Eigen::Index>(a)])])
+        rest.push_back(active[a]);
     const bool keep = round == 0 || std::count(ok.begin(), ok.end(), 1) > 0;
     if (keep) centers = km.centers, supported = ok;
     if (all_ok || round + 1 >= options.rounds || static_cast<int>(rest.size()) < k) break;
     active = std::move(rest);
   }
   // No cluster is supported (e.g. every shape is unlike every other): keep them all.
-  if (std::count(supported.begin(), supported.end(), 1) == 0) std::fill(supported.begin(), supported.end(), 1);
+  if (std::count(supported.begin(), supported.end(), 1) == 0)
+    std::fill(supported.begin(), supported.end(), 1);
   Eigen::VectorXi labels(n);
   std::vector<int> remap(static_cast<size_t>(centers.rows()), -1);
   int next = 0;

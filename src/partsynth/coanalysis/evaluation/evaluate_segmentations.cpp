@@ -23,8 +23,8 @@ SegmentationEvaluation evaluate_segmentations(const std::vector<Shape>& shapes,
     s.shape = shape.name;
     s.category = psb_category(shape.name);
     if (s.category.empty()) s.category = "all";
-    s.segments = static_cast<int>(
-        std::set<int>(segmentations[i].begin(), segmentations[i].end()).size());
+    s.segments =
+        static_cast<int>(std::set<int>(segmentations[i].begin(), segmentations[i].end()).size());
     const auto refs = read_psb_segmentations(gt_folder, shape.name, shape.num_faces());
     s.references = static_cast<int>(refs.size());
     if (!refs.empty()) s.scores = average_scores(shape.mesh, segmentations[i], refs);

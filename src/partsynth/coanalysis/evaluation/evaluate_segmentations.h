@@ -15,9 +15,9 @@ namespace partsynth {
 
 struct ShapeSegmentationScore {
   std::string shape;
-  std::string category;  ///< psb_category(name), or "all" for non-PSB names
-  int segments = 0;      ///< segments of the evaluated segmentation
-  int references = 0;    ///< reference segmentations found (0: shape skipped)
+  std::string category;       ///< psb_category(name), or "all" for non-PSB names
+  int segments = 0;           ///< segments of the evaluated segmentation
+  int references = 0;         ///< reference segmentations found (0: shape skipped)
   SegmentationScores scores;  ///< average over the references
 };
 
@@ -28,11 +28,11 @@ struct CategorySegmentationScore {
 };
 
 struct SegmentationEvaluation {
-  std::vector<ShapeSegmentationScore> shapes;          ///< evaluated shapes, input order
-  std::vector<CategorySegmentationScore> categories;   ///< sorted by name
-  SegmentationScores overall;  ///< mean of the category means (the benchmark's summary)
+  std::vector<ShapeSegmentationScore> shapes;         ///< evaluated shapes, input order
+  std::vector<CategorySegmentationScore> categories;  ///< sorted by name
+  SegmentationScores overall;         ///< mean of the category means (the benchmark's summary)
   SegmentationScores overall_shapes;  ///< mean over all evaluated shapes
-  std::vector<std::string> notes;  ///< shapes without references
+  std::vector<std::string> notes;     ///< shapes without references
 };
 
 /// Score segmentations[i] of shapes[i] against read_psb_segmentations(gt_folder, shapes[i].name).

@@ -26,8 +26,10 @@ std::vector<int> assign_rows(const Eigen::MatrixXd& a) {
       int j1 = 0;
       for (int j = 1; j <= m; ++j) {
         if (used[static_cast<size_t>(j)]) continue;
-        const double cur = a(i0 - 1, j - 1) - u[static_cast<size_t>(i0)] - v[static_cast<size_t>(j)];
-        if (cur < minv[static_cast<size_t>(j)]) minv[static_cast<size_t>(j)] = cur, way[static_cast<size_t>(j)] = j0;
+        const double cur =
+            a(i0 - 1, j - 1) - u[static_cast<size_t>(i0)] - v[static_cast<size_t>(j)];
+        if (cur < minv[static_cast<size_t>(j)])
+          minv[static_cast<size_t>(j)] = cur, way[static_cast<size_t>(j)] = j0;
         if (minv[static_cast<size_t>(j)] < delta) delta = minv[static_cast<size_t>(j)], j1 = j;
       }
       for (int j = 0; j <= m; ++j) {
@@ -48,7 +50,8 @@ std::vector<int> assign_rows(const Eigen::MatrixXd& a) {
   }
   std::vector<int> row_to_col(static_cast<size_t>(n), -1);
   for (int j = 1; j <= m; ++j)
-    if (p[static_cast<size_t>(j)] > 0) row_to_col[static_cast<size_t>(p[static_cast<size_t>(j)] - 1)] = j - 1;
+    if (p[static_cast<size_t>(j)] > 0)
+      row_to_col[static_cast<size_t>(p[static_cast<size_t>(j)] - 1)] = j - 1;
   return row_to_col;
 }
 
@@ -56,7 +59,8 @@ std::vector<int> assign_rows(const Eigen::MatrixXd& a) {
 
 std::vector<int> min_cost_assignment(const Eigen::MatrixXd& cost) {
   if (!cost.array().isFinite().all()) throw UsageError("assignment: costs must be finite");
-  if (cost.rows() == 0 || cost.cols() == 0) return std::vector<int>(static_cast<size_t>(cost.rows()), -1);
+  if (cost.rows() == 0 || cost.cols() == 0)
+    return std::vector<int>(static_cast<size_t>(cost.rows()), -1);
   if (cost.rows() <= cost.cols()) return assign_rows(cost);
   const std::vector<int> col_to_row = assign_rows(cost.transpose());
   std::vector<int> row_to_col(static_cast<size_t>(cost.rows()), -1);

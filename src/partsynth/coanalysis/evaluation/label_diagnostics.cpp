@@ -39,8 +39,9 @@ LabelDiagnostics diagnose_labels(const std::vector<Shape>& shapes,
     for (size_t f = 0; f < labels[s].size(); ++f) {
       const int l = labels[s][f];
       if (l < 0 || static_cast<size_t>(l) >= k)
-        throw UsageError("label diagnostics: shape " + shapes[s].name + " face " + std::to_string(f) +
-                         ": label " + std::to_string(l) + " outside 0.." + std::to_string(k) + "-1");
+        throw UsageError("label diagnostics: shape " + shapes[s].name + " face " +
+                         std::to_string(f) + ": label " + std::to_string(l) + " outside 0.." +
+                         std::to_string(k) + "-1");
       a[static_cast<size_t>(l)] += areas[s][static_cast<Eigen::Index>(f)];
       shape_area += areas[s][static_cast<Eigen::Index>(f)];
     }
@@ -48,7 +49,8 @@ LabelDiagnostics diagnose_labels(const std::vector<Shape>& shapes,
     for (size_t l = 0; l < k; ++l) {
       label_area[l] += a[l];
       if (a[l] > 0) ++distinct;
-      if (shape_area > 0 ? a[l] >= options.presence_share * shape_area : a[l] > 0) ++label_shapes[l];
+      if (shape_area > 0 ? a[l] >= options.presence_share * shape_area : a[l] > 0)
+        ++label_shapes[l];
     }
     total_area += shape_area;
     if (distinct <= 1 && k >= 2 && !labels[s].empty()) {
@@ -71,14 +73,17 @@ LabelDiagnostics diagnose_labels(const std::vector<Shape>& shapes,
                            " of the collection's area: the co-analysis found almost no parts");
     if (st.shapes <= options.rare_shapes && 2 * st.shapes < n)
       d.warnings.push_back("label " + st.name + " is present in only " + std::to_string(st.shapes) +
-                           " of " + std::to_string(n) + " shapes: no correspondence across the collection");
+                           " of " + std::to_string(n) +
+                           " shapes: no correspondence across the collection");
   }
   if (d.single_label_shapes > 0) {
     std::string ex;
     for (const auto& e : d.single_label_examples) ex += (ex.empty() ? "" : ", ") + e;
-    d.warnings.push_back(std::to_string(d.single_label_shapes) + " of " + std::to_string(n) +
-                         " shapes have a single label (" + ex +
-                         (d.single_label_shapes > static_cast<int>(d.single_label_examples.size()) ? ", ..." : "") + ")");
+    d.warnings.push_back(
+        std::to_string(d.single_label_shapes) + " of " + std::to_string(n) +
+        " shapes have a single label (" + ex +
+        (d.single_label_shapes > static_cast<int>(d.single_label_examples.size()) ? ", ..." : "") +
+        ")");
   }
   return d;
 }
@@ -86,8 +91,8 @@ LabelDiagnostics diagnose_labels(const std::vector<Shape>& shapes,
 std::string describe_label_diagnostics(const LabelDiagnostics& d) {
   std::string out;
   for (const auto& l : d.labels)
-    out += (out.empty() ? "" : "; ") + l.name + " in " + percent(l.shape_share) + " of the shapes, " +
-           percent(l.area_share) + " of the area";
+    out += (out.empty() ? "" : "; ") + l.name + " in " + percent(l.shape_share) +
+           " of the shapes, " + percent(l.area_share) + " of the area";
   if (d.degenerate()) {
     out += " — degenerate result: ";
     for (size_t i = 0; i < d.warnings.size(); ++i) out += (i ? "; " : "") + d.warnings[i];
@@ -95,7 +100,8 @@ std::string describe_label_diagnostics(const LabelDiagnostics& d) {
   return out;
 }
 
-bool became_degenerate(const LabelDiagnostics& before, const LabelDiagnostics& after, int num_shapes) {
+bool became_degenerate(const LabelDiagnostics& before, const LabelDiagnostics& after,
+                       int num_shapes) {
   return after.dominant_labels > before.dominant_labels || after.rare_labels > before.rare_labels ||
          after.single_label_shapes > before.single_label_shapes + 0.05 * num_shapes;
 }

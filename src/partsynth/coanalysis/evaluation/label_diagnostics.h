@@ -23,18 +23,18 @@ struct LabelDiagnosticsOptions {
 
 struct LabelStatistics {
   std::string name;
-  int shapes = 0;           ///< shapes that have the label (see presence_share)
-  double shape_share = 0;   ///< shapes / collection's shapes
-  double area_share = 0;    ///< the label's area / the collection's area
+  int shapes = 0;          ///< shapes that have the label (see presence_share)
+  double shape_share = 0;  ///< shapes / collection's shapes
+  double area_share = 0;   ///< the label's area / the collection's area
 };
 
 struct LabelDiagnostics {
   std::vector<LabelStatistics> labels;
-  int single_label_shapes = 0;               ///< shapes whose faces all carry one label
+  int single_label_shapes = 0;                     ///< shapes whose faces all carry one label
   std::vector<std::string> single_label_examples;  ///< up to 5 of their names
-  std::vector<std::string> warnings;         ///< one sentence each; empty when not degenerate
-  int dominant_labels = 0;                   ///< labels over dominant_area_share of the area
-  int rare_labels = 0;                       ///< labels in rare_shapes shapes or fewer
+  std::vector<std::string> warnings;               ///< one sentence each; empty when not degenerate
+  int dominant_labels = 0;                         ///< labels over dominant_area_share of the area
+  int rare_labels = 0;                             ///< labels in rare_shapes shapes or fewer
   bool degenerate() const { return !warnings.empty(); }
 };
 
@@ -52,6 +52,7 @@ std::string describe_label_diagnostics(const LabelDiagnostics& d);
 /// True when `after` is degenerate in a way `before` was not: a dominant label or more rare
 /// labels appeared, or the shapes with a single label grew by more than 5 % of the collection.
 /// (The refinement undoes a round for which this holds.)
-bool became_degenerate(const LabelDiagnostics& before, const LabelDiagnostics& after, int num_shapes);
+bool became_degenerate(const LabelDiagnostics& before, const LabelDiagnostics& after,
+                       int num_shapes);
 
 }  // namespace partsynth

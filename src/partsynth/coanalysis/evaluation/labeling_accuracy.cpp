@@ -18,7 +18,8 @@ LabelingAccuracy labeling_accuracy(const std::vector<Eigen::VectorXd>& areas,
                      std::to_string(truth.size()) + " true labelings");
   int np = 0, nt = 0;
   for (size_t s = 0; s < ns; ++s) {
-    if (predicted[s].size() != static_cast<size_t>(areas[s].size()) || truth[s].size() != predicted[s].size())
+    if (predicted[s].size() != static_cast<size_t>(areas[s].size()) ||
+        truth[s].size() != predicted[s].size())
       throw UsageError("labeling accuracy: shape " + std::to_string(s) + ": " +
                        std::to_string(predicted[s].size()) + " predicted and " +
                        std::to_string(truth[s].size()) + " true labels for " +
@@ -46,13 +47,15 @@ LabelingAccuracy labeling_accuracy(const std::vector<Eigen::VectorXd>& areas,
     if (shape_area[s] > 0) total += overlap[s] / shape_area[s];
   }
   LabelingAccuracy r;
-  r.matching = np > 0 && nt > 0 ? min_cost_assignment(-total) : std::vector<int>(static_cast<size_t>(np), -1);
+  r.matching = np > 0 && nt > 0 ? min_cost_assignment(-total)
+                                : std::vector<int>(static_cast<size_t>(np), -1);
   r.per_shape.resize(ns);
   double sum = 0;
   for (size_t s = 0; s < ns; ++s) {
     double right = 0;
     for (int p = 0; p < np; ++p)
-      if (r.matching[static_cast<size_t>(p)] >= 0) right += overlap[s](p, r.matching[static_cast<size_t>(p)]);
+      if (r.matching[static_cast<size_t>(p)] >= 0)
+        right += overlap[s](p, r.matching[static_cast<size_t>(p)]);
     r.per_shape[s] = shape_area[s] > 0 ? right / shape_area[s] : 1.0;
     sum += r.per_shape[s];
   }

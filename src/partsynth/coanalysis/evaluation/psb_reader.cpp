@@ -67,10 +67,10 @@ std::vector<std::vector<int>> read_psb_segmentations(const std::filesystem::path
 }
 
 std::string psb_category(const std::string& shape_name) {
-  static const char* names[20] = {"Human", "Cup",   "Glasses",   "Airplane", "Ant",
+  static const char* names[20] = {"Human", "Cup",     "Glasses", "Airplane", "Ant",
                                   "Chair", "Octopus", "Table",   "Teddy",    "Hand",
-                                  "Plier", "Fish",  "Bird",      "Spring",   "Armadillo",
-                                  "Bust",  "Mech",  "Bearing",   "Vase",     "FourLeg"};
+                                  "Plier", "Fish",    "Bird",    "Spring",   "Armadillo",
+                                  "Bust",  "Mech",    "Bearing", "Vase",     "FourLeg"};
   int v = 0;
   const auto r = std::from_chars(shape_name.data(), shape_name.data() + shape_name.size(), v);
   if (shape_name.empty() || r.ec != std::errc() || r.ptr != shape_name.data() + shape_name.size())

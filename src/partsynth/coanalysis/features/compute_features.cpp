@@ -61,7 +61,8 @@ void FeatureOptions::validate() const {
                        "' (expected agd, gc, cf, sdf, sc, normal, base)");
     if (!std::isfinite(w) || w < 0) throw UsageError("feature weights: " + name + " must be >= 0");
   }
-  if (!up.array().isFinite().all() || !(up.norm() > 0)) throw UsageError("features: up must be a non-zero vector");
+  if (!up.array().isFinite().all() || !(up.norm() > 0))
+    throw UsageError("features: up must be a non-zero vector");
   if (geodesic_samples < 1) throw UsageError("features: geodesic_samples must be >= 1");
   if (sdf_rays < 1) throw UsageError("features: sdf_rays must be >= 1");
   if (!(sdf_cone_degrees > 0 && sdf_cone_degrees < 180))
@@ -79,10 +80,12 @@ std::string FeatureOptions::settings_key() const {
   s << ";columns=";
   for (const std::string& n : enabled_names()) s << n << ",";
   const Eigen::Vector3d u = up.normalized();
-  if (enabled("normal") || enabled("base")) s << ";up=" << num(u.x()) << "," << num(u.y()) << "," << num(u.z());
+  if (enabled("normal") || enabled("base"))
+    s << ";up=" << num(u.x()) << "," << num(u.y()) << "," << num(u.z());
   if (enabled("agd") || enabled("sc")) s << ";geodesic_samples=" << geodesic_samples;
-  if (enabled("sdf")) s << ";sdf_rays=" << sdf_rays << ";sdf_cone=" << num(sdf_cone_degrees)
-                              << ";sdf_weights=inverse_angle_sampled;sdf_outliers=mad1.5";
+  if (enabled("sdf"))
+    s << ";sdf_rays=" << sdf_rays << ";sdf_cone=" << num(sdf_cone_degrees)
+      << ";sdf_weights=inverse_angle_sampled;sdf_outliers=mad1.5";
   if (enabled("sc"))
     s << ";sc_bins=" << sc_distance_bins << "x" << sc_angle_bins << ";sc_clusters=" << sc_clusters
       << ";sc_sample_rows=" << sc_sample_rows << ";seed=" << seed;
@@ -94,7 +97,8 @@ std::string FeatureOptions::settings_key() const {
 FaceFeatures compute_shape_features(const Mesh& stored, const FeatureOptions& options,
                                     PreparationReport* report) {
   options.validate();
-  if (const std::string p = mesh_problem(stored); !p.empty()) throw UsageError("features: mesh: " + p);
+  if (const std::string p = mesh_problem(stored); !p.empty())
+    throw UsageError("features: mesh: " + p);
   // Every feature is computed on the prepared working copy and then spread back onto the
   // stored faces (docs/PREPARATION.md); the stored mesh is not changed.
   const PreparedShape prepared = prepare_shape(stored, options.preparation);
@@ -107,7 +111,8 @@ FaceFeatures compute_shape_features(const Mesh& stored, const FeatureOptions& op
   out.categories.assign(names.size(), 0);
   out.values = Eigen::MatrixXd::Zero(nf, static_cast<Eigen::Index>(names.size()));
   auto col = [&](const std::string& n) { return out.column(n); };
-  const bool need_graph = options.enabled("agd") || options.enabled("sc") || options.enabled("base");
+  const bool need_graph =
+      options.enabled("agd") || options.enabled("sc") || options.enabled("base");
   const bool need_samples = options.enabled("agd") || options.enabled("sc");
 
   VertexGraph graph;
@@ -148,18 +153,22 @@ FaceFeatures compute_shape_features(const Mesh& stored, const FeatureOptions& op
     out.sc_histograms =
         shape_context_histograms(mesh, samples, options.sc_distance_bins, options.sc_angle_bins);
   }
-  if (col("normal") >= 0) out.values.col(col("normal")) = normal_orientation_feature(mesh, options.up);
+  if (col("normal") >= 0)
+    out.values.col(col("normal")) = normal_orientation_feature(mesh, options.up);
   if (col("base") >= 0) out.values.col(col("base")) = base;
   // Belt and braces: the contract is "finite everywhere".
   for (Eigen::Index i = 0; i < out.values.size(); ++i)
     if (!std::isfinite(out.values.data()[i])) out.values.data()[i] = 0;
   out.values = to_stored_faces(prepared, out.values);
-  if (out.sc_histograms.rows() > 0) out.sc_histograms = to_stored_faces(prepared, out.sc_histograms);
+  if (out.sc_histograms.rows() > 0)
+    out.sc_histograms = to_stored_faces(prepared, out.sc_histograms);
   return out;
 }
 
 ShapeContextSample::ShapeContextSample(long total, long sample_rows, std::uint64_t seed)
-    : total_(std::max(0L, total)), n_(std::clamp(sample_rows, 0L, std::max(0L, total))), seed_(seed) {}
+    : total_(std::max(0L, total)),
+      n_(std::clamp(sample_rows, 0L, std::max(0L, total))),
+      seed_(seed) {}
 
 void ShapeContextSample::add(const Eigen::MatrixXf& H) {
   const long rows = static_cast<long>(H.rows());
@@ -187,7 +196,8 @@ Eigen::MatrixXd fit_shape_context_centers(const std::vector<FaceFeatures>& featu
   long total = 0;
   int bins = 0;
   for (const FaceFeatures& f : features)
-    if (f.sc_histograms.rows() > 0) total += f.sc_histograms.rows(), bins = static_cast<int>(f.sc_histograms.cols());
+    if (f.sc_histograms.rows() > 0)
+      total += f.sc_histograms.rows(), bins = static_cast<int>(f.sc_histograms.cols());
   if (total == 0 || bins == 0) return Eigen::MatrixXd(0, bins);
   ShapeContextSample sample(total, options.sc_sample_rows, options.seed);
   for (const FaceFeatures& f : features) sample.add(f.sc_histograms);
@@ -215,8 +225,8 @@ void apply_shape_context_centers(FaceFeatures& f, const Eigen::MatrixXd& centers
   if (!keep_histograms) f.sc_histograms.resize(0, 0);
 }
 
-void apply_shape_context_centers(std::vector<FaceFeatures>& features, const Eigen::MatrixXd& centers,
-                                 bool keep_histograms) {
+void apply_shape_context_centers(std::vector<FaceFeatures>& features,
+                                 const Eigen::MatrixXd& centers, bool keep_histograms) {
   for (FaceFeatures& f : features) apply_shape_context_centers(f, centers, keep_histograms);
 }
 

@@ -132,8 +132,8 @@ std::vector<FaceFeatures> compute_collection_features(const std::vector<Shape>& 
 
 /// What load_or_compute_features did.
 struct FeatureCacheReport {
-  int computed = 0;  ///< shapes whose features were computed (and stored)
-  int cached = 0;    ///< shapes read from the database
+  int computed = 0;                    ///< shapes whose features were computed (and stored)
+  int cached = 0;                      ///< shapes read from the database
   bool quantization_computed = false;  ///< the SC k-means ran (false: centers read from the DB)
   /// Per shape (id order): what the preparation did (computed with the features and cached
   /// with them, stage "preparation").
@@ -145,10 +145,10 @@ struct FeatureCacheReport {
 /// its result cache: stage "features", per shape keyed by the shape's geometry hash
 /// (Database::geometry_hash: labels do not matter, so relabeling keeps the cache) and
 /// settings_key() (raw features incl. SC histograms), plus one collection-wide result (shape "")
-/// holding the SC cluster centers, keyed by the hash of all shapes' names and geometry hashes. Only missing
-/// shapes are computed; a shape stored with every feature on serves any subset of the columns
-/// (the viewer's color map asks for all seven, a default coanalyze five), and a subset leaving
-/// out only inexpensive features (gc, cf, normal, base) is computed and stored with every
+/// holding the SC cluster centers, keyed by the hash of all shapes' names and geometry hashes. Only
+/// missing shapes are computed; a shape stored with every feature on serves any subset of the
+/// columns (the viewer's color map asks for all seven, a default coanalyze five), and a subset
+/// leaving out only inexpensive features (gc, cf, normal, base) is computed and stored with every
 /// feature on. `report` (optional) tells how many were computed vs cached (read).
 /// Memory and interruption: the shapes go by in batches of 64 — loaded, computed in parallel,
 /// stored in one transaction per batch (a killed or failed run keeps every finished batch, the

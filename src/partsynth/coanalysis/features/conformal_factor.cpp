@@ -66,7 +66,9 @@ ConformalFactorResult vertex_conformal_factor(const Mesh& mesh) {
   // Zero area-weighted mean per component.
   Eigen::VectorXd mean = Eigen::VectorXd::Zero(ncomp);
   for (int v = 0; v < nv; ++v)
-    if (used[v]) mean[comp[v]] += r.phi[v] * (asum[comp[v]] > 0 ? area[v] / asum[comp[v]] : 1.0 / nsum[comp[v]]);
+    if (used[v])
+      mean[comp[v]] +=
+          r.phi[v] * (asum[comp[v]] > 0 ? area[v] / asum[comp[v]] : 1.0 / nsum[comp[v]]);
   for (int v = 0; v < nv; ++v) r.phi[v] = used[v] ? r.phi[v] - mean[comp[v]] : 0.0;
   return r;
 }

@@ -10,9 +10,10 @@ namespace partsynth {
 
 /// The features of one shape, #F rows by names.size() columns.
 struct FaceFeatures {
-  std::vector<std::string> names;  ///< column names: "agd", "gc", "cf", "sdf", "sc", "normal", "base"
-  std::vector<int> categories;     ///< per column: 0 = continuous, k > 0 = categorical 0..k-1
-  Eigen::MatrixXd values;          ///< #F × names.size(); finite everywhere
+  std::vector<std::string>
+      names;                    ///< column names: "agd", "gc", "cf", "sdf", "sc", "normal", "base"
+  std::vector<int> categories;  ///< per column: 0 = continuous, k > 0 = categorical 0..k-1
+  Eigen::MatrixXd values;       ///< #F × names.size(); finite everywhere
   /// Raw Shape Context histograms (#F × bins) before the collection-level quantization; filled
   /// only by compute_shape_features (and when asked to keep them), else empty.
   Eigen::MatrixXf sc_histograms;

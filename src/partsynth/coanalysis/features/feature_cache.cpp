@@ -83,7 +83,8 @@ std::optional<FaceFeatures> decode_face_features(std::string_view bytes) {
   if (!r.take(V.data(), sizeof(double) * static_cast<size_t>(V.size()))) return std::nullopt;
   f.values = V;
   const int32_t hr = r.i32(), hc = r.i32();
-  if (!r.ok || hr < 0 || hc < 0 || static_cast<size_t>(hr) * hc * 4 > bytes.size()) return std::nullopt;
+  if (!r.ok || hr < 0 || hc < 0 || static_cast<size_t>(hr) * hc * 4 > bytes.size())
+    return std::nullopt;
   Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> H(hr, hc);
   if (!r.take(H.data(), sizeof(float) * static_cast<size_t>(H.size()))) return std::nullopt;
   f.sc_histograms = H;
@@ -174,10 +175,12 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
     std::vector<char> is_missing(end - start, 0);
     for (size_t i = start; i < end; ++i) {
       rep.shape_names[i] = rows[i].name;
-      if (auto f = read_cached_features(db, rows[i].name, geometry[i], rows[i].num_faces, options)) {
+      if (auto f =
+              read_cached_features(db, rows[i].name, geometry[i], rows[i].num_faces, options)) {
         out[i] = std::move(*f);
         ++rep.cached;
-        if (const auto blob = db.get_result("preparation", rows[i].name, prep_settings, geometry[i]))
+        if (const auto blob =
+                db.get_result("preparation", rows[i].name, prep_settings, geometry[i]))
           if (const auto pr = decode_preparation_report(*blob)) {
             rep.preparation[i] = *pr;
             continue;
@@ -205,7 +208,8 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
         try {
           try {
             if (is_missing[i - start])
-              out[i] = compute_shape_features(shapes[j].mesh, computed_options, &rep.preparation[i]);
+              out[i] =
+                  compute_shape_features(shapes[j].mesh, computed_options, &rep.preparation[i]);
             else
               rep.preparation[i] = prepare_shape(shapes[j].mesh, options.preparation).report;
           } catch (const UsageError& e) {
@@ -246,10 +250,12 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
     for (size_t start = 0; start < rows.size(); start += k_feature_batch) {
       const size_t end = std::min(rows.size(), start + k_feature_batch);
       for (size_t i = start; i < end; ++i)
-        if (auto f = read_cached_features(db, rows[i].name, geometry[i], rows[i].num_faces, options);
+        if (auto f =
+                read_cached_features(db, rows[i].name, geometry[i], rows[i].num_faces, options);
             f && f->sc_histograms.rows() == out[i].num_faces())
           out[i].sc_histograms = std::move(f->sc_histograms);
-      tbb::parallel_for(start, end, [&](size_t i) { apply_shape_context_centers(out[i], *centers); });
+      tbb::parallel_for(start, end,
+                        [&](size_t i) { apply_shape_context_centers(out[i], *centers); });
     }
   }
   if (report) *report = rep;

@@ -29,7 +29,8 @@ FeatureOptions feature_options_to_compute(const FeatureOptions& options) {
   const FeatureOptions every = every_feature(options);
   if (feature_settings_hash(every) == feature_settings_hash(options)) return options;
   for (const std::string& n : every.enabled_names())
-    if (!options.enabled(n) && n != "gc" && n != "cf" && n != "normal" && n != "base") return options;
+    if (!options.enabled(n) && n != "gc" && n != "cf" && n != "normal" && n != "base")
+      return options;
   return every;
 }
 

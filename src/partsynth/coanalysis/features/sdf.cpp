@@ -145,8 +145,9 @@ Eigen::VectorXd bilateral_smooth(const Eigen::VectorXd& s, const Eigen::MatrixXi
     std::vector<int> seen, face, level;  // "last visited by face" stamps; the ring, breadth-first
     std::vector<double> diff;            // s[g] − s[f] over the ring
   };
-  tbb::enumerable_thread_specific<Scratch> scratch(
-      [nf] { return Scratch{std::vector<int>(static_cast<size_t>(nf), -1), {}, {}, {}}; });
+  tbb::enumerable_thread_specific<Scratch> scratch([nf] {
+    return Scratch{std::vector<int>(static_cast<size_t>(nf), -1), {}, {}, {}};
+  });
   tbb::parallel_for(tbb::blocked_range<int>(0, nf, 256), [&](const tbb::blocked_range<int>& r) {
     Scratch& sc = scratch.local();
     std::vector<int>& seen = sc.seen;
@@ -213,9 +214,11 @@ std::vector<Eigen::Vector3d> sdf_ray_directions(const SdfOptions& o) {
   for (int i = 0; i < n; ++i) {
     const double u = (i + 0.5) / n * cdf[kGrid];
     const auto k = std::max<long>(1, std::lower_bound(cdf.begin(), cdf.end(), u) - cdf.begin());
-    const double R = (static_cast<double>(k - 1) + (u - cdf[k - 1]) / (cdf[k] - cdf[k - 1])) / kGrid;
+    const double R =
+        (static_cast<double>(k - 1) + (u - cdf[k - 1]) / (cdf[k] - cdf[k - 1])) / kGrid;
     const double Q = i * golden;
-    dirs.push_back(Eigen::Vector3d(tan_half * R * std::cos(Q), tan_half * R * std::sin(Q), 1.0).normalized());
+    dirs.push_back(
+        Eigen::Vector3d(tan_half * R * std::cos(Q), tan_half * R * std::sin(Q), 1.0).normalized());
   }
   return dirs;
 }
@@ -245,7 +248,8 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
   }
   const Eigen::MatrixXd N = face_normals(mesh.V, mesh.F);
   const Eigen::MatrixXd C = face_centroids(mesh.V, mesh.F);
-  const Eigen::RowVector3d center = 0.5 * (mesh.V.colwise().minCoeff() + mesh.V.colwise().maxCoeff());
+  const Eigen::RowVector3d center =
+      0.5 * (mesh.V.colwise().minCoeff() + mesh.V.colwise().maxCoeff());
   const double diag = bounding_box_diagonal(mesh.V);
   if (!(diag > 0)) {
     if (hit) *hit = ok;
@@ -272,7 +276,8 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
   rtcAttachGeometry(es.scene, geom);
   rtcReleaseGeometry(geom);
   // The BVH build runs on TBB tasks, bound to embree_fp's context by this task.
-  tbb::parallel_for(0, 1, [&](int) { rtcCommitScene(es.scene); }, embree_fp.context());
+  tbb::parallel_for(
+      0, 1, [&](int) { rtcCommitScene(es.scene); }, embree_fp.context());
 
   // Normals row by row (the hit test reads the hit face's normal: one cache line, not three).
   std::vector<double> normal(3 * static_cast<size_t>(nf));
@@ -284,53 +289,56 @@ Eigen::VectorXd raw_shape_diameter(const Mesh& mesh, const SdfOptions& options,
   // One ray at a time (rtcIntersect1): packets of a face's 16 rays (rtcIntersect16), and packets
   // or streams (rtcIntersect1M) of rays of nearby faces sorted by direction, were all measured
   // slower here — a cone of 120° is not coherent enough for packet traversal to pay.
-  tbb::parallel_for(tbb::blocked_range<int>(0, nf, 64), [&](const tbb::blocked_range<int>& range) {
-    const FlushDenormals ftz;
-    ClosestHit intersect;
-    std::vector<double> rays;
-    rays.reserve(cone.size());
-    for (int f = range.begin(); f < range.end(); ++f) {
-      const double* nf_ = &normal[3 * static_cast<size_t>(f)];
-      const Eigen::Vector3d n(nf_[0], nf_[1], nf_[2]);
-      if (n.squaredNorm() < 0.5) continue;  // zero-area face: no normal
-      const Eigen::Vector3d axis = -n;
-      // Cone frame from the face's first edge: rotating the mesh rotates the rays with it.
-      Eigen::Vector3d u = (mesh.V.row(mesh.F(f, 1)) - mesh.V.row(mesh.F(f, 0))).transpose();
-      u -= u.dot(axis) * axis;
-      u = u.squaredNorm() > 0 ? u.normalized() : axis.unitOrthogonal();
-      const Eigen::Vector3d w = axis.cross(u);
-      const float ox = static_cast<float>(C(f, 0) - center[0]);
-      const float oy = static_cast<float>(C(f, 1) - center[1]);
-      const float oz = static_cast<float>(C(f, 2) - center[2]);
-      rays.clear();
-      for (const Eigen::Vector3d& c : cone) {
-        const Eigen::Vector3d d = c.x() * u + c.y() * w + c.z() * axis;
-        RTCRayHit rh;
-        rh.ray.org_x = ox, rh.ray.org_y = oy, rh.ray.org_z = oz;
-        rh.ray.dir_x = static_cast<float>(d.x());
-        rh.ray.dir_y = static_cast<float>(d.y());
-        rh.ray.dir_z = static_cast<float>(d.z());
-        rh.ray.tnear = tnear;
-        rh.ray.tfar = std::numeric_limits<float>::infinity();
-        rh.ray.time = 0;
-        rh.ray.mask = 0xFFFFFFFFu;
-        rh.ray.id = 0;
-        rh.ray.flags = 0;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-        intersect(es.scene, rh);
-        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-        const int g = static_cast<int>(rh.hit.primID);
-        const double* ng = &normal[3 * static_cast<size_t>(g)];
-        // Self or "outside" hit (the hit face's normal against the ray): dropped.
-        if (g == f || ng[0] * d.x() + ng[1] * d.y() + ng[2] * d.z() <= 0) continue;
-        rays.push_back(static_cast<double>(rh.ray.tfar));
-      }
-      if (rays.empty()) continue;
-      const double value = sdf_ray_mean(rays);
-      if (std::isfinite(value)) sdf[f] = value, ok[f] = 1;
-    }
-  }, embree_fp.context());
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, nf, 64),
+      [&](const tbb::blocked_range<int>& range) {
+        const FlushDenormals ftz;
+        ClosestHit intersect;
+        std::vector<double> rays;
+        rays.reserve(cone.size());
+        for (int f = range.begin(); f < range.end(); ++f) {
+          const double* nf_ = &normal[3 * static_cast<size_t>(f)];
+          const Eigen::Vector3d n(nf_[0], nf_[1], nf_[2]);
+          if (n.squaredNorm() < 0.5) continue;  // zero-area face: no normal
+          const Eigen::Vector3d axis = -n;
+          // Cone frame from the face's first edge: rotating the mesh rotates the rays with it.
+          Eigen::Vector3d u = (mesh.V.row(mesh.F(f, 1)) - mesh.V.row(mesh.F(f, 0))).transpose();
+          u -= u.dot(axis) * axis;
+          u = u.squaredNorm() > 0 ? u.normalized() : axis.unitOrthogonal();
+          const Eigen::Vector3d w = axis.cross(u);
+          const float ox = static_cast<float>(C(f, 0) - center[0]);
+          const float oy = static_cast<float>(C(f, 1) - center[1]);
+          const float oz = static_cast<float>(C(f, 2) - center[2]);
+          rays.clear();
+          for (const Eigen::Vector3d& c : cone) {
+            const Eigen::Vector3d d = c.x() * u + c.y() * w + c.z() * axis;
+            RTCRayHit rh;
+            rh.ray.org_x = ox, rh.ray.org_y = oy, rh.ray.org_z = oz;
+            rh.ray.dir_x = static_cast<float>(d.x());
+            rh.ray.dir_y = static_cast<float>(d.y());
+            rh.ray.dir_z = static_cast<float>(d.z());
+            rh.ray.tnear = tnear;
+            rh.ray.tfar = std::numeric_limits<float>::infinity();
+            rh.ray.time = 0;
+            rh.ray.mask = 0xFFFFFFFFu;
+            rh.ray.id = 0;
+            rh.ray.flags = 0;
+            rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+            rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+            intersect(es.scene, rh);
+            if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+            const int g = static_cast<int>(rh.hit.primID);
+            const double* ng = &normal[3 * static_cast<size_t>(g)];
+            // Self or "outside" hit (the hit face's normal against the ray): dropped.
+            if (g == f || ng[0] * d.x() + ng[1] * d.y() + ng[2] * d.z() <= 0) continue;
+            rays.push_back(static_cast<double>(rh.ray.tfar));
+          }
+          if (rays.empty()) continue;
+          const double value = sdf_ray_mean(rays);
+          if (std::isfinite(value)) sdf[f] = value, ok[f] = 1;
+        }
+      },
+      embree_fp.context());
   if (hit) *hit = ok;
   return sdf;
 }
@@ -370,7 +378,8 @@ Eigen::VectorXd sdf_feature(const Mesh& mesh, const SdfOptions& options) {
       for (const auto& [f, x] : fill) s[f] = x, ok[f] = 1;
       todo.swap(rest);
     }
-    std::nth_element(valid.begin(), valid.begin() + static_cast<long>(valid.size() / 2), valid.end());
+    std::nth_element(valid.begin(), valid.begin() + static_cast<long>(valid.size() / 2),
+                     valid.end());
     const double median = valid[valid.size() / 2];
     for (int f : todo) s[f] = median;
   }

@@ -35,8 +35,8 @@
 namespace partsynth {
 
 struct SdfOptions {
-  int rays = 25;               ///< rays per face (>= 1)
-  double cone_degrees = 120;   ///< full opening angle of the cone, in (0, 180)
+  int rays = 25;              ///< rays per face (>= 1)
+  double cone_degrees = 120;  ///< full opening angle of the cone, in (0, 180)
   /// Bilateral smoothing over face neighbourhoods (SSCO08 smooth the SDF; window and widths as
   /// CGAL's sdf_values postprocess), done by sdf_feature after the fallback.
   bool smooth = true;

@@ -28,16 +28,19 @@ Eigen::MatrixXf shape_context_histograms(const Mesh& mesh, const GeodesicSamples
       const int a = mesh.F(f, 0), b = mesh.F(f, 1), e = mesh.F(f, 2);
       for (int s = 0; s < S; ++s) {
         const double d =
-            (samples.distances(s, a) + samples.distances(s, b) + samples.distances(s, e)) / 3.0 * inv_d;
+            (samples.distances(s, a) + samples.distances(s, b) + samples.distances(s, e)) / 3.0 *
+            inv_d;
         const Eigen::Vector3d to = mesh.V.row(samples.sources[s]).transpose() - c;
         const double len = to.norm();
-        const double cosang = len > 0 && n.squaredNorm() > 0.5 ? std::clamp(n.dot(to) / len, -1.0, 1.0) : 0.0;
+        const double cosang =
+            len > 0 && n.squaredNorm() > 0.5 ? std::clamp(n.dot(to) / len, -1.0, 1.0) : 0.0;
         const double ang = std::acos(cosang);
         // Soft (bilinear) binning between bin centers: the histogram is continuous in d and
         // the angle, so samples on a bin edge (e.g. coplanar ones at exactly π/2) are stable.
         const double td = std::clamp(d * nd - 0.5, 0.0, nd - 1.0);
         const double ta = std::clamp(ang / std::numbers::pi * na - 0.5, 0.0, na - 1.0);
-        const int i0 = std::min(static_cast<int>(td), nd - 1), j0 = std::min(static_cast<int>(ta), na - 1);
+        const int i0 = std::min(static_cast<int>(td), nd - 1),
+                  j0 = std::min(static_cast<int>(ta), na - 1);
         const int i1 = std::min(i0 + 1, nd - 1), j1 = std::min(j0 + 1, na - 1);
         const double fi = td - i0, fj = ta - j0, w = samples.weights[s];
         H(f, i0 * na + j0) += static_cast<float>(w * (1 - fi) * (1 - fj));

@@ -10,8 +10,9 @@
 /// face corners' graph distances, divided by the largest sample distance on the shape (scale
 /// invariant), binned uniformly in [0, 1]; the angle is binned uniformly in [0, π]; each sample
 /// is split bilinearly between the two nearest bin centers along each axis (soft binning: the
-/// histogram changes continuously with the geometry). Histograms sum to 1. The collection-level step clusters all faces' histograms with k-means and keeps the
-/// cluster index (compute_features.h).
+/// histogram changes continuously with the geometry). Histograms sum to 1. The collection-level
+/// step clusters all faces' histograms with k-means and keeps the cluster index
+/// (compute_features.h).
 #include <Eigen/Core>
 
 #include "partsynth/coanalysis/features/agd.h"

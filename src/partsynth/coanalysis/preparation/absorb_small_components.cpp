@@ -26,7 +26,8 @@ AbsorbResult absorb_small_components(const Eigen::MatrixXd& V, const Eigen::Matr
   std::vector<char> small(static_cast<size_t>(count), 0);
   int num_small = 0;
   for (int c = 0; c < count; ++c)
-    if (area[static_cast<size_t>(c)] < max_area_share * total) small[static_cast<size_t>(c)] = 1, ++num_small;
+    if (area[static_cast<size_t>(c)] < max_area_share * total)
+      small[static_cast<size_t>(c)] = 1, ++num_small;
   AbsorbResult out;
   if (num_small > 0 && num_small < count) {
     // Vertices of the large components, with their component.
@@ -54,7 +55,8 @@ AbsorbResult absorb_small_components(const Eigen::MatrixXd& V, const Eigen::Matr
         double d2 = 0;
         const Eigen::Vector3d q = V.row(F(f, k));
         const size_t idx = static_cast<size_t>(tree.nearest(q, &d2));
-        if (d2 < best[static_cast<size_t>(c)]) best[static_cast<size_t>(c)] = d2, host[static_cast<size_t>(c)] = owner[idx];
+        if (d2 < best[static_cast<size_t>(c)])
+          best[static_cast<size_t>(c)] = d2, host[static_cast<size_t>(c)] = owner[idx];
       }
     }
     out.absorbed = num_small;

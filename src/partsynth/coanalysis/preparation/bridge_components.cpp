@@ -93,10 +93,11 @@ std::vector<GraphEdge> bridge_components(const Mesh& mesh, BridgeStats* stats) {
     for (int i = 0; i < n; ++i)
       if (group[i] == main) in_main.push_back(i);
     Eigen::MatrixXd M(static_cast<Eigen::Index>(in_main.size()), 3);
-    for (size_t r = 0; r < in_main.size(); ++r) M.row(static_cast<Eigen::Index>(r)) = P.row(in_main[r]);
+    for (size_t r = 0; r < in_main.size(); ++r)
+      M.row(static_cast<Eigen::Index>(r)) = P.row(in_main[r]);
     const PointKdTree tree(M);
-    std::vector<std::tuple<double, int, int>> best(static_cast<size_t>(ncomp),
-                                                   {std::numeric_limits<double>::infinity(), -1, -1});
+    std::vector<std::tuple<double, int, int>> best(
+        static_cast<size_t>(ncomp), {std::numeric_limits<double>::infinity(), -1, -1});
     for (int i = 0; i < n; ++i) {
       if (group[i] == main) continue;
       double d2 = 0;

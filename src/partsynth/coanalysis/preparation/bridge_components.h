@@ -11,10 +11,10 @@
 namespace partsynth {
 
 struct BridgeStats {
-  int components = 0;     ///< connected components over mesh edges (vertices used by faces)
-  int bridges = 0;        ///< edges joining two groups not yet connected (components − 1 when > 0)
-  int touching = 0;       ///< extra edges between coincident vertices (closer than 1e-6 × diagonal)
-  double largest = 0;     ///< longest joining edge, model units
+  int components = 0;  ///< connected components over mesh edges (vertices used by faces)
+  int bridges = 0;     ///< edges joining two groups not yet connected (components − 1 when > 0)
+  int touching = 0;    ///< extra edges between coincident vertices (closer than 1e-6 × diagonal)
+  double largest = 0;  ///< longest joining edge, model units
 };
 
 /// The bridge edges of `mesh`:

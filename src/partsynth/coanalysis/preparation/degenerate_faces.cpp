@@ -37,7 +37,8 @@ SetAsideFaces find_set_aside_faces(const Eigen::MatrixXd& V, const Eigen::Matrix
   // Sorting by (triple, face) puts the first occurrence of every triple first in its run.
   std::sort(keys.begin(), keys.end());
   for (size_t i = 1; i < keys.size(); ++i)
-    if (keys[i][0] == keys[i - 1][0] && keys[i][1] == keys[i - 1][1] && keys[i][2] == keys[i - 1][2]) {
+    if (keys[i][0] == keys[i - 1][0] && keys[i][1] == keys[i - 1][1] &&
+        keys[i][2] == keys[i - 1][2]) {
       const int first = out.twin[static_cast<size_t>(keys[i - 1][3])] >= 0
                             ? out.twin[static_cast<size_t>(keys[i - 1][3])]
                             : keys[i - 1][3];

@@ -6,10 +6,10 @@
 namespace partsynth {
 
 struct OrientResult {
-  int faces_flipped = 0;  ///< faces whose winding was reversed
-  int patches = 0;        ///< patches: faces connected across manifold edges
-  int closed_patches = 0; ///< patches without boundary or non-manifold edge
-  int conflicts = 0;      ///< patches that admit no consistent orientation (Möbius-like)
+  int faces_flipped = 0;   ///< faces whose winding was reversed
+  int patches = 0;         ///< patches: faces connected across manifold edges
+  int closed_patches = 0;  ///< patches without boundary or non-manifold edge
+  int conflicts = 0;       ///< patches that admit no consistent orientation (Möbius-like)
 };
 
 /// Make the winding of `F` consistent where possible, in place. Faces are grouped into patches by

@@ -37,12 +37,17 @@ std::string describe(const PreparationReport& r) {
 const std::vector<PreparationCount>& preparation_counts() {
   using R = PreparationReport;
   static const std::vector<PreparationCount> c{
-      {"faces", &R::faces}, {"vertices", &R::vertices}, {"vertices_welded", &R::vertices_welded},
-      {"degenerate_faces", &R::degenerate_faces}, {"duplicate_faces", &R::duplicate_faces},
-      {"components_before", &R::components_before}, {"components_welded", &R::components_welded},
+      {"faces", &R::faces},
+      {"vertices", &R::vertices},
+      {"vertices_welded", &R::vertices_welded},
+      {"degenerate_faces", &R::degenerate_faces},
+      {"duplicate_faces", &R::duplicate_faces},
+      {"components_before", &R::components_before},
+      {"components_welded", &R::components_welded},
       {"components_after", &R::components_after},
       {"small_components_absorbed", &R::small_components_absorbed},
-      {"gaps_bridged", &R::gaps_bridged}, {"faces_reoriented", &R::faces_reoriented},
+      {"gaps_bridged", &R::gaps_bridged},
+      {"faces_reoriented", &R::faces_reoriented},
       {"orientation_conflicts", &R::orientation_conflicts}};
   return c;
 }
@@ -56,8 +61,10 @@ const std::vector<PreparationMeasure>& preparation_measures() {
 
 std::string encode_preparation_report(const PreparationReport& r) {
   std::string s(k_prefix);
-  for (const auto& c : preparation_counts()) s += std::string(c.name) + "=" + std::to_string(r.*c.field) + ";";
-  for (const auto& m : preparation_measures()) s += std::string(m.name) + "=" + num(r.*m.field) + ";";
+  for (const auto& c : preparation_counts())
+    s += std::string(c.name) + "=" + std::to_string(r.*c.field) + ";";
+  for (const auto& m : preparation_measures())
+    s += std::string(m.name) + "=" + num(r.*m.field) + ";";
   return s;
 }
 
@@ -89,7 +96,8 @@ std::optional<PreparationReport> decode_preparation_report(std::string_view text
     if (it == kv.end()) return std::nullopt;
     char* end = nullptr;
     const double v = std::strtod(it->second.c_str(), &end);
-    if (end == it->second.c_str() || *end != '\0' || !std::isfinite(v) || v < 0) return std::nullopt;
+    if (end == it->second.c_str() || *end != '\0' || !std::isfinite(v) || v < 0)
+      return std::nullopt;
     r.*m.field = v;
   }
   return r;

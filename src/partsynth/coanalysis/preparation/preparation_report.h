@@ -11,15 +11,15 @@ namespace partsynth {
 /// Per-shape summary of the preparation steps. Counts refer to the stored (imported) mesh unless
 /// said otherwise; the stored mesh itself is never changed.
 struct PreparationReport {
-  int faces = 0;                  ///< faces of the stored mesh
-  int vertices = 0;               ///< vertices of the stored mesh used by some face
-  double weld_tolerance = 0;      ///< absolute welding distance (model units)
-  int vertices_welded = 0;        ///< used vertices merged into another one (vertices − working vertices)
-  int degenerate_faces = 0;       ///< set aside: repeated vertex after welding, or zero area
-  int duplicate_faces = 0;        ///< set aside: same three (welded) vertices as an earlier face
-  int components_before = 0;      ///< connected components (shared vertices) of the stored mesh
-  int components_welded = 0;      ///< … of the working copy after welding and setting faces aside
-  int components_after = 0;       ///< … after small components were absorbed into their host
+  int faces = 0;              ///< faces of the stored mesh
+  int vertices = 0;           ///< vertices of the stored mesh used by some face
+  double weld_tolerance = 0;  ///< absolute welding distance (model units)
+  int vertices_welded = 0;  ///< used vertices merged into another one (vertices − working vertices)
+  int degenerate_faces = 0;   ///< set aside: repeated vertex after welding, or zero area
+  int duplicate_faces = 0;    ///< set aside: same three (welded) vertices as an earlier face
+  int components_before = 0;  ///< connected components (shared vertices) of the stored mesh
+  int components_welded = 0;  ///< … of the working copy after welding and setting faces aside
+  int components_after = 0;   ///< … after small components were absorbed into their host
   int small_components_absorbed = 0;  ///< components attached to their nearest larger part
   int gaps_bridged = 0;           ///< proximity edges joining separate components (geodesic graph)
   double largest_gap = 0;         ///< longest such edge divided by the bounding-box diagonal

@@ -1,10 +1,10 @@
 #include "partsynth/coanalysis/preparation/prepare_shape.h"
 
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 #include <functional>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 #include "partsynth/geometry/point_kd_tree.h"
 
@@ -81,7 +81,8 @@ PreparedShape prepare_shape(const Mesh& stored, const PreparationOptions& option
         if (c == 0) c = nv++;
       p.mesh.V.resize(nv, 3);
       for (int v = 0; v < weld.V.rows(); ++v)
-        if (compact[static_cast<size_t>(v)] >= 0) p.mesh.V.row(compact[static_cast<size_t>(v)]) = weld.V.row(v);
+        if (compact[static_cast<size_t>(v)] >= 0)
+          p.mesh.V.row(compact[static_cast<size_t>(v)]) = weld.V.row(v);
       p.mesh.F.resize(nk, 3);
       p.original_face.resize(nk);
       p.working_face = Eigen::VectorXi::Constant(nf, -1);
@@ -93,7 +94,8 @@ PreparedShape prepare_shape(const Mesh& stored, const PreparationOptions& option
       }
       p.vertex_map = Eigen::VectorXi::Constant(stored.num_vertices(), -1);
       for (int v = 0; v < stored.num_vertices(); ++v)
-        if (weld.vertex_map[v] >= 0) p.vertex_map[v] = compact[static_cast<size_t>(weld.vertex_map[v])];
+        if (weld.vertex_map[v] >= 0)
+          p.vertex_map[v] = compact[static_cast<size_t>(weld.vertex_map[v])];
       for (int f : aside.duplicate)
         p.working_face[f] = p.working_face[aside.twin[static_cast<size_t>(f)]];
       // Degenerate faces: a kept face sharing a working vertex, else the nearest centroid.
@@ -113,7 +115,8 @@ PreparedShape prepare_shape(const Mesh& stored, const PreparationOptions& option
         const PointKdTree tree(C);
         for (int f : orphans) {
           const Eigen::Vector3d q = (stored.V.row(stored.F(f, 0)) + stored.V.row(stored.F(f, 1)) +
-                                     stored.V.row(stored.F(f, 2))) / 3.0;
+                                     stored.V.row(stored.F(f, 2))) /
+                                    3.0;
           p.working_face[f] = tree.nearest(q);
         }
       }
@@ -127,7 +130,8 @@ PreparedShape prepare_shape(const Mesh& stored, const PreparationOptions& option
   if (!prepared) identity_copy(stored, p);
   {
     std::vector<char> used(static_cast<size_t>(stored.num_vertices()), 0);
-    for (Eigen::Index i = 0; i < stored.F.size(); ++i) used[static_cast<size_t>(stored.F.data()[i])] = 1;
+    for (Eigen::Index i = 0; i < stored.F.size(); ++i)
+      used[static_cast<size_t>(stored.F.data()[i])] = 1;
     for (char u : used) r.vertices += u;
   }
   if (p.mesh.num_faces() > 0) {

@@ -37,14 +37,14 @@ struct PreparationOptions {
 
 /// The working copy of one stored mesh and how it maps back.
 struct PreparedShape {
-  Mesh mesh;                       ///< working copy: welded, kept faces, consistent winding
-  Eigen::VectorXi original_face;   ///< per working face: the stored face it is
-  Eigen::VectorXi working_face;    ///< per stored face: the working face whose values it takes
-                                   ///< (itself; the face it duplicates; a neighbour of a
-                                   ///< degenerate face, else the nearest face)
-  Eigen::VectorXi vertex_map;      ///< per stored vertex: its working vertex, −1 when unused
-  Eigen::VectorXi component;       ///< per working face: connected component (shared vertices)
-  Eigen::VectorXi part;            ///< per working face: component after small ones were absorbed
+  Mesh mesh;                      ///< working copy: welded, kept faces, consistent winding
+  Eigen::VectorXi original_face;  ///< per working face: the stored face it is
+  Eigen::VectorXi working_face;   ///< per stored face: the working face whose values it takes
+                                  ///< (itself; the face it duplicates; a neighbour of a
+                                  ///< degenerate face, else the nearest face)
+  Eigen::VectorXi vertex_map;     ///< per stored vertex: its working vertex, −1 when unused
+  Eigen::VectorXi component;      ///< per working face: connected component (shared vertices)
+  Eigen::VectorXi part;           ///< per working face: component after small ones were absorbed
   int num_components = 0, num_parts = 0;
   std::vector<GraphEdge> bridges;  ///< proximity edges joining the working copy's components
   PreparationReport report;
@@ -63,7 +63,8 @@ PreparedShape prepare_shape(const Mesh& stored, const PreparationOptions& option
 template <typename Matrix>
 Matrix to_stored_faces(const PreparedShape& p, const Matrix& working_rows) {
   Matrix out(p.working_face.size(), working_rows.cols());
-  for (Eigen::Index f = 0; f < p.working_face.size(); ++f) out.row(f) = working_rows.row(p.working_face[f]);
+  for (Eigen::Index f = 0; f < p.working_face.size(); ++f)
+    out.row(f) = working_rows.row(p.working_face[f]);
   return out;
 }
 

@@ -1,9 +1,9 @@
 #include "partsynth/coanalysis/preparation/weld_vertices.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <cmath>
 #include <functional>
 #include <numeric>
 #include <vector>
@@ -70,7 +70,7 @@ WeldResult weld_vertices(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, dou
   std::sort(key.begin(), key.end());
   auto pos = [&](int i) { return V.row(ids[static_cast<size_t>(i)]); };
   std::vector<int> unique_of(static_cast<size_t>(n), -1);  // per used vertex: its exact-copy group
-  std::vector<int> group_rep;                               // per group: its lowest used index
+  std::vector<int> group_rep;                              // per group: its lowest used index
   for (size_t r = 0; r < key.size();) {
     size_t e = r;
     while (e < key.size() && key[e].first == key[r].first) ++e;
@@ -78,7 +78,9 @@ WeldResult weld_vertices(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, dou
     for (size_t t = r; t < e; ++t) {  // ascending index within the run
       const int i = key[t].second;
       int g = first_group;
-      while (g < static_cast<int>(group_rep.size()) && pos(group_rep[static_cast<size_t>(g)]) != pos(i)) ++g;
+      while (g < static_cast<int>(group_rep.size()) &&
+             pos(group_rep[static_cast<size_t>(g)]) != pos(i))
+        ++g;
       if (g == static_cast<int>(group_rep.size())) group_rep.push_back(i);
       unique_of[static_cast<size_t>(i)] = g;
     }
@@ -88,11 +90,14 @@ WeldResult weld_vertices(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, dou
   const int m = static_cast<int>(group_rep.size());
   std::vector<int> by_rep(static_cast<size_t>(m));
   std::iota(by_rep.begin(), by_rep.end(), 0);
-  std::sort(by_rep.begin(), by_rep.end(), [&](int a, int b) { return group_rep[static_cast<size_t>(a)] < group_rep[static_cast<size_t>(b)]; });
+  std::sort(by_rep.begin(), by_rep.end(), [&](int a, int b) {
+    return group_rep[static_cast<size_t>(a)] < group_rep[static_cast<size_t>(b)];
+  });
   std::vector<int> rank(static_cast<size_t>(m));
   for (int k = 0; k < m; ++k) rank[static_cast<size_t>(by_rep[static_cast<size_t>(k)])] = k;
   Eigen::MatrixXd Q(m, 3);
-  for (int k = 0; k < m; ++k) Q.row(k) = pos(group_rep[static_cast<size_t>(by_rep[static_cast<size_t>(k)])]);
+  for (int k = 0; k < m; ++k)
+    Q.row(k) = pos(group_rep[static_cast<size_t>(by_rep[static_cast<size_t>(k)])]);
   std::vector<int> parent(static_cast<size_t>(m));
   std::iota(parent.begin(), parent.end(), 0);
   if (tolerance > 0 && m > 1) {
@@ -118,7 +123,8 @@ WeldResult weld_vertices(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, dou
     if (working[static_cast<size_t>(k)] >= 0) out.V.row(working[static_cast<size_t>(k)]) = Q.row(k);
   for (int i = 0; i < n; ++i) {
     const int k = rank[static_cast<size_t>(unique_of[static_cast<size_t>(i)])];
-    out.vertex_map[ids[static_cast<size_t>(i)]] = working[static_cast<size_t>(find_root(parent, k))];
+    out.vertex_map[ids[static_cast<size_t>(i)]] =
+        working[static_cast<size_t>(find_root(parent, k))];
   }
   out.welded = n - next;
   return out;

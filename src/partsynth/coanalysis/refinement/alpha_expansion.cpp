@@ -16,13 +16,14 @@ namespace {
 using Traits = boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
 using Graph = boost::adjacency_list<
     boost::vecS, boost::vecS, boost::directedS,
-    boost::property<boost::vertex_color_t, boost::default_color_type,
-                    boost::property<boost::vertex_distance_t, long,
-                                    boost::property<boost::vertex_predecessor_t,
-                                                    Traits::edge_descriptor>>>,
-    boost::property<boost::edge_capacity_t, double,
-                    boost::property<boost::edge_residual_capacity_t, double,
-                                    boost::property<boost::edge_reverse_t, Traits::edge_descriptor>>>>;
+    boost::property<
+        boost::vertex_color_t, boost::default_color_type,
+        boost::property<boost::vertex_distance_t, long,
+                        boost::property<boost::vertex_predecessor_t, Traits::edge_descriptor>>>,
+    boost::property<
+        boost::edge_capacity_t, double,
+        boost::property<boost::edge_residual_capacity_t, double,
+                        boost::property<boost::edge_reverse_t, Traits::edge_descriptor>>>>;
 
 void validate(const PottsEnergy& e, const Eigen::VectorXi& labels) {
   const Eigen::Index n = e.unary.rows(), L = e.unary.cols();
@@ -41,7 +42,8 @@ void validate(const PottsEnergy& e, const Eigen::VectorXi& labels) {
     if (a < 0 || b < 0 || a >= n || b >= n || a == b)
       throw UsageError("graph cut: edge " + std::to_string(k) + " has invalid nodes");
     if (!(e.weights[k] >= 0) || !std::isfinite(e.weights[k]))
-      throw UsageError("graph cut: edge " + std::to_string(k) + " has a negative or non-finite weight");
+      throw UsageError("graph cut: edge " + std::to_string(k) +
+                       " has a negative or non-finite weight");
   }
   if (!e.unary.array().isFinite().all()) throw UsageError("graph cut: non-finite unary costs");
 }
@@ -79,8 +81,10 @@ Eigen::VectorXi expand(const PottsEnergy& e, const Eigen::VectorXi& labels, int 
     const double D = 0.0;                    // (1, 1)
     // E = A + (C − A) x_a + (D − C) x_b + (B + C − A − D)(1 − x_a) x_b
     const auto add_unary = [&](long i, double coeff_x1) {
-      if (coeff_x1 >= 0) to_source_cut[static_cast<size_t>(i)] += coeff_x1;
-      else to_sink_cut[static_cast<size_t>(i)] -= coeff_x1;
+      if (coeff_x1 >= 0)
+        to_source_cut[static_cast<size_t>(i)] += coeff_x1;
+      else
+        to_sink_cut[static_cast<size_t>(i)] -= coeff_x1;
     };
     add_unary(a, C - A);
     add_unary(b, D - C);
@@ -89,8 +93,10 @@ Eigen::VectorXi expand(const PottsEnergy& e, const Eigen::VectorXi& labels, int 
   }
   for (long i = 0; i < n; ++i) {
     // Subtract the common part so only one terminal edge carries capacity.
-    const double m = std::min(to_source_cut[static_cast<size_t>(i)], to_sink_cut[static_cast<size_t>(i)]);
-    const double cs = to_source_cut[static_cast<size_t>(i)] - m, ct = to_sink_cut[static_cast<size_t>(i)] - m;
+    const double m =
+        std::min(to_source_cut[static_cast<size_t>(i)], to_sink_cut[static_cast<size_t>(i)]);
+    const double cs = to_source_cut[static_cast<size_t>(i)] - m,
+                 ct = to_sink_cut[static_cast<size_t>(i)] - m;
     if (cs > 0) add_pair(s, i, cs, 0.0);
     if (ct > 0) add_pair(i, t, ct, 0.0);
   }
@@ -98,7 +104,8 @@ Eigen::VectorXi expand(const PottsEnergy& e, const Eigen::VectorXi& labels, int 
   auto color = boost::get(boost::vertex_color, g);
   Eigen::VectorXi out = labels;
   for (long i = 0; i < n; ++i)
-    if (boost::get(color, static_cast<size_t>(i)) != boost::black_color) out[i] = alpha;  // sink side
+    if (boost::get(color, static_cast<size_t>(i)) != boost::black_color)
+      out[i] = alpha;  // sink side
   return out;
 }
 

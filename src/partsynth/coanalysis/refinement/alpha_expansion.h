@@ -10,9 +10,9 @@ namespace partsynth {
 
 /// E(l) = Σ_i unary(i, l_i) + Σ_e weight_e · [l_a ≠ l_b] over edges e = (a, b).
 struct PottsEnergy {
-  Eigen::MatrixXd unary;                   ///< #nodes × #labels, finite
-  std::vector<std::array<int, 2>> edges;   ///< node pairs (a ≠ b)
-  std::vector<double> weights;             ///< per edge, >= 0, finite
+  Eigen::MatrixXd unary;                  ///< #nodes × #labels, finite
+  std::vector<std::array<int, 2>> edges;  ///< node pairs (a ≠ b)
+  std::vector<double> weights;            ///< per edge, >= 0, finite
 };
 
 struct AlphaExpansionOptions {

@@ -16,7 +16,7 @@ struct SmoothnessOptions {
   /// 0.95–0.96 for λ = 7–10, 0.94–0.95 at 14; λ = 80 over-smooths whole parts away;
   /// docs/BENCHMARKS.md "Co-analysis").
   double smoothness = 10.0;
-  double convex_factor = 0.2;  ///< convex creases count as this fraction of their angle (η)
+  double convex_factor = 0.2;         ///< convex creases count as this fraction of their angle (η)
   double min_angle_fraction = 0.005;  ///< θ/π is clamped below at this (flat edges stay finite)
 };
 

@@ -45,10 +45,12 @@ LabelFeatureModel fit_label_model(const std::vector<FaceFeatures>& features,
     throw UsageError("refinement: " + std::to_string(m.weights.size()) + " feature weights for " +
                      std::to_string(nc) + " features");
   for (double w : m.weights)
-    if (!(w >= 0) || !std::isfinite(w)) throw UsageError("refinement: feature weights must be finite and >= 0");
+    if (!(w >= 0) || !std::isfinite(w))
+      throw UsageError("refinement: feature weights must be finite and >= 0");
   std::vector<Eigen::MatrixXd> hist(static_cast<size_t>(nc));
   for (int c = 0; c < nc; ++c)
-    hist[static_cast<size_t>(c)] = Eigen::MatrixXd::Zero(num_labels, m.binning.bins[static_cast<size_t>(c)]);
+    hist[static_cast<size_t>(c)] =
+        Eigen::MatrixXd::Zero(num_labels, m.binning.bins[static_cast<size_t>(c)]);
   Eigen::VectorXd label_area = Eigen::VectorXd::Zero(num_labels);
   for (size_t s = 0; s < features.size(); ++s) {
     const int nf = features[s].num_faces();
@@ -72,7 +74,8 @@ LabelFeatureModel fit_label_model(const std::vector<FaceFeatures>& features,
   const double total = label_area.sum();
   m.log_prior.resize(num_labels);
   for (int l = 0; l < num_labels; ++l)
-    m.log_prior[l] = std::log(std::max(total > 0 ? label_area[l] / total : 1.0 / num_labels, options.pseudo_count));
+    m.log_prior[l] = std::log(
+        std::max(total > 0 ? label_area[l] / total : 1.0 / num_labels, options.pseudo_count));
   m.log_p.resize(static_cast<size_t>(nc));
   for (int c = 0; c < nc; ++c) {
     Eigen::MatrixXd& H = hist[static_cast<size_t>(c)];
@@ -80,8 +83,10 @@ LabelFeatureModel fit_label_model(const std::vector<FaceFeatures>& features,
     const double nb = static_cast<double>(H.cols());
     for (int l = 0; l < num_labels; ++l) {
       const double sum = H.row(l).sum();
-      if (sum > 0) H.row(l) /= sum;
-      else H.row(l).setConstant(1.0 / nb);
+      if (sum > 0)
+        H.row(l) /= sum;
+      else
+        H.row(l).setConstant(1.0 / nb);
       if (K.size() > 0 && m.binning.categories[static_cast<size_t>(c)] == 0) {
         const Eigen::RowVectorXd smoothed = H.row(l) * K;
         H.row(l) = smoothed / smoothed.sum();

@@ -48,7 +48,8 @@ std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
   for (int l = 0; l < num_labels; ++l) names.push_back(std::to_string(l));
   LabelDiagnostics diagnostics = diagnose_labels(shapes, labels, names);
   for (int it = 0; it < options.iterations; ++it) {
-    const LabelFeatureModel model = fit_label_model(features, areas, labels, num_labels, options.model);
+    const LabelFeatureModel model =
+        fit_label_model(features, areas, labels, num_labels, options.model);
     const std::vector<std::vector<int>> before = labels;
     std::vector<char> changed(shapes.size(), 0);
     tbb::parallel_for(size_t(0), shapes.size(), [&](size_t s) {
@@ -57,8 +58,7 @@ std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
       PottsEnergy e;
       e.unary = label_costs(model, features[s]);
       const double mean_area = areas[s].sum() / nf;
-      for (int f = 0; f < nf; ++f)
-        e.unary.row(f) *= mean_area > 0 ? areas[s][f] / mean_area : 1.0;
+      for (int f = 0; f < nf; ++f) e.unary.row(f) *= mean_area > 0 ? areas[s][f] / mean_area : 1.0;
       FaceSmoothness smooth =
           face_smoothness(dual_graph(shapes[s].mesh.V, shapes[s].mesh.F), options.smoothness);
       e.edges = std::move(smooth.edges);
@@ -85,7 +85,8 @@ std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
     bool lost = false;
     for (size_t l = 0; l < had.size(); ++l) lost = lost || (had[l] && !has[l]);
     const LabelDiagnostics now = diagnose_labels(shapes, labels, names);
-    const int support = required_support(static_cast<int>(shapes.size()), SupportOptions{}.min_shape_share);
+    const int support =
+        required_support(static_cast<int>(shapes.size()), SupportOptions{}.min_shape_share);
     for (size_t l = 0; l < now.labels.size() && l < diagnostics.labels.size(); ++l) {
       const int was = diagnostics.labels[l].shapes, is = now.labels[l].shapes;
       lost = lost || (was >= support && is < support) || 2 * is < was;

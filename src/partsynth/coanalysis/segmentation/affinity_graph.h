@@ -32,12 +32,12 @@ struct AffinityOptions {
 /// The face graph in compressed rows (symmetric: each edge appears in both rows).
 struct AffinityGraph {
   int n = 0;
-  std::vector<int> offset;  ///< n + 1 row starts into nbr / w
-  std::vector<int> nbr;     ///< neighbour face per entry
-  std::vector<double> w;    ///< affinity per entry (> 0)
-  std::vector<double> len;  ///< shared edge length per entry, over the mean edge length
-  Eigen::VectorXd degree;   ///< row sums of w (0 for isolated faces)
-  Eigen::VectorXd area;     ///< face areas
+  std::vector<int> offset;    ///< n + 1 row starts into nbr / w
+  std::vector<int> nbr;       ///< neighbour face per entry
+  std::vector<double> w;      ///< affinity per entry (> 0)
+  std::vector<double> len;    ///< shared edge length per entry, over the mean edge length
+  Eigen::VectorXd degree;     ///< row sums of w (0 for isolated faces)
+  Eigen::VectorXd area;       ///< face areas
   Eigen::VectorXi component;  ///< connected component of each face in this graph
   int num_components = 0;
 };

@@ -29,6 +29,7 @@ struct AutoSegmentationOptions {
 /// the nearest face of its host. Segments are mapped back to the stored faces (a set-aside face
 /// takes its working face's segment) and numbered 0..m−1. On a clean mesh — nothing welded, set
 /// aside, absorbed or grouped — the result is exactly ncuts's. Reads the geometry only.
-std::unique_ptr<SegmentationAlgorithm> make_auto_segmentation(const AutoSegmentationOptions& options = {});
+std::unique_ptr<SegmentationAlgorithm> make_auto_segmentation(
+    const AutoSegmentationOptions& options = {});
 
 }  // namespace partsynth

@@ -31,7 +31,8 @@ Pieces group_pieces(const PreparedShape& p, int max_pieces) {
       for (int k = 0; k < 3; ++k) vertex_part[static_cast<size_t>(p.mesh.F(f, k))] = p.part[f];
     std::vector<std::map<int, double>> gap(static_cast<size_t>(np));
     for (const GraphEdge& e : p.bridges) {
-      const int a = vertex_part[static_cast<size_t>(e.a)], b = vertex_part[static_cast<size_t>(e.b)];
+      const int a = vertex_part[static_cast<size_t>(e.a)],
+                b = vertex_part[static_cast<size_t>(e.b)];
       if (a < 0 || b < 0 || a == b) continue;
       for (const auto& [x, y] : {std::pair{a, b}, std::pair{b, a}}) {
         auto [it, fresh] = gap[static_cast<size_t>(x)].emplace(y, e.length);
@@ -51,7 +52,7 @@ Pieces group_pieces(const PreparedShape& p, int max_pieces) {
       double best = std::numeric_limits<double>::infinity();
       for (const auto& [u, g] : ns)
         if (g < best || (g == best && into >= 0 &&
-                          part_area[static_cast<size_t>(u)] > part_area[static_cast<size_t>(into)]))
+                         part_area[static_cast<size_t>(u)] > part_area[static_cast<size_t>(into)]))
           best = g, into = u;
       queue.erase({part_area[static_cast<size_t>(into)], into});
       for (const auto& [u, g] : ns) {

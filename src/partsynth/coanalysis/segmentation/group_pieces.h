@@ -11,11 +11,11 @@
 namespace partsynth {
 
 struct Pieces {
-  std::vector<int> piece;     ///< per working face: its piece, 0..count−1
-  std::vector<double> area;   ///< per piece: total face area
-  std::vector<int> faces;     ///< per piece: face count
+  std::vector<int> piece;    ///< per working face: its piece, 0..count−1
+  std::vector<double> area;  ///< per piece: total face area
+  std::vector<int> faces;    ///< per piece: face count
   int count = 0;
-  int grouped = 0;            ///< parts merged into another by proximity (0 when ≤ max_pieces)
+  int grouped = 0;  ///< parts merged into another by proximity (0 when ≤ max_pieces)
 };
 
 /// Pieces of `p` (prepare_shape's result): its parts, then, while more than `max_pieces` remain,

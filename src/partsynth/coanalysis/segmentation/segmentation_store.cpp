@@ -78,16 +78,19 @@ std::vector<int> segment_shape_for_key(const Shape& shape, const SegmentationKey
   if (count > shape.num_faces()) {
     if (note)
       *note = shape.name + ": " + std::to_string(count) + " segments requested, the mesh has " +
-              std::to_string(shape.num_faces()) + " faces; using " + std::to_string(shape.num_faces());
+              std::to_string(shape.num_faces()) + " faces; using " +
+              std::to_string(shape.num_faces());
     count = shape.num_faces();
   }
   return algorithm.segment(shape, count);
 }
 
-bool has_segmentation(const Database& db, const Database::ShapeRow& row, const SegmentationKey& key) {
+bool has_segmentation(const Database& db, const Database::ShapeRow& row,
+                      const SegmentationKey& key) {
   const auto algorithm = make_segmentation_algorithm(key.method);
-  return db.get_result(k_segmentation_stage, row.name, settings_hash(key, *algorithm),
-                       input_hash(db, row, key, *algorithm))
+  return db
+      .get_result(k_segmentation_stage, row.name, settings_hash(key, *algorithm),
+                  input_hash(db, row, key, *algorithm))
       .has_value();
 }
 
@@ -100,8 +103,9 @@ void store_segmentation(Database& db, const Database::ShapeRow& row, const Segme
                          std::to_string(row.num_faces) + " faces");
   for (size_t f = 0; f < segments.size(); ++f)
     if (segments[f] < 0)
-      throw InputError(row.name, "segmentation", "face " + std::to_string(f) + ": segment id " +
-                                                     std::to_string(segments[f]) + " < 0");
+      throw InputError(
+          row.name, "segmentation",
+          "face " + std::to_string(f) + ": segment id " + std::to_string(segments[f]) + " < 0");
   db.put_result(k_segmentation_stage, row.name, settings_hash(key, *algorithm),
                 input_hash(db, row, key, *algorithm), encode(segments));
 }
@@ -139,8 +143,8 @@ SegmentDatabaseReport segment_database(Database& db, const SegmentationKey& key,
     if (!todo.empty()) {
       db.transaction([&] {
         for (size_t t = 0; t < todo.size(); ++t)
-          db.put_result(k_segmentation_stage, rows[todo[t]].name, shash,
-                        inputs[todo[t] - start], encode(result[t]));
+          db.put_result(k_segmentation_stage, rows[todo[t]].name, shash, inputs[todo[t] - start],
+                        encode(result[t]));
       });
       report.computed += static_cast<int>(todo.size());
     }
@@ -149,8 +153,7 @@ SegmentDatabaseReport segment_database(Database& db, const SegmentationKey& key,
   return report;
 }
 
-std::optional<std::vector<int>> load_segmentation(const Database& db,
-                                                  const Database::ShapeRow& row,
+std::optional<std::vector<int>> load_segmentation(const Database& db, const Database::ShapeRow& row,
                                                   const SegmentationKey& key) {
   const auto algorithm = make_segmentation_algorithm(key.method);
   const auto blob = db.get_result(k_segmentation_stage, row.name, settings_hash(key, *algorithm),
@@ -173,8 +176,7 @@ std::optional<SegmentationKey> current_segmentation(const Database& db) {
 std::vector<std::vector<int>> load_segmentations(const Database& db,
                                                  const std::optional<SegmentationKey>& key) {
   const auto k = key ? key : current_segmentation(db);
-  if (!k)
-    throw UsageError(db.path().string() + ": not segmented yet (run `partsynth segment`)");
+  if (!k) throw UsageError(db.path().string() + ": not segmented yet (run `partsynth segment`)");
   std::vector<std::vector<int>> out;
   for (const auto& row : db.list_shapes()) {
     auto seg = load_segmentation(db, row, *k);

@@ -24,7 +24,7 @@ inline constexpr const char* k_segmentation_meta = "segmentation";
 /// Which segmentation: algorithm name and requested count (0 = "auto").
 struct SegmentationKey {
   std::string method = "ncuts";
-  int n_segments = 8;  ///< 0: auto (segments_for_auto)
+  int n_segments = 8;        ///< 0: auto (segments_for_auto)
   std::string text() const;  ///< "ncuts:8", "ncuts:auto"
   /// Parse "METHOD:N" / "METHOD:auto". @throws UsageError.
   static SegmentationKey parse(const std::string& text);
@@ -35,8 +35,8 @@ struct SegmentationKey {
 int segments_for_auto(const Shape& shape);
 
 struct SegmentDatabaseReport {
-  int computed = 0;  ///< shapes segmented now
-  int reused = 0;    ///< shapes whose stored segmentation was still valid
+  int computed = 0;                ///< shapes segmented now
+  int reused = 0;                  ///< shapes whose stored segmentation was still valid
   std::vector<std::string> notes;  ///< "shape: …" e.g. a count reduced to the face count
 };
 
@@ -55,7 +55,8 @@ std::vector<int> segment_shape_for_key(const Shape& shape, const SegmentationKey
                                        std::string* note = nullptr);
 
 /// True when `row` has a stored segmentation for `key` that is still valid.
-bool has_segmentation(const Database& db, const Database::ShapeRow& row, const SegmentationKey& key);
+bool has_segmentation(const Database& db, const Database::ShapeRow& row,
+                      const SegmentationKey& key);
 
 /// Store one shape's segmentation for `key`, computed elsewhere (segment_shape_for_key on a Dask
 /// worker, docs/SCALE.md). @throws InputError naming the shape unless it has one id >= 0 per
@@ -64,8 +65,7 @@ void store_segmentation(Database& db, const Database::ShapeRow& row, const Segme
                         const std::vector<int>& segments);
 
 /// The stored segmentation of one shape row for `key`, or nullopt when missing or stale.
-std::optional<std::vector<int>> load_segmentation(const Database& db,
-                                                  const Database::ShapeRow& row,
+std::optional<std::vector<int>> load_segmentation(const Database& db, const Database::ShapeRow& row,
                                                   const SegmentationKey& key);
 
 /// The current segmentation key of db (meta "segmentation"), or nullopt when never segmented.

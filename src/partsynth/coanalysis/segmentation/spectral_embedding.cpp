@@ -5,10 +5,10 @@
 #include <limits>
 #include <numeric>
 
+#include <Spectra/SymEigsShiftSolver.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
-#include <Spectra/SymEigsShiftSolver.h>
 
 #include "partsynth/core/error.h"
 
@@ -75,11 +75,12 @@ SpMat induced_laplacian(const AffinityGraph& g, const std::vector<int>& faces,
 
 }  // namespace
 
-Eigen::MatrixXd smallest_eigenvectors(const AffinityGraph& g, const std::vector<int>& faces,
-                                      int k, Eigen::VectorXd* eigenvalues) {
+Eigen::MatrixXd smallest_eigenvectors(const AffinityGraph& g, const std::vector<int>& faces, int k,
+                                      Eigen::VectorXd* eigenvalues) {
   const int m = static_cast<int>(faces.size());
-  if (k < 1 || k > m) throw UsageError("smallest_eigenvectors: k must be in [1, " +
-                                       std::to_string(m) + "], got " + std::to_string(k));
+  if (k < 1 || k > m)
+    throw UsageError("smallest_eigenvectors: k must be in [1, " + std::to_string(m) + "], got " +
+                     std::to_string(k));
   Eigen::VectorXd degree;
   const SpMat L = induced_laplacian(g, faces, degree);
   if (m <= 300 || k * 3 >= m) {

@@ -18,14 +18,14 @@ namespace partsynth {
 /// converge, the current Ritz vectors are returned (finite, possibly less accurate).
 /// Precondition: 1 <= k <= |faces|. Faces with zero degree get rows of zeros in W (their L_sym
 /// row is the identity row).
-Eigen::MatrixXd smallest_eigenvectors(const AffinityGraph& g, const std::vector<int>& faces,
-                                      int k, Eigen::VectorXd* eigenvalues = nullptr);
+Eigen::MatrixXd smallest_eigenvectors(const AffinityGraph& g, const std::vector<int>& faces, int k,
+                                      Eigen::VectorXd* eigenvalues = nullptr);
 
 /// A 2-way split of a face set.
 struct Bisection {
-  bool ok = false;          ///< false when the set cannot be split (fewer than 2 faces)
-  std::vector<char> side;   ///< per entry of `faces`: 0 or 1, both used when ok
-  double ncut = 0;          ///< Ncut(A, B) within the induced subgraph (eq. 2.26, k = 2)
+  bool ok = false;         ///< false when the set cannot be split (fewer than 2 faces)
+  std::vector<char> side;  ///< per entry of `faces`: 0 or 1, both used when ok
+  double ncut = 0;         ///< Ncut(A, B) within the induced subgraph (eq. 2.26, k = 2)
 };
 
 /// Split `faces` in two along the Fiedler vector v = D^-1/2 u₂ of L_sym: faces sorted by v, the

@@ -9,8 +9,7 @@ namespace partsynth {
 
 double part_gap(const PartLayout& L, int a, int b) {
   const size_t ia = static_cast<size_t>(a), ib = static_cast<size_t>(b);
-  if (trees_intersect(L.trees[ia], L.trees[ib], L.mesh.V, L.mesh.F, L.mesh.V, L.mesh.F))
-    return 0.0;
+  if (trees_intersect(L.trees[ia], L.trees[ib], L.mesh.V, L.mesh.F, L.mesh.V, L.mesh.F)) return 0.0;
   const double inf = std::numeric_limits<double>::infinity();
   const Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   const double ab = surface_gap(L.mesh, L.part_vertices(a), L.part_faces[ib], origin, inf);

@@ -24,7 +24,8 @@ std::pair<double, int> nearest(const SampledShape& x, const std::vector<SampledS
 
 }  // namespace
 
-CheckResult check_sources(const SessionShape& shape, const CollectionContext& ctx, int min_sources) {
+CheckResult check_sources(const SessionShape& shape, const CollectionContext& ctx,
+                          int min_sources) {
   CheckResult c = start_check("sources", min_sources, false);
   std::set<int> sources;
   for (int p = 0; p < shape.num_parts(); ++p)
@@ -54,11 +55,12 @@ CheckResult nearest_check(const char* name, const SampledShape& candidate,
 
 }  // namespace
 
-CheckResult check_novelty(const SampledShape& candidate, const std::vector<SampledShape>& collection,
-                          const CollectionContext& ctx, double min_distance,
-                          const std::vector<int>& likely) {
-  return nearest_check("novelty", candidate, collection, min_distance,
-                       [&](size_t i) { return ctx.shapes[i].name; }, likely);
+CheckResult check_novelty(const SampledShape& candidate,
+                          const std::vector<SampledShape>& collection, const CollectionContext& ctx,
+                          double min_distance, const std::vector<int>& likely) {
+  return nearest_check(
+      "novelty", candidate, collection, min_distance, [&](size_t i) { return ctx.shapes[i].name; },
+      likely);
 }
 
 CheckResult check_diversity(const SampledShape& candidate, const std::vector<SampledShape>& kept,

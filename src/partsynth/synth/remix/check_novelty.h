@@ -19,9 +19,9 @@ CheckResult check_sources(const SessionShape& shape, const CollectionContext& ct
 /// passes when >= min_distance. detail: {"nearest": name}. `collection` is indexed like ctx.shapes;
 /// the `likely` nearest (e.g. the candidate's source shapes) are compared first, which only makes
 /// the search faster (ties go to the lowest index).
-CheckResult check_novelty(const SampledShape& candidate, const std::vector<SampledShape>& collection,
-                          const CollectionContext& ctx, double min_distance,
-                          const std::vector<int>& likely = {});
+CheckResult check_novelty(const SampledShape& candidate,
+                          const std::vector<SampledShape>& collection, const CollectionContext& ctx,
+                          double min_distance, const std::vector<int>& likely = {});
 
 /// "diversity": value = the smallest shape_distance from `candidate` to the shapes kept so far
 /// (+inf before the first); passes when >= min_distance. detail: {"nearest": kept name}.

@@ -19,9 +19,11 @@ void decide(CheckResult& c) {
 }
 
 nlohmann::json check_to_json(const CheckResult& c) {
-  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
-  return {{"value", num(c.value)},     {"threshold", c.threshold}, {"rule", c.at_most ? "<=" : ">="},
-          {"applies", c.applies},      {"pass", c.pass},           {"detail", c.detail}};
+  auto num = [](double x) {
+    return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+  };
+  return {{"value", num(c.value)}, {"threshold", c.threshold}, {"rule", c.at_most ? "<=" : ">="},
+          {"applies", c.applies},  {"pass", c.pass},           {"detail", c.detail}};
 }
 
 }  // namespace partsynth

@@ -13,7 +13,8 @@ struct CheckResult {
   bool at_most = true;     ///< pass when value <= threshold (false: when value >= threshold)
   bool applies = true;     ///< false: not checked for this collection (the check then passes)
   bool pass = true;
-  nlohmann::json detail = nlohmann::json::object();  ///< per edge / pair values, the nearest shape …
+  nlohmann::json detail =
+      nlohmann::json::object();  ///< per edge / pair values, the nearest shape …
 };
 
 /// A check named `name` against `threshold` (value <= threshold when at_most, else >=), value 0,

@@ -104,10 +104,11 @@ CheckResult check_standing(const Mesh& mesh, const Eigen::Vector3d& up, double g
   c.applies = applies;
   const Standing s = standing(mesh, up, ground_tolerance);
   c.value = s.margin;
-  c.detail = {{"center_of_mass", {s.center_of_mass.x(), s.center_of_mass.y(), s.center_of_mass.z()}},
-              {"ground_vertices", s.ground_vertices},
-              {"hull_vertices", s.hull_vertices},
-              {"density", "surface"}};
+  c.detail = {
+      {"center_of_mass", {s.center_of_mass.x(), s.center_of_mass.y(), s.center_of_mass.z()}},
+      {"ground_vertices", s.ground_vertices},
+      {"hull_vertices", s.hull_vertices},
+      {"density", "surface"}};
   decide(c);
   return c;
 }

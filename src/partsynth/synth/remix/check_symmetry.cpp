@@ -17,13 +17,15 @@ CheckResult check_symmetry(const PartLayout& L, const GraphOptions& options, int
     n.faces = L.part_faces[static_cast<size_t>(p)];
     const std::vector<int> verts = L.part_vertices(p);
     Eigen::MatrixXd pts(static_cast<Eigen::Index>(verts.size()), 3);
-    for (size_t i = 0; i < verts.size(); ++i) pts.row(static_cast<Eigen::Index>(i)) = L.mesh.V.row(verts[i]);
+    for (size_t i = 0; i < verts.size(); ++i)
+      pts.row(static_cast<Eigen::Index>(i)) = L.mesh.V.row(verts[i]);
     if (!verts.empty()) n.obb = obb_from_points(pts);
   }
   std::vector<int> group(parts.size());
   std::iota(group.begin(), group.end(), 0);
   auto find = [&](int x) {
-    while (group[static_cast<size_t>(x)] != x) x = group[static_cast<size_t>(x)] = group[static_cast<size_t>(group[static_cast<size_t>(x)])];
+    while (group[static_cast<size_t>(x)] != x)
+      x = group[static_cast<size_t>(x)] = group[static_cast<size_t>(group[static_cast<size_t>(x)])];
     return x;
   };
   if (!L.symmetry.empty())

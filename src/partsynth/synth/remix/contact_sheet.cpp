@@ -11,11 +11,20 @@ std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -37,15 +46,19 @@ std::string contact_sheet_html(const nlohmann::json& doc) {
     for (std::string_view p : parts) h.append(p);
   };
   const nlohmann::json& st = doc["stats"];
-  add({"<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
+  add(
+      {"<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n"
        "<title>partsynth remix</title>\n<style>body{font:13px sans-serif;margin:16px;color:#222}"
        ".grid{display:grid;grid-template-columns:repeat(auto-fill,minmax(220px,1fr));gap:12px}"
-       ".card{border:1px solid #ccc;border-radius:6px;padding:8px}.card img{width:160px;height:160px;"
+       ".card{border:1px solid #ccc;border-radius:6px;padding:8px}.card "
+       "img{width:160px;height:160px;"
        "display:block;margin:auto}table{border-collapse:collapse;width:100%;font-size:11px}"
-       "td{padding:1px 4px}.fail{color:#b00}.na{color:#888}h1{font-size:18px}</style></head><body>\n"});
+       "td{padding:1px "
+       "4px}.fail{color:#b00}.na{color:#888}h1{font-size:18px}</style></head><body>\n"});
   add({"<h1>partsynth remix of ", escape(doc["database"].get<std::string>()), "</h1>\n<p>seed ",
-       std::to_string(doc["seed"].get<std::uint64_t>()), ": ", std::to_string(st["kept"].get<int>()),
-       " shapes kept of ", std::to_string(st["candidates"].get<int>()), " candidates (",
+       std::to_string(doc["seed"].get<std::uint64_t>()), ": ",
+       std::to_string(st["kept"].get<int>()), " shapes kept of ",
+       std::to_string(st["candidates"].get<int>()), " candidates (",
        std::to_string(st["built"].get<int>()),
        " built). Share of built candidates passing each check:"});
   for (auto it = st["share_of_built"].begin(); it != st["share_of_built"].end(); ++it)

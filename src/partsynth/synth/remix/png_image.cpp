@@ -46,7 +46,8 @@ std::string encode_png(const RgbImage& img) {
   const size_t row = static_cast<size_t>(img.width) * 3;
   for (int y = 0; y < img.height; ++y) {
     raw.push_back('\0');
-    raw.append(reinterpret_cast<const char*>(img.pixels.data()) + static_cast<size_t>(y) * row, row);
+    raw.append(reinterpret_cast<const char*>(img.pixels.data()) + static_cast<size_t>(y) * row,
+               row);
   }
   std::string z = "\x78\x01";  // zlib header: deflate, 32 K window, no preset dictionary
   for (size_t at = 0; at < raw.size() || at == 0; at += 65535) {

@@ -53,9 +53,9 @@ Evaluated evaluate(const std::shared_ptr<const CollectionContext>& ctx, const Re
 }  // namespace
 
 const std::vector<std::string>& remix_check_names() {
-  static const std::vector<std::string> names{"contacts", "interpenetration", "standing",
-                                              "relations", "symmetry", "sources",
-                                              "novelty", "diversity"};
+  static const std::vector<std::string> names{"contacts",  "interpenetration", "standing",
+                                              "relations", "symmetry",         "sources",
+                                              "novelty",   "diversity"};
   return names;
 }
 
@@ -79,14 +79,16 @@ RemixResult run_remix(const std::shared_ptr<const CollectionContext>& ctx, const
     const Mesh& m = ctx->shapes[static_cast<size_t>(i)].mesh;
     collection[static_cast<size_t>(i)] = sample_shape(m, o.samples);
     stands[static_cast<size_t>(i)] =
-        standing(m, ctx->features.up, o.thresholds.ground_tolerance).margin >= o.thresholds.stand_margin;
+        standing(m, ctx->features.up, o.thresholds.ground_tolerance).margin >=
+        o.thresholds.stand_margin;
   });
   st.collection_standing =
       ctx->num_shapes() > 0
           ? static_cast<double>(std::count(stands.begin(), stands.end(), 1)) / ctx->num_shapes()
           : 0.0;
-  st.standing_applies = o.thresholds.standing == StandingRule::on ||
-                        (o.thresholds.standing == StandingRule::automatic && st.collection_standing >= 0.9);
+  st.standing_applies =
+      o.thresholds.standing == StandingRule::on ||
+      (o.thresholds.standing == StandingRule::automatic && st.collection_standing >= 0.9);
 
   std::vector<SampledShape> kept_samples;
   std::vector<std::string> kept_names;
@@ -106,7 +108,8 @@ RemixResult run_remix(const std::shared_ptr<const CollectionContext>& ctx, const
         continue;
       }
       ++st.built;
-      ev.checks.push_back(check_diversity(ev.samples, kept_samples, kept_names, o.thresholds.diversity));
+      ev.checks.push_back(
+          check_diversity(ev.samples, kept_samples, kept_names, o.thresholds.diversity));
       bool all = true;
       for (size_t c = 0; c < ev.checks.size(); ++c) {
         st.passed[c] += ev.checks[c].pass ? 1 : 0;

@@ -1,6 +1,7 @@
 #pragma once
 /// Remix: many new shapes from a collection in one call (thesis §4.4–4.5 automated), each kept only
-/// when it passes every plausibility check. docs/REMIX.md describes the checks and how to tune them.
+/// when it passes every plausibility check. docs/REMIX.md describes the checks and how to tune
+/// them.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -22,24 +23,24 @@ enum class StandingRule {
 
 /// The thresholds of the checks (all lengths relative to the shape's bounding-box diagonal).
 struct RemixThresholds {
-  double contact_gap = 0.01;       ///< "contacts": largest gap of an adjacent pair, at most
-  double penetration = 0.0;        ///< "interpenetration": crossing length of non-adjacent parts, at most
-  double stand_margin = 0.0;       ///< "standing": centre of mass inside the ground hull by at least
-  double ground_tolerance = 0.005; ///< vertices this close to the lowest one touch the ground
+  double contact_gap = 0.01;  ///< "contacts": largest gap of an adjacent pair, at most
+  double penetration = 0.0;  ///< "interpenetration": crossing length of non-adjacent parts, at most
+  double stand_margin = 0.0;  ///< "standing": centre of mass inside the ground hull by at least
+  double ground_tolerance = 0.005;  ///< vertices this close to the lowest one touch the ground
   StandingRule standing = StandingRule::automatic;
-  double mahalanobis = 3.0;        ///< "relations": largest Mahalanobis distance of an edge, at most
-  int symmetry_lost = 0;           ///< "symmetry": symmetric pairs no longer symmetric, at most
-  int min_sources = 2;             ///< "sources": distinct source shapes, at least
-  double novelty = 0.01;           ///< "novelty": shape distance to every collection shape, at least
-  double diversity = 0.01;         ///< "diversity": shape distance to every kept shape, at least
+  double mahalanobis = 3.0;  ///< "relations": largest Mahalanobis distance of an edge, at most
+  int symmetry_lost = 0;     ///< "symmetry": symmetric pairs no longer symmetric, at most
+  int min_sources = 2;       ///< "sources": distinct source shapes, at least
+  double novelty = 0.01;     ///< "novelty": shape distance to every collection shape, at least
+  double diversity = 0.01;   ///< "diversity": shape distance to every kept shape, at least
 };
 
 struct RemixOptions {
-  int count = 10;           ///< shapes to keep
+  int count = 10;  ///< shapes to keep
   std::uint64_t seed = 1;
-  int max_candidates = 0;   ///< candidates to try at most (0: 50 × count)
-  int samples = 256;        ///< surface samples per shape for the shape distance
-  int batch = 16;           ///< candidates built and checked in parallel at a time
+  int max_candidates = 0;  ///< candidates to try at most (0: 50 × count)
+  int samples = 256;       ///< surface samples per shape for the shape distance
+  int batch = 16;          ///< candidates built and checked in parallel at a time
   CandidatePlan plan;
   RemixThresholds thresholds;
 };
@@ -56,13 +57,13 @@ struct RemixShape {
 
 /// What happened over all candidates considered.
 struct RemixStats {
-  int candidates = 0;  ///< considered, in order, until enough were kept
-  int built = 0;       ///< of which every step succeeded
+  int candidates = 0;       ///< considered, in order, until enough were kept
+  int built = 0;            ///< of which every step succeeded
   std::vector<int> passed;  ///< per check (remix_check_names order): built candidates passing it
   int kept = 0;
   bool standing_applies = true;
-  double collection_standing = 0.0;  ///< share of the collection's shapes that stand
-  std::vector<std::string> failures; ///< the first few build failures, for the report
+  double collection_standing = 0.0;   ///< share of the collection's shapes that stand
+  std::vector<std::string> failures;  ///< the first few build failures, for the report
 };
 
 struct RemixResult {

@@ -24,7 +24,8 @@ std::vector<Choice> choices(const SessionShape& shape, const CollectionContext& 
                             const CandidatePlan& plan, const std::vector<int>& used) {
   const ShapeGraph& g = shape.graph;
   std::vector<int> degree(static_cast<size_t>(shape.num_parts()), 0);
-  for (const AdjacencyEdge& e : g.adjacency) ++degree[static_cast<size_t>(e.p)], ++degree[static_cast<size_t>(e.q)];
+  for (const AdjacencyEdge& e : g.adjacency)
+    ++degree[static_cast<size_t>(e.p)], ++degree[static_cast<size_t>(e.q)];
   std::vector<Choice> out;
   for (int e = 0; e < shape.num_edges(); ++e) {
     const int r = shape.edge_relation[static_cast<size_t>(e)];
@@ -33,7 +34,8 @@ std::vector<Choice> choices(const SessionShape& shape, const CollectionContext& 
     if (std::any_of(out.begin(), out.end(), [&](const Choice& c) { return c.relation == r; }))
       continue;  // one choice per relation: its lowest edge
     const AdjacencyEdge& a = g.adjacency[static_cast<size_t>(e)];
-    const int lp = g.parts[static_cast<size_t>(a.p)].label, lq = g.parts[static_cast<size_t>(a.q)].label;
+    const int lp = g.parts[static_cast<size_t>(a.p)].label,
+              lq = g.parts[static_cast<size_t>(a.q)].label;
     Choice c;
     c.relation = r;
     if (!plan.relations.empty()) {
@@ -55,7 +57,8 @@ std::vector<Choice> choices(const SessionShape& shape, const CollectionContext& 
 /// True when `g` has an adjacency edge between a part labeled a and a part labeled b.
 bool has_edge_between(const ShapeGraph& g, int a, int b) {
   for (const AdjacencyEdge& e : g.adjacency) {
-    const int la = g.parts[static_cast<size_t>(e.p)].label, lb = g.parts[static_cast<size_t>(e.q)].label;
+    const int la = g.parts[static_cast<size_t>(e.p)].label,
+              lb = g.parts[static_cast<size_t>(e.q)].label;
     if ((la == a && lb == b) || (la == b && lb == a)) return true;
   }
   return false;
@@ -80,9 +83,9 @@ Candidate build_candidate(const std::shared_ptr<const CollectionContext>& ctx,
   try {
     const int n = ctx->num_shapes();
     if (n < 2) throw UsageError("a remix needs at least two shapes");
-    const int base = plan.from.empty()
-                         ? rng.integer(0, n - 1)
-                         : plan.from[static_cast<size_t>(rng.integer(0, static_cast<int>(plan.from.size()) - 1))];
+    const int base = plan.from.empty() ? rng.integer(0, n - 1)
+                                       : plan.from[static_cast<size_t>(rng.integer(
+                                             0, static_cast<int>(plan.from.size()) - 1))];
     run({{"op", "select_shape"}, {"shape", ctx->shapes[static_cast<size_t>(base)].name}});
     const int changes = rng.integer(1, std::max(1, plan.max_relations));
     std::vector<int> used;
@@ -92,13 +95,15 @@ Candidate build_candidate(const std::shared_ptr<const CollectionContext>& ctx,
         if (j == 0) throw UsageError("the shape has no relation to change");
         break;
       }
-      const Choice c = options[static_cast<size_t>(rng.integer(0, static_cast<int>(options.size()) - 1))];
+      const Choice c =
+          options[static_cast<size_t>(rng.integer(0, static_cast<int>(options.size()) - 1))];
       used.push_back(c.relation);
       cand.relations.push_back(ctx->relation_name(c.relation));
       run({{"op", "select_edge"}, {"edge", {c.moving, c.staying}}});
       const Eigen::VectorXd y =
           draw_target(ctx->analysis.relations[static_cast<size_t>(c.relation)], rng, plan.bins);
-      run({{"op", "set_parameters"}, {"values", std::vector<double>(y.data(), y.data() + y.size())}});
+      run({{"op", "set_parameters"},
+           {"values", std::vector<double>(y.data(), y.data() + y.size())}});
       run({{"op", "best_fit"},
            {"all_relations", true},
            {"omega", plan.omega},
@@ -112,9 +117,11 @@ Candidate build_candidate(const std::shared_ptr<const CollectionContext>& ctx,
         if (has_edge_between(ctx->analysis.graphs[static_cast<size_t>(f.shape)], lm, ls))
           donors.push_back(f.shape);
       if (donors.empty())
-        throw UsageError("no best fit has a part labeled " + ctx->labels.names[static_cast<size_t>(lm)] +
-                         " next to one labeled " + ctx->labels.names[static_cast<size_t>(ls)]);
-      const int donor = donors[static_cast<size_t>(rng.integer(0, static_cast<int>(donors.size()) - 1))];
+        throw UsageError("no best fit has a part labeled " +
+                         ctx->labels.names[static_cast<size_t>(lm)] + " next to one labeled " +
+                         ctx->labels.names[static_cast<size_t>(ls)]);
+      const int donor =
+          donors[static_cast<size_t>(rng.integer(0, static_cast<int>(donors.size()) - 1))];
       run({{"op", "exchange"},
            {"shape", ctx->shapes[static_cast<size_t>(donor)].name},
            {"scale", plan.scale}});

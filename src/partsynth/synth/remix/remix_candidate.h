@@ -27,23 +27,23 @@ struct RemixRelation {
 
 /// How candidates are built.
 struct CandidatePlan {
-  std::vector<int> from;                  ///< shapes to start from (empty: any collection shape)
+  std::vector<int> from;  ///< shapes to start from (empty: any collection shape)
   /// Relations to change (empty: every explorable relation, the part with fewer adjacency edges
   /// moving — a chair's legs and back rather than its seat).
   std::vector<RemixRelation> relations;
-  int max_relations = 2;    ///< each candidate changes 1..max_relations distinct relations
-  int k = 5;                ///< best fits looked up per change; the donor is one of them
-  double omega = 0.2;       ///< ω of eq. 4.12
-  int bins = 20;            ///< histogram bins of the density the targets are drawn from
+  int max_relations = 2;       ///< each candidate changes 1..max_relations distinct relations
+  int k = 5;                   ///< best fits looked up per change; the donor is one of them
+  double omega = 0.2;          ///< ω of eq. 4.12
+  int bins = 20;               ///< histogram bins of the density the targets are drawn from
   std::string scale = "auto";  ///< the exchange's scale rule (docs/SCRIPT.md)
 };
 
 /// One built candidate.
 struct Candidate {
-  int index = -1;                      ///< its number in the remix (the random stream's id)
+  int index = -1;  ///< its number in the remix (the random stream's id)
   nlohmann::json steps = nlohmann::json::array();  ///< the script steps, as run
-  std::optional<SessionShape> shape;   ///< the result (none when a step failed)
-  std::string failure;                 ///< why building stopped (a step's error)
+  std::optional<SessionShape> shape;               ///< the result (none when a step failed)
+  std::string failure;                             ///< why building stopped (a step's error)
   std::vector<std::string> relations;  ///< the relations changed, in order ("back-seat")
   std::vector<std::string> notices;    ///< the steps' notices
 };

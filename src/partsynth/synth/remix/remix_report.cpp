@@ -77,8 +77,8 @@ std::vector<Color> face_colors(const SessionShape& shape, const CollectionContex
 }  // namespace
 
 json remix_script(const RemixShape& s) {
-  return {{"comment", "partsynth remix: " + s.name + " (candidate " +
-                          std::to_string(s.candidate.index) + ")"},
+  return {{"comment",
+           "partsynth remix: " + s.name + " (candidate " + std::to_string(s.candidate.index) + ")"},
           {"steps", s.candidate.steps}};
 }
 
@@ -95,7 +95,8 @@ json remix_to_json(const RemixResult& result, const CollectionContext& ctx, cons
       const std::string src = po.shape >= 0 ? ctx.shapes[static_cast<size_t>(po.shape)].name : "";
       if (!src.empty()) sources.insert(src);
       parts.push_back({{"part", p},
-                       {"label", label >= 0 ? json(ctx.labels.names[static_cast<size_t>(label)]) : json(nullptr)},
+                       {"label", label >= 0 ? json(ctx.labels.names[static_cast<size_t>(label)])
+                                            : json(nullptr)},
                        {"source", src},
                        {"source_part", po.part},
                        {"exchanged", po.exchanged}});

@@ -22,7 +22,8 @@ Eigen::MatrixXd surface_samples(const Mesh& mesh, int count) {
   for (int i = 0; i < count; ++i) {
     const double t = (i + 0.5) / count * total;
     const auto it = std::lower_bound(cumulative.begin(), cumulative.end(), t);
-    const int f = static_cast<int>(std::min<std::ptrdiff_t>(it - cumulative.begin(), mesh.num_faces() - 1));
+    const int f =
+        static_cast<int>(std::min<std::ptrdiff_t>(it - cumulative.begin(), mesh.num_faces() - 1));
     double u = std::fmod(0.5 + a1 * i, 1.0), v = std::fmod(0.5 + a2 * i, 1.0);
     if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
     const Eigen::Vector3d A = mesh.V.row(mesh.F(f, 0)), B = mesh.V.row(mesh.F(f, 1)),

@@ -18,7 +18,8 @@ RgbImage render_thumbnail(const Mesh& mesh, const std::vector<Color>& colors,
   const Eigen::Vector3d side = up.unitOrthogonal(), front = side.cross(up);
   const double az = o.azimuth_degrees * M_PI / 180, el = o.elevation_degrees * M_PI / 180;
   const Eigen::Vector3d eye_dir =
-      (std::cos(el) * (std::cos(az) * front + std::sin(az) * side) + std::sin(el) * up).normalized();
+      (std::cos(el) * (std::cos(az) * front + std::sin(az) * side) + std::sin(el) * up)
+          .normalized();
   const Eigen::Vector3d right = up.cross(eye_dir).normalized();
   const Eigen::Vector3d cam_up = eye_dir.cross(right);
   Eigen::MatrixXd P(mesh.num_vertices(), 3);  // (x right, y up, depth toward the eye)
@@ -26,7 +27,8 @@ RgbImage render_thumbnail(const Mesh& mesh, const std::vector<Color>& colors,
     const Eigen::Vector3d x = mesh.V.row(v).transpose();
     P.row(v) << x.dot(right), x.dot(cam_up), x.dot(eye_dir);
   }
-  Eigen::Vector2d lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+  Eigen::Vector2d lo(std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::infinity());
   Eigen::Vector2d hi = -lo;
   for (int f = 0; f < mesh.num_faces(); ++f)
     for (int k = 0; k < 3; ++k) {
@@ -38,8 +40,8 @@ RgbImage render_thumbnail(const Mesh& mesh, const std::vector<Color>& colors,
   const double scale = 0.9 * W / extent;
   const Eigen::Vector2d mid = (lo + hi) / 2;
   auto to_px = [&](int v) {
-    return Eigen::Vector3d((P(v, 0) - mid.x()) * scale + W / 2.0, W / 2.0 - (P(v, 1) - mid.y()) * scale,
-                           P(v, 2));
+    return Eigen::Vector3d((P(v, 0) - mid.x()) * scale + W / 2.0,
+                           W / 2.0 - (P(v, 1) - mid.y()) * scale, P(v, 2));
   };
   std::vector<double> depth(static_cast<size_t>(W) * W, -std::numeric_limits<double>::infinity());
   std::vector<float> rgb(static_cast<size_t>(W) * W * 3, 1.0f);

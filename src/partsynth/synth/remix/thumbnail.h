@@ -12,8 +12,8 @@
 namespace partsynth {
 
 struct ThumbnailOptions {
-  int size = 160;                                       ///< width and height in pixels
-  Eigen::Vector3d up = Eigen::Vector3d::UnitY();        ///< drawn pointing up
+  int size = 160;                                            ///< width and height in pixels
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();             ///< drawn pointing up
   double azimuth_degrees = 215.0, elevation_degrees = 20.0;  ///< view direction about `up`
 };
 
