@@ -95,6 +95,9 @@ std::vector<std::vector<int>> segment_shapes(const std::vector<Shape>& shapes,
     } catch (const UsageError&) {
       const std::lock_guard lock(m);
       if (!first) first = std::current_exception();
+    } catch (const PreconditionError&) {
+      const std::lock_guard lock(m);
+      if (!first) first = std::current_exception();
     } catch (const std::exception& e) {
       const std::lock_guard lock(m);
       if (!first)
@@ -129,7 +132,7 @@ CoanalysisResult cluster_and_refine(const std::vector<Shape>& shapes,
   r.num_labels = densify(r.clusters);
   r.labels = r.clusters;
   if (options.refines()) {
-    if (r.features.empty()) throw UsageError("refinement: features are required");
+    if (r.features.empty()) throw PreconditionError("refinement: features are required");
     r.labels = refine_labels(shapes, r.features, r.clusters, r.num_labels,
                              refinement_options(r.features.front(), options), progress);
     r.num_labels = densify(r.labels);

@@ -97,7 +97,8 @@ std::vector<std::vector<int>> segment_shapes(const std::vector<Shape>& shapes,
 /// Clustering → refinement (when options.refine) on precomputed features and segments
 /// (features may be empty when the clustering needs none and refine is off). Labels are
 /// renumbered densely 0..k-1 in order of first appearance.
-/// @throws UsageError for bad options or inputs (see the clustering and refinement functions).
+/// @throws UsageError for bad user options, PreconditionError for inconsistent inputs (see the
+///         clustering and refinement functions).
 CoanalysisResult cluster_and_refine(const std::vector<Shape>& shapes,
                                     std::vector<FaceFeatures> features,
                                     std::vector<std::vector<int>> segments,

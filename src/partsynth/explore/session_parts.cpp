@@ -158,7 +158,7 @@ int add_edge(SessionShape& shape, const CollectionContext& ctx, int a, int b, Co
              AdjacencyKind kind) {
   const PartNode& A = shape.graph.parts.at(static_cast<size_t>(a));
   const PartNode& B = shape.graph.parts.at(static_cast<size_t>(b));
-  if (A.label == B.label) throw UsageError("adjacency edges join parts of different labels");
+  if (A.label == B.label) throw PreconditionError("adjacency edges join parts of different labels");
   AdjacencyEdge edge;
   edge.p = A.label < B.label ? a : b;
   edge.q = A.label < B.label ? b : a;

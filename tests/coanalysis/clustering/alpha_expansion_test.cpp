@@ -100,12 +100,12 @@ TEST(AlphaExpansion, RejectsBadInput) {
   e.unary = Eigen::MatrixXd::Zero(2, 2);
   e.edges = {{0, 1}};
   e.weights = {-1};
-  EXPECT_THROW(alpha_expansion(e, Eigen::VectorXi::Zero(2)), UsageError);
+  EXPECT_THROW(alpha_expansion(e, Eigen::VectorXi::Zero(2)), PreconditionError);
   e.weights = {1};
-  EXPECT_THROW(alpha_expansion(e, Eigen::VectorXi::Constant(2, 2)), UsageError);
-  EXPECT_THROW(alpha_expansion(e, Eigen::VectorXi::Zero(3)), UsageError);
+  EXPECT_THROW(alpha_expansion(e, Eigen::VectorXi::Constant(2, 2)), PreconditionError);
+  EXPECT_THROW(alpha_expansion(e, Eigen::VectorXi::Zero(3)), PreconditionError);
   e.edges = {{0, 0}};
-  EXPECT_THROW(alpha_expansion(e, Eigen::VectorXi::Zero(2)), UsageError);
+  EXPECT_THROW(alpha_expansion(e, Eigen::VectorXi::Zero(2)), PreconditionError);
   PottsEnergy empty;
   empty.unary = Eigen::MatrixXd(0, 3);
   EXPECT_EQ(alpha_expansion(empty, Eigen::VectorXi(0)).size(), 0);

@@ -65,8 +65,8 @@ TEST(SegmentDistances, WeightsScaleSquaredTerms) {
   EXPECT_EQ(D(0, 0), 0);
   EXPECT_NEAR(segment_distances(H, {1, 0})(0, 1), d0, 1e-12);
   EXPECT_NEAR(segment_distances(H, {4, 0})(0, 1), 2 * d0, 1e-12);
-  EXPECT_THROW(segment_distances(H, {1}), UsageError);
-  EXPECT_THROW(segment_distances(H, {1, -1}), UsageError);
+  EXPECT_THROW(segment_distances(H, {1}), PreconditionError);
+  EXPECT_THROW(segment_distances(H, {1, -1}), PreconditionError);
 }
 
 TEST(GaussianAffinity, FollowsEquation43) {
@@ -100,13 +100,13 @@ TEST(LocalScalingAffinity, ScalesByKthNeighbour) {
   EXPECT_EQ(Z(0, 1), 1.0);
   EXPECT_EQ(Z(2, 2), 0.0);
   EXPECT_EQ(local_scaling_affinity(Eigen::MatrixXd::Zero(1, 1), 7)(0, 0), 0.0);
-  EXPECT_THROW(local_scaling_affinity(D, 0), UsageError);
+  EXPECT_THROW(local_scaling_affinity(D, 0), PreconditionError);
 }
 
 TEST(HistogramClustering, RejectsNegativeAffinityNeighbors) {
   HistogramClusteringOptions o;
   o.affinity_neighbors = -1;
-  EXPECT_THROW(make_histogram_clustering(o), UsageError);
+  EXPECT_THROW(make_histogram_clustering(o), PreconditionError);
 }
 
 TEST(NormalizedCuts, SeparatesBlocksAndEstimatesK) {
@@ -134,7 +134,7 @@ TEST(NormalizedCuts, SeparatesBlocksAndEstimatesK) {
     EXPECT_NE(r.labels[0], r.labels[7]);
   }
   EXPECT_THROW(normalized_cuts(A, 10, false), UsageError);
-  EXPECT_THROW(normalized_cuts(Eigen::MatrixXd(0, 0), 1, false), UsageError);
+  EXPECT_THROW(normalized_cuts(Eigen::MatrixXd(0, 0), 1, false), PreconditionError);
   // A node with zero affinity to everything gets a zero row, no NaN.
   Eigen::MatrixXd B = A;
   B.row(8).setZero();
@@ -199,7 +199,7 @@ TEST(HistogramClustering, RobustInputs) {
   EXPECT_GE(labels.back()[0], 0);
   // Shapes without features, or with no feature columns: clear errors, no crash.
   ClusteringInput none{&c.shapes, nullptr, &c.segments, 2, {}, false};
-  EXPECT_THROW(algo->cluster(none), UsageError);
+  EXPECT_THROW(algo->cluster(none), PreconditionError);
   std::vector<FaceFeatures> empty(c.shapes.size());
   for (size_t s = 0; s < empty.size(); ++s) empty[s].values.resize(c.shapes[s].num_faces(), 0);
   none.features = &empty;
@@ -208,12 +208,12 @@ TEST(HistogramClustering, RobustInputs) {
   ClusteringInput zero{&c.shapes, &c.features, &c.segments, 2, {0, 0, 0}, false};
   EXPECT_THROW(algo->cluster(zero), UsageError);
   zero.feature_weights = {1, 1};
-  EXPECT_THROW(algo->cluster(zero), UsageError);
+  EXPECT_THROW(algo->cluster(zero), PreconditionError);
   // Segmentation of the wrong length.
   auto bad = c.segments;
   bad[0].pop_back();
   ClusteringInput wrong{&c.shapes, &c.features, &bad, 2, {}, false};
-  EXPECT_THROW(algo->cluster(wrong), UsageError);
+  EXPECT_THROW(algo->cluster(wrong), PreconditionError);
 }
 
 TEST(HistogramClustering, ConstantFeaturesGiveFiniteLabels) {

@@ -58,7 +58,7 @@ TEST(Hungarian, EdgeCases) {
   EXPECT_EQ(min_cost_assignment(Eigen::MatrixXd(2, 0)), (std::vector<int>{-1, -1}));
   Eigen::MatrixXd c(1, 1);
   c << std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(min_cost_assignment(c), UsageError);
+  EXPECT_THROW(min_cost_assignment(c), PreconditionError);
 }
 
 }  // namespace

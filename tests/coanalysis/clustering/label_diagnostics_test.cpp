@@ -47,9 +47,9 @@ TEST(LabelDiagnostics, SharesOfShapesAndArea) {
   const LabelDiagnostics one = diagnose_labels(shapes, labels, {"a", "b", "c"});
   EXPECT_TRUE(one.degenerate());
   EXPECT_NE(one.warnings[0].find("label a covers"), std::string::npos);
-  EXPECT_THROW(diagnose_labels(shapes, labels, {"a"}), UsageError);
+  EXPECT_THROW(diagnose_labels(shapes, labels, {"a"}), PreconditionError);
   labels.pop_back();
-  EXPECT_THROW(diagnose_labels(shapes, labels, {"a", "b", "c"}), UsageError);
+  EXPECT_THROW(diagnose_labels(shapes, labels, {"a", "b", "c"}), PreconditionError);
 }
 
 TEST(LabelDiagnostics, BecameDegenerate) {

@@ -37,8 +37,8 @@ TEST(LabelingAccuracy, UnlabeledExtraClustersAndErrors) {
   // the skipped face) stays unmatched: 0->0 and 2->1 are right -> 2 of 3.
   const LabelingAccuracy r = labeling_accuracy(areas, {{0, -1, 2, 1}}, {{0, 1, 1, -1}});
   EXPECT_NEAR(r.overall, 2.0 / 3.0, 1e-12);
-  EXPECT_THROW(labeling_accuracy(areas, {{0, 0}}, {{0, 0, 0, 0}}), UsageError);
-  EXPECT_THROW(labeling_accuracy(areas, {{0, 0, 0, -2}}, {{0, 0, 0, 0}}), UsageError);
+  EXPECT_THROW(labeling_accuracy(areas, {{0, 0}}, {{0, 0, 0, 0}}), PreconditionError);
+  EXPECT_THROW(labeling_accuracy(areas, {{0, 0, 0, -2}}, {{0, 0, 0, 0}}), PreconditionError);
   // Nothing to evaluate: the shape scores 1, no NaN.
   const LabelingAccuracy e = labeling_accuracy(areas, {{0, 0, 0, 0}}, {{-1, -1, -1, -1}});
   EXPECT_EQ(e.overall, 1.0);

@@ -51,9 +51,9 @@ TEST(VoteFromLandmarks, NearestLandmarksDecideAndLandmarksKeepTheirLabel) {
   Eigen::VectorXi tie = labels;
   tie[0] = 1;
   EXPECT_EQ(vote_from_landmarks(E, d, landmarks, tie, 2)[5], 0);
-  EXPECT_THROW(vote_from_landmarks(E, d, {}, Eigen::VectorXi(0), 2), UsageError);
-  EXPECT_THROW(vote_from_landmarks(E, d, landmarks, labels.head(3), 2), UsageError);
-  EXPECT_THROW(vote_from_landmarks(E, d, landmarks, labels, 0), UsageError);
+  EXPECT_THROW(vote_from_landmarks(E, d, {}, Eigen::VectorXi(0), 2), PreconditionError);
+  EXPECT_THROW(vote_from_landmarks(E, d, landmarks, labels.head(3), 2), PreconditionError);
+  EXPECT_THROW(vote_from_landmarks(E, d, landmarks, labels, 0), PreconditionError);
 }
 
 // 40 synthetic shapes clustered on 8 landmark shapes label every shape's two halves as the

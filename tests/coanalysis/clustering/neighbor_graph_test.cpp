@@ -107,13 +107,13 @@ TEST(NeighborGraph, RejectsBadOptions) {
   const auto d = [](int, int) { return 1.0; };
   NeighborSearchOptions o;
   o.neighbors = 0;
-  EXPECT_THROW(nearest_neighbors(X, d, o), UsageError);
+  EXPECT_THROW(nearest_neighbors(X, d, o), PreconditionError);
   o.neighbors = 10;
   o.candidates = 5;
-  EXPECT_THROW(nearest_neighbors(X, d, o), UsageError);
+  EXPECT_THROW(nearest_neighbors(X, d, o), PreconditionError);
   o.candidates = 10;
   o.embedding_dims = 0;
-  EXPECT_THROW(nearest_neighbors(X, d, o), UsageError);
+  EXPECT_THROW(nearest_neighbors(X, d, o), PreconditionError);
 }
 
 TEST(PrincipalProjection, KeepsTheLargestVarianceAxes) {

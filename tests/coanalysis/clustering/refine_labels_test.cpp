@@ -90,7 +90,7 @@ TEST(LabelFeatureModel, KernelSmoothingGivesValuesBetweenThePartsTheNearerLabel)
   EXPECT_NEAR(std::exp(m3.log_p[1](1, 1)), floor, 1e-12);
   LabelModelOptions bad;
   bad.kernel_bins = -1;
-  EXPECT_THROW(fit_label_model(in.features, in.areas, in.labels, 2, bad), UsageError);
+  EXPECT_THROW(fit_label_model(in.features, in.areas, in.labels, 2, bad), PreconditionError);
 }
 
 TEST(RefineLabels, RepairsNoisyInitialLabels) {
@@ -152,12 +152,12 @@ TEST(RefineLabels, RobustInputs) {
   EXPECT_NO_THROW(refine_labels(c.shapes, c.features, c.truth, 3));
   auto bad = c.truth;
   bad[0][0] = 5;
-  EXPECT_THROW(refine_labels(c.shapes, c.features, bad, 2), UsageError);
+  EXPECT_THROW(refine_labels(c.shapes, c.features, bad, 2), PreconditionError);
   bad = c.truth;
   bad[0].pop_back();
-  EXPECT_THROW(refine_labels(c.shapes, c.features, bad, 2), UsageError);
+  EXPECT_THROW(refine_labels(c.shapes, c.features, bad, 2), PreconditionError);
   std::vector<FaceFeatures> none(c.shapes.size());
-  EXPECT_THROW(refine_labels(c.shapes, none, c.truth, 2), UsageError);
+  EXPECT_THROW(refine_labels(c.shapes, none, c.truth, 2), PreconditionError);
 }
 
 }  // namespace

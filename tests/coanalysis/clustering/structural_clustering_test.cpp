@@ -55,7 +55,7 @@ TEST(StructuralClustering, ZeroStructureWeightIsTheHistogramDistance) {
   // The embedding has one row per segment and orders the nearest pair like the metric.
   EXPECT_EQ(half.embedding().rows(), n);
   o.structure_weight = 2;
-  EXPECT_THROW(make_structural_clustering(o), UsageError);
+  EXPECT_THROW(make_structural_clustering(o), PreconditionError);
 }
 
 TEST(StructuralClustering, GroupsSegmentsOfTheSameHalf) {

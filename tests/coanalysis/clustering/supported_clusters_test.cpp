@@ -92,8 +92,8 @@ TEST(SupportedClusters, SmallSegmentsJoinTheNearestCluster) {
   for (int i = 90; i < 93; ++i) EXPECT_EQ(l[i], l[0]);
   EXPECT_NE(l[0], l[1]);
   EXPECT_NE(l[1], l[2]);
-  EXPECT_THROW(supported_clusters(e.U, e.nodes, 30, 0, {}, {}), UsageError);
-  EXPECT_THROW(supported_clusters(e.U.topRows(5), e.nodes, 30, 3, {}, {}), UsageError);
+  EXPECT_THROW(supported_clusters(e.U, e.nodes, 30, 0, {}, {}), PreconditionError);
+  EXPECT_THROW(supported_clusters(e.U.topRows(5), e.nodes, 30, 3, {}, {}), PreconditionError);
 }
 
 /// b blocks of m nodes, each node linked to 8 random nodes of its block (affinity 1) and one

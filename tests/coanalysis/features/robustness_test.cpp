@@ -90,14 +90,14 @@ TEST(FeatureRobustness, EmptyMesh) {
 TEST(FeatureRobustness, InvalidMeshesThrow) {
   Mesh m = tetrahedron();
   m.F(0, 0) = 9;
-  EXPECT_THROW(compute_shape_features(m, {}), UsageError);
+  EXPECT_THROW(compute_shape_features(m, {}), PreconditionError);
   Shape s;
   s.name = "bad";
   s.mesh = m;
   EXPECT_THROW(compute_collection_features({s}, {}), InputError);
   Mesh n = tetrahedron();
   n.V(0, 0) = std::nan("");
-  EXPECT_THROW(compute_shape_features(n, {}), UsageError);
+  EXPECT_THROW(compute_shape_features(n, {}), PreconditionError);
   FeatureOptions o;
   o.weights["nope"] = 1;
   EXPECT_THROW(compute_shape_features(tetrahedron(), o), UsageError);

@@ -276,7 +276,7 @@ TEST(PrepareShape, DisabledKeepsTheStoredMeshAndTheKeyChanges) {
   EXPECT_NE(a.settings_key().find("preparation-v1"), std::string::npos);
   PreparationOptions bad;
   bad.weld_relative = -1;
-  EXPECT_THROW(prepare_shape(m, bad), UsageError);
+  EXPECT_THROW(prepare_shape(m, bad), PreconditionError);
 }
 
 TEST(PrepareShape, EveryFaceDegenerateKeepsTheStoredFaces) {

@@ -42,7 +42,7 @@ TEST(AutoSegmentation, IsRegisteredAndValidatesTheCount) {
   EXPECT_EQ(algo->name(), "auto");
   EXPECT_TRUE(algo->reads_geometry_only());
   const Shape s = shape_of({box_mesh(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1))});
-  EXPECT_THROW(algo->segment(s, 0), UsageError);
+  EXPECT_THROW(algo->segment(s, 0), PreconditionError);
   EXPECT_THROW(algo->segment(s, 13), UsageError);
 }
 

@@ -84,8 +84,8 @@ TEST(NCuts, CountEdgeCases) {
   const Shape s = shape_of({box_mesh(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1))});
   for (const char* method : {"ncuts", "ncuts-recursive"}) {
     const auto algo = make_segmentation_algorithm(method);
-    EXPECT_THROW(algo->segment(s, 0), UsageError);
-    EXPECT_THROW(algo->segment(s, -3), UsageError);
+    EXPECT_THROW(algo->segment(s, 0), PreconditionError);
+    EXPECT_THROW(algo->segment(s, -3), PreconditionError);
     EXPECT_THROW(algo->segment(s, 13), UsageError);
     expect_valid(s, algo->segment(s, 12), 12);
     expect_valid(s, algo->segment(s, 1), 1);
@@ -100,7 +100,7 @@ TEST(NCuts, CountEdgeCases) {
     empty.mesh.F.resize(0, 3);
     empty.labels.resize(0);
     empty.components.resize(0);
-    EXPECT_THROW(algo->segment(empty, 1), UsageError);
+    EXPECT_THROW(algo->segment(empty, 1), PreconditionError);
   }
 }
 

@@ -93,8 +93,8 @@ TEST(SegmentationMetrics, CutDiscrepancyOfOppositeFaces) {
 
 TEST(SegmentationMetrics, RejectsWrongLengths) {
   EXPECT_THROW(compare_segmentations(cube(), std::vector<int>(11, 0), std::vector<int>(12, 0)),
-               UsageError);
-  EXPECT_THROW(average_scores(cube(), std::vector<int>(12, 0), {}), UsageError);
+               PreconditionError);
+  EXPECT_THROW(average_scores(cube(), std::vector<int>(12, 0), {}), PreconditionError);
 }
 
 TEST(PsbReader, ReadsEveryHumanSegmentationInOrder) {

@@ -21,7 +21,7 @@ double bhattacharyya_distance(const Eigen::Ref<const Eigen::RowVectorXd>& a,
 /// weighted Euclidean norm; w_f = 1 for every feature is exactly eq. 4.2, w_f = 0 drops f).
 /// @param weights  one per histogram column (>= 0, finite), or empty for all 1
 /// @return n × n, symmetric, zero diagonal
-/// @throws UsageError on a wrong weight count or a negative / non-finite weight.
+/// @throws PreconditionError on a wrong weight count or a negative / non-finite weight.
 Eigen::MatrixXd segment_distances(const SegmentHistograms& H, const std::vector<double>& weights);
 
 }  // namespace partsynth

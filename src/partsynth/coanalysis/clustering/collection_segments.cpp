@@ -12,22 +12,23 @@ std::vector<CollectionSegment> collect_segments(const std::vector<Shape>& shapes
                                                 const std::vector<std::vector<int>>& segments,
                                                 const std::vector<Eigen::VectorXd>& areas) {
   if (segments.size() != shapes.size() || areas.size() != shapes.size())
-    throw UsageError("segment clustering: " + std::to_string(shapes.size()) + " shapes but " +
-                     std::to_string(segments.size()) + " segmentations and " +
-                     std::to_string(areas.size()) + " area vectors");
+    throw PreconditionError("segment clustering: " + std::to_string(shapes.size()) +
+                            " shapes but " + std::to_string(segments.size()) +
+                            " segmentations and " + std::to_string(areas.size()) + " area vectors");
   std::vector<CollectionSegment> out;
   for (size_t s = 0; s < shapes.size(); ++s) {
     const int nf = shapes[s].num_faces();
     if (static_cast<int>(segments[s].size()) != nf || areas[s].size() != nf)
-      throw UsageError("segment clustering: shape " + shapes[s].name + ": segmentation has " +
-                       std::to_string(segments[s].size()) + " entries but the mesh has " +
-                       std::to_string(nf) + " faces");
+      throw PreconditionError("segment clustering: shape " + shapes[s].name +
+                              ": segmentation has " + std::to_string(segments[s].size()) +
+                              " entries but the mesh has " + std::to_string(nf) + " faces");
     std::map<int, CollectionSegment> by_id;
     for (int f = 0; f < nf; ++f) {
       const int id = segments[s][static_cast<size_t>(f)];
       if (id < 0)
-        throw UsageError("segment clustering: shape " + shapes[s].name + ": face " +
-                         std::to_string(f) + " has no segment (id " + std::to_string(id) + ")");
+        throw PreconditionError("segment clustering: shape " + shapes[s].name + ": face " +
+                                std::to_string(f) + " has no segment (id " + std::to_string(id) +
+                                ")");
       CollectionSegment& seg = by_id[id];
       seg.faces.push_back(f);
       seg.area += areas[s][f];

@@ -21,7 +21,7 @@ struct CollectionSegment {
 /// face uses are skipped (documented fallback for "empty segments").
 /// @param segments  per shape: a segment id >= 0 per face (#F entries)
 /// @param areas     per shape: face areas (#F)
-/// @throws UsageError when the counts disagree with the shapes or an id is negative.
+/// @throws PreconditionError when the counts disagree with the shapes or an id is negative.
 std::vector<CollectionSegment> collect_segments(const std::vector<Shape>& shapes,
                                                 const std::vector<std::vector<int>>& segments,
                                                 const std::vector<Eigen::VectorXd>& areas);

@@ -21,29 +21,30 @@ int FeatureBinning::bin(int c, double v) const {
 }
 
 const FaceFeatures& check_feature_columns(const std::vector<FaceFeatures>& features) {
-  if (features.empty()) throw UsageError("features: no shapes");
+  if (features.empty()) throw PreconditionError("features: no shapes");
   const FaceFeatures& first = features.front();
   if (first.categories.size() != first.names.size())
-    throw UsageError("features: " + std::to_string(first.names.size()) + " column names but " +
-                     std::to_string(first.categories.size()) + " category counts");
+    throw PreconditionError("features: " + std::to_string(first.names.size()) +
+                            " column names but " + std::to_string(first.categories.size()) +
+                            " category counts");
   for (size_t s = 0; s < features.size(); ++s) {
     const FaceFeatures& f = features[s];
     if (f.names != first.names || f.categories != first.categories)
-      throw UsageError("features: shape " + std::to_string(s) +
-                       " has other feature columns than shape 0");
+      throw PreconditionError("features: shape " + std::to_string(s) +
+                              " has other feature columns than shape 0");
     if (f.values.cols() != static_cast<Eigen::Index>(f.names.size()))
-      throw UsageError("features: shape " + std::to_string(s) + " has " +
-                       std::to_string(f.values.cols()) + " value columns for " +
-                       std::to_string(f.names.size()) + " names");
+      throw PreconditionError("features: shape " + std::to_string(s) + " has " +
+                              std::to_string(f.values.cols()) + " value columns for " +
+                              std::to_string(f.names.size()) + " names");
   }
   return first;
 }
 
 FeatureBinning make_feature_binning(const std::vector<FaceFeatures>& features,
                                     const FeatureBinningOptions& options) {
-  if (options.bins < 1) throw UsageError("histogram bins must be >= 1");
+  if (options.bins < 1) throw PreconditionError("histogram bins must be >= 1");
   if (!(options.clip_fraction >= 0 && options.clip_fraction < 0.5))
-    throw UsageError("histogram clip fraction must be in [0, 0.5)");
+    throw PreconditionError("histogram clip fraction must be in [0, 0.5)");
   const FaceFeatures& layout = check_feature_columns(features);
   const int nc = layout.num_features();
   FeatureBinning b;

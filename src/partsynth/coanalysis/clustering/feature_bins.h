@@ -28,13 +28,14 @@ struct FeatureBinning {
 };
 
 /// The bins of every column over all faces of all shapes.
-/// @throws UsageError when the shapes' feature columns differ (names, categories) or options
+/// @throws PreconditionError when the shapes' feature columns differ (names, categories) or options
 ///         are out of range (bins < 1, clip_fraction outside [0, 0.5)).
 FeatureBinning make_feature_binning(const std::vector<FaceFeatures>& features,
                                     const FeatureBinningOptions& options = {});
 
 /// The column layout of a collection's features: checks every shape has the same names and
-/// categories as the first and returns the first. @throws UsageError otherwise or when empty.
+/// categories as the first and returns the first. @throws PreconditionError otherwise or
+/// when empty.
 const FaceFeatures& check_feature_columns(const std::vector<FaceFeatures>& features);
 
 }  // namespace partsynth

@@ -60,7 +60,7 @@ Eigen::SparseMatrix<double> gaussian_affinity(const NeighborGraph& g) {
 }
 
 Eigen::SparseMatrix<double> local_scaling_affinity(const NeighborGraph& g, int neighbors) {
-  if (neighbors < 1) throw UsageError("local scaling affinity: neighbors must be >= 1");
+  if (neighbors < 1) throw PreconditionError("local scaling affinity: neighbors must be >= 1");
   std::vector<double> sigma(static_cast<size_t>(g.size()), 1e-12);
   for (int i = 0; i < g.size(); ++i) {
     const auto& list = g.neighbors[static_cast<size_t>(i)];

@@ -29,7 +29,7 @@ Eigen::SparseMatrix<double> gaussian_affinity(const NeighborGraph& g);
 /// (coincident segments); pairs at distance 0 get affinity 1.
 /// @param neighbors  k >= 1 (7 is Zelnik-Manor & Perona's choice)
 /// @return n × n symmetric, entries in [0, 1] on the graph's pairs, zero diagonal
-/// @throws UsageError when neighbors < 1
+/// @throws PreconditionError when neighbors < 1
 Eigen::SparseMatrix<double> local_scaling_affinity(const NeighborGraph& g, int neighbors);
 
 }  // namespace partsynth

@@ -11,27 +11,27 @@ namespace partsynth {
 SegmentDistances compute_segment_distances(const ClusteringInput& input,
                                            const HistogramClusteringOptions& options) {
   if (!input.shapes || !input.segments)
-    throw UsageError("segment clustering: shapes and segmentations are required");
+    throw PreconditionError("segment clustering: shapes and segmentations are required");
   const auto& shapes = *input.shapes;
-  if (shapes.empty()) throw UsageError("segment clustering: the collection has no shapes");
+  if (shapes.empty()) throw PreconditionError("segment clustering: the collection has no shapes");
   if (!input.features || input.features->size() != shapes.size())
-    throw UsageError("segment clustering: features are required for every shape (got " +
-                     std::to_string(input.features ? input.features->size() : 0) + " for " +
-                     std::to_string(shapes.size()) + " shapes)");
+    throw PreconditionError("segment clustering: features are required for every shape (got " +
+                            std::to_string(input.features ? input.features->size() : 0) + " for " +
+                            std::to_string(shapes.size()) + " shapes)");
   const FaceFeatures& layout = check_feature_columns(*input.features);
   if (layout.num_features() == 0)
     throw UsageError(
         "segment clustering: the shapes have no feature columns (use --cluster passthrough)");
   for (size_t s = 0; s < shapes.size(); ++s)
     if ((*input.features)[s].num_faces() != shapes[s].num_faces())
-      throw UsageError("segment clustering: shape " + shapes[s].name + ": features have " +
-                       std::to_string((*input.features)[s].num_faces()) + " rows for " +
-                       std::to_string(shapes[s].num_faces()) + " faces");
+      throw PreconditionError("segment clustering: shape " + shapes[s].name + ": features have " +
+                              std::to_string((*input.features)[s].num_faces()) + " rows for " +
+                              std::to_string(shapes[s].num_faces()) + " faces");
   if (!input.feature_weights.empty()) {
     if (static_cast<int>(input.feature_weights.size()) != layout.num_features())
-      throw UsageError("segment clustering: " + std::to_string(input.feature_weights.size()) +
-                       " feature weights for " + std::to_string(layout.num_features()) +
-                       " features");
+      throw PreconditionError(
+          "segment clustering: " + std::to_string(input.feature_weights.size()) +
+          " feature weights for " + std::to_string(layout.num_features()) + " features");
     double total = 0;
     for (double w : input.feature_weights) total += w;
     if (!(total > 0)) throw UsageError("segment clustering: every feature weight is zero");
@@ -51,9 +51,9 @@ std::vector<std::vector<int>> cluster_segments(const ClusteringInput& input,
                                                const NodeDistance& distance,
                                                const HistogramClusteringOptions& options) {
   const int n = static_cast<int>(sd.segments.size());
-  if (n == 0) throw UsageError("segment clustering: the collection has no faces");
+  if (n == 0) throw PreconditionError("segment clustering: the collection has no faces");
   if (!input.auto_clusters && input.n_clusters < 1)
-    throw UsageError("segment clustering: the number of clusters must be >= 1");
+    throw PreconditionError("segment clustering: the number of clusters must be >= 1");
   if (!input.auto_clusters && input.n_clusters > n)
     throw UsageError("cannot make " + std::to_string(input.n_clusters) + " clusters from " +
                      std::to_string(n) + " segments (ask for fewer clusters or more segments)");
@@ -116,7 +116,7 @@ class HistogramClustering : public ClusteringAlgorithm {
  public:
   explicit HistogramClustering(HistogramClusteringOptions o) : options_(std::move(o)) {
     if (options_.affinity_neighbors < 0)
-      throw UsageError("histogram clustering: affinity neighbors must be >= 0");
+      throw PreconditionError("histogram clustering: affinity neighbors must be >= 0");
   }
   std::string name() const override { return "histogram"; }
   bool requires_features() const override { return true; }

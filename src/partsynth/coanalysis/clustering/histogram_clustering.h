@@ -52,9 +52,9 @@ struct SegmentDistances {
 };
 
 /// Validate a ClusteringInput for a feature-based algorithm and compute eq. 4.1–4.2.
-/// @throws UsageError for missing shapes/segments/features, mismatched counts, no feature
-///         columns or all weights zero ("shapes with no features" cannot be clustered by
-///         histograms: use `passthrough`).
+/// @throws UsageError for no feature columns or all weights zero ("shapes with no features"
+///         cannot be clustered by histograms: use `passthrough`); PreconditionError for
+///         missing shapes/segments/features or mismatched counts.
 SegmentDistances compute_segment_distances(const ClusteringInput& input,
                                            const HistogramClusteringOptions& options);
 
@@ -70,7 +70,8 @@ std::vector<std::vector<int>> cluster_segments(const ClusteringInput& input,
                                                const NodeDistance& distance,
                                                const HistogramClusteringOptions& options);
 
-/// The `histogram` clustering algorithm. @throws UsageError when options.affinity_neighbors < 0.
+/// The `histogram` clustering algorithm. @throws PreconditionError when
+/// options.affinity_neighbors < 0.
 std::unique_ptr<ClusteringAlgorithm> make_histogram_clustering(
     const HistogramClusteringOptions& options = {});
 

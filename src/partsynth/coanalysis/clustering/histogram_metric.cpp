@@ -10,10 +10,11 @@ namespace partsynth {
 
 HistogramMetric::HistogramMetric(const SegmentHistograms& H, const std::vector<double>& weights) {
   if (!weights.empty() && weights.size() != H.size())
-    throw UsageError("segment distances: " + std::to_string(weights.size()) +
-                     " feature weights for " + std::to_string(H.size()) + " features");
+    throw PreconditionError("segment distances: " + std::to_string(weights.size()) +
+                            " feature weights for " + std::to_string(H.size()) + " features");
   for (double w : weights)
-    if (!(w >= 0) || !std::isfinite(w)) throw UsageError("feature weights must be finite and >= 0");
+    if (!(w >= 0) || !std::isfinite(w))
+      throw PreconditionError("feature weights must be finite and >= 0");
   n_ = H.empty() ? 0 : static_cast<int>(H.front().rows());
   for (size_t f = 0; f < H.size(); ++f) {
     const double w = weights.empty() ? 1.0 : weights[f];

@@ -15,7 +15,7 @@ class HistogramMetric {
  public:
   HistogramMetric() = default;
   /// @param weights  one per histogram column (>= 0, finite), or empty for all 1
-  /// @throws UsageError on a wrong weight count or a negative / non-finite weight.
+  /// @throws PreconditionError on a wrong weight count or a negative / non-finite weight.
   HistogramMetric(const SegmentHistograms& H, const std::vector<double>& weights);
 
   int size() const { return n_; }

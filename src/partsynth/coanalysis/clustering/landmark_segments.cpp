@@ -26,11 +26,11 @@ Eigen::VectorXi vote_from_landmarks(const Eigen::MatrixXd& embedding, const Node
                                     const std::vector<int>& landmarks,
                                     const Eigen::VectorXi& landmark_labels, int voters,
                                     const NeighborSearchOptions& search) {
-  if (landmarks.empty()) throw UsageError("landmark vote: no landmarks");
+  if (landmarks.empty()) throw PreconditionError("landmark vote: no landmarks");
   if (static_cast<Eigen::Index>(landmarks.size()) != landmark_labels.size())
-    throw UsageError("landmark vote: " + std::to_string(landmarks.size()) + " landmarks, " +
-                     std::to_string(landmark_labels.size()) + " labels");
-  if (voters < 1) throw UsageError("landmark vote: voters must be >= 1");
+    throw PreconditionError("landmark vote: " + std::to_string(landmarks.size()) + " landmarks, " +
+                            std::to_string(landmark_labels.size()) + " labels");
+  if (voters < 1) throw PreconditionError("landmark vote: voters must be >= 1");
   const int n = static_cast<int>(embedding.rows());
   const Eigen::MatrixXd Y = principal_projection(embedding, search.embedding_dims);
   Eigen::MatrixXd L(static_cast<Eigen::Index>(landmarks.size()), Y.cols());

@@ -33,7 +33,7 @@ std::vector<int> landmark_shapes(int num_shapes, int max_shapes);
 /// the farthest of them; ties to the smaller label). Candidates come from a k-d tree over the
 /// PCA-reduced `embedding` as in nearest_neighbors (search.candidates per node).
 /// @param embedding  one row per node; @param landmark_labels  one label >= 0 per landmark
-/// @throws UsageError when there are no landmarks, sizes differ or voters < 1.
+/// @throws PreconditionError when there are no landmarks, sizes differ or voters < 1.
 Eigen::VectorXi vote_from_landmarks(const Eigen::MatrixXd& embedding, const NodeDistance& distance,
                                     const std::vector<int>& landmarks,
                                     const Eigen::VectorXi& landmark_labels, int voters,

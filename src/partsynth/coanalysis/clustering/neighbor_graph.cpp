@@ -23,11 +23,12 @@ Eigen::MatrixXd principal_projection(const Eigen::MatrixXd& X, int dims) {
 
 NeighborGraph nearest_neighbors(const Eigen::MatrixXd& embedding, const NodeDistance& distance,
                                 const NeighborSearchOptions& options) {
-  if (options.neighbors < 1) throw UsageError("neighbour search: neighbors must be >= 1");
+  if (options.neighbors < 1) throw PreconditionError("neighbour search: neighbors must be >= 1");
   if (options.candidates < options.neighbors)
-    throw UsageError("neighbour search: candidates (" + std::to_string(options.candidates) +
-                     ") must be >= neighbors (" + std::to_string(options.neighbors) + ")");
-  if (options.embedding_dims < 1) throw UsageError("neighbour search: embedding dims must be >= 1");
+    throw PreconditionError("neighbour search: candidates (" + std::to_string(options.candidates) +
+                            ") must be >= neighbors (" + std::to_string(options.neighbors) + ")");
+  if (options.embedding_dims < 1)
+    throw PreconditionError("neighbour search: embedding dims must be >= 1");
   const int n = static_cast<int>(embedding.rows());
   NeighborGraph g;
   g.neighbors.resize(static_cast<size_t>(n));

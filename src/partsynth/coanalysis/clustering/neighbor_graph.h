@@ -42,7 +42,7 @@ using NodeDistance = std::function<double(int, int)>;
 /// The neighbour graph of the n rows of `embedding` under `distance`. When n − 1 <= candidates
 /// every pair is evaluated (the result is then exact); otherwise candidates come from the PCA-
 /// reduced embedding. Deterministic; parallel over nodes (TBB).
-/// @throws UsageError when neighbors < 1 or candidates < neighbors or embedding_dims < 1.
+/// @throws PreconditionError when neighbors < 1 or candidates < neighbors or embedding_dims < 1.
 NeighborGraph nearest_neighbors(const Eigen::MatrixXd& embedding, const NodeDistance& distance,
                                 const NeighborSearchOptions& options = {});
 

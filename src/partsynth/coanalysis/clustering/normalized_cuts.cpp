@@ -38,8 +38,8 @@ SpectralEmbedding laplacian_eigenvectors(const SpMat& A, int count,
                                          const NormalizedCutsOptions& options) {
   const Eigen::Index n = A.rows();
   if (count < 1 || count > n)
-    throw UsageError("normalized cuts: " + std::to_string(count) + " eigenvectors of " +
-                     std::to_string(n) + " nodes");
+    throw PreconditionError("normalized cuts: " + std::to_string(count) + " eigenvectors of " +
+                            std::to_string(n) + " nodes");
   const SpMat M = normalized_affinity(A);
   if (n <= options.dense_limit || count + 1 >= n) return dense_eigenvectors(M, count);
   Spectra::SparseSymMatProd<double> op(M);
@@ -73,9 +73,10 @@ int eigengap_clusters(const Eigen::VectorXd& eigenvalues, Eigen::Index n, int km
 NormalizedCutsResult normalized_cuts(const SpMat& A, int k, bool auto_k,
                                      const NormalizedCutsOptions& options) {
   const Eigen::Index n = A.rows();
-  if (A.cols() != n) throw UsageError("normalized cuts: affinity matrix is not square");
-  if (n == 0) throw UsageError("normalized cuts: no segments to cluster");
-  if (!auto_k && k < 1) throw UsageError("normalized cuts: the number of clusters must be >= 1");
+  if (A.cols() != n) throw PreconditionError("normalized cuts: affinity matrix is not square");
+  if (n == 0) throw PreconditionError("normalized cuts: no segments to cluster");
+  if (!auto_k && k < 1)
+    throw PreconditionError("normalized cuts: the number of clusters must be >= 1");
   if (!auto_k && k > n)
     throw UsageError("cannot make " + std::to_string(k) + " clusters from " + std::to_string(n) +
                      " segments (ask for fewer clusters or more segments)");
@@ -114,7 +115,8 @@ NormalizedCutsResult normalized_cuts(const SpMat& A, int k, bool auto_k,
 
 NormalizedCutsResult normalized_cuts(const Eigen::MatrixXd& A, int k, bool auto_k,
                                      const NormalizedCutsOptions& options) {
-  if (A.cols() != A.rows()) throw UsageError("normalized cuts: affinity matrix is not square");
+  if (A.cols() != A.rows())
+    throw PreconditionError("normalized cuts: affinity matrix is not square");
   return normalized_cuts(SpMat(A.sparseView()), k, auto_k, options);
 }
 

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
-#include "partsynth/coanalysis/kmeans.h"
+#include "partsynth/geometry/kmeans.h"
 
 namespace partsynth {
 
@@ -47,7 +47,8 @@ int eigengap_clusters(const Eigen::VectorXd& eigenvalues, Eigen::Index n, int km
 /// Cluster the n nodes of affinity matrix A into k clusters: the spectral embedding above with
 /// k columns, rows normalized to unit length (NJW), k-means on the rows. Nodes of zero degree keep
 /// a zero row. With auto_k, k is eigengap_clusters(…, max_auto_clusters); `k` is ignored.
-/// @throws UsageError when n = 0, k < 1 or k > n (without auto_k), or A is not square.
+/// @throws UsageError when k > n (without auto_k: more clusters asked for than segments);
+///         PreconditionError when n = 0, k < 1 (without auto_k) or A is not square.
 NormalizedCutsResult normalized_cuts(const Eigen::SparseMatrix<double>& A, int k, bool auto_k,
                                      const NormalizedCutsOptions& options = {});
 

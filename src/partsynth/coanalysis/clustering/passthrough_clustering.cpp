@@ -14,19 +14,19 @@ class PassthroughClustering : public ClusteringAlgorithm {
   bool requires_features() const override { return false; }
   std::vector<std::vector<int>> cluster(const ClusteringInput& input) const override {
     if (!input.shapes || !input.segments || input.segments->size() != input.shapes->size())
-      throw UsageError("passthrough clustering: a segmentation per shape is required");
+      throw PreconditionError("passthrough clustering: a segmentation per shape is required");
     std::map<int, int> dense;
     for (size_t s = 0; s < input.shapes->size(); ++s) {
       const auto& seg = (*input.segments)[s];
       if (static_cast<int>(seg.size()) != (*input.shapes)[s].num_faces())
-        throw UsageError("passthrough clustering: shape " + (*input.shapes)[s].name +
-                         ": segmentation has " + std::to_string(seg.size()) +
-                         " entries but the mesh has " +
-                         std::to_string((*input.shapes)[s].num_faces()) + " faces");
+        throw PreconditionError("passthrough clustering: shape " + (*input.shapes)[s].name +
+                                ": segmentation has " + std::to_string(seg.size()) +
+                                " entries but the mesh has " +
+                                std::to_string((*input.shapes)[s].num_faces()) + " faces");
       for (int id : seg) {
         if (id < 0)
-          throw UsageError("passthrough clustering: shape " + (*input.shapes)[s].name +
-                           ": negative segment id");
+          throw PreconditionError("passthrough clustering: shape " + (*input.shapes)[s].name +
+                                  ": negative segment id");
         dense.emplace(id, 0);
       }
     }

@@ -9,7 +9,8 @@ namespace partsynth {
 
 /// The `passthrough` algorithm: per shape the segment ids renumbered 0.. in ascending id order
 /// over the whole collection (ids that no face uses are dropped, so labels are dense).
-/// n_clusters and auto_clusters are ignored. @throws UsageError on missing or mismatched input.
+/// n_clusters and auto_clusters are ignored. @throws PreconditionError on missing or mismatched
+/// input.
 std::unique_ptr<ClusteringAlgorithm> make_passthrough_clustering();
 
 }  // namespace partsynth

@@ -40,9 +40,10 @@ SegmentHistograms segment_histograms(const std::vector<FaceFeatures>& features,
     const CollectionSegment& seg = segments[static_cast<size_t>(i)];
     const auto s = static_cast<size_t>(seg.shape);
     if (s >= features.size() || features[s].num_faces() != static_cast<int>(areas[s].size()))
-      throw UsageError("segment histograms: shape " + std::to_string(s) + ": features have " +
-                       (s < features.size() ? std::to_string(features[s].num_faces()) : "no") +
-                       " rows for " + std::to_string(areas[s].size()) + " faces");
+      throw PreconditionError(
+          "segment histograms: shape " + std::to_string(s) + ": features have " +
+          (s < features.size() ? std::to_string(features[s].num_faces()) : "no") + " rows for " +
+          std::to_string(areas[s].size()) + " faces");
     const auto h = face_set_histograms(features[s], areas[s], seg.faces, binning);
     for (int c = 0; c < nc; ++c) H[static_cast<size_t>(c)].row(i) = h[static_cast<size_t>(c)];
   }

@@ -51,7 +51,7 @@ Eigen::MatrixXd StructuralMetric::embedding() const {
 StructuralMetric structural_metric(const ClusteringInput& input, const SegmentDistances& sd,
                                    const StructuralClusteringOptions& options) {
   if (!(options.structure_weight >= 0 && options.structure_weight <= 1))
-    throw UsageError("structural clustering: structure weight must be in [0, 1]");
+    throw PreconditionError("structural clustering: structure weight must be in [0, 1]");
   const auto& shapes = *input.shapes;
   const int n = static_cast<int>(sd.segments.size());
   SegmentHistograms context = sd.histograms, group = sd.histograms;
@@ -121,7 +121,7 @@ class StructuralClustering : public ClusteringAlgorithm {
 std::unique_ptr<ClusteringAlgorithm> make_structural_clustering(
     const StructuralClusteringOptions& options) {
   if (!(options.structure_weight >= 0 && options.structure_weight <= 1))
-    throw UsageError("structural clustering: structure weight must be in [0, 1]");
+    throw PreconditionError("structural clustering: structure weight must be in [0, 1]");
   return std::make_unique<StructuralClustering>(options);
 }
 

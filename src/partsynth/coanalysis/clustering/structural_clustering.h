@@ -48,12 +48,12 @@ class StructuralMetric {
 };
 
 /// The structural metric of the collection's segments (builds every shape's structural graph).
-/// @throws UsageError for structure_weight outside [0, 1].
+/// @throws PreconditionError for structure_weight outside [0, 1].
 StructuralMetric structural_metric(const ClusteringInput& input, const SegmentDistances& sd,
                                    const StructuralClusteringOptions& options);
 
-/// The `structural` clustering algorithm. @throws UsageError as the histogram option, and for
-/// structure_weight outside [0, 1].
+/// The `structural` clustering algorithm. @throws PreconditionError as the histogram option, and
+/// for structure_weight outside [0, 1].
 std::unique_ptr<ClusteringAlgorithm> make_structural_clustering(
     const StructuralClusteringOptions& options = {});
 

@@ -19,10 +19,10 @@ Eigen::VectorXi supported_clusters(const Eigen::MatrixXd& U_in,
                                    const SupportOptions& options,
                                    const KMeansOptions& kmeans_options) {
   const Eigen::Index n = U_in.rows();
-  if (k < 1) throw UsageError("segment clustering: the number of clusters must be >= 1");
+  if (k < 1) throw PreconditionError("segment clustering: the number of clusters must be >= 1");
   if (static_cast<Eigen::Index>(nodes.size()) != n)
-    throw UsageError("segment clustering: " + std::to_string(nodes.size()) + " nodes for " +
-                     std::to_string(n) + " embedded rows");
+    throw PreconditionError("segment clustering: " + std::to_string(nodes.size()) + " nodes for " +
+                            std::to_string(n) + " embedded rows");
   if (n == 0) return Eigen::VectorXi();
   Eigen::MatrixXd U = U_in;
   for (Eigen::Index i = 0; i < n; ++i) {

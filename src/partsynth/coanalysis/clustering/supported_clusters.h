@@ -18,7 +18,7 @@
 
 #include <Eigen/Core>
 
-#include "partsynth/coanalysis/kmeans.h"
+#include "partsynth/geometry/kmeans.h"
 
 namespace partsynth {
 
@@ -43,7 +43,7 @@ int required_support(int num_shapes, double share);
 /// A cluster 0..k'-1 per row of U (k' <= k, numbered by first appearance). Rows are normalized
 /// to unit length first (NJW; zero rows stay zero).
 /// @param U  n × k spectral embedding (eigenvectors of the k smallest eigenvalues of L_sym)
-/// @throws UsageError when k < 1 or the node count differs from U's rows.
+/// @throws PreconditionError when k < 1 or the node count differs from U's rows.
 Eigen::VectorXi supported_clusters(const Eigen::MatrixXd& U, const std::vector<SupportNode>& nodes,
                                    int num_shapes, int k, const SupportOptions& options,
                                    const KMeansOptions& kmeans_options);

@@ -14,8 +14,9 @@ SegmentationEvaluation evaluate_segmentations(const std::vector<Shape>& shapes,
                                               const std::vector<std::vector<int>>& segmentations,
                                               const std::filesystem::path& gt_folder) {
   if (shapes.size() != segmentations.size())
-    throw UsageError("evaluate_segmentations: " + std::to_string(shapes.size()) + " shapes but " +
-                     std::to_string(segmentations.size()) + " segmentations");
+    throw PreconditionError("evaluate_segmentations: " + std::to_string(shapes.size()) +
+                            " shapes but " + std::to_string(segmentations.size()) +
+                            " segmentations");
   std::vector<ShapeSegmentationScore> all(shapes.size());
   tbb::parallel_for(size_t(0), shapes.size(), [&](size_t i) {
     const Shape& shape = shapes[i];

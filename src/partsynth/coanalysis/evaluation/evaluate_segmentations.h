@@ -37,8 +37,8 @@ struct SegmentationEvaluation {
 
 /// Score segmentations[i] of shapes[i] against read_psb_segmentations(gt_folder, shapes[i].name).
 /// Shapes without references are skipped with a note. Runs in parallel over shapes.
-/// @throws UsageError when the sizes differ or no shape has references; InputError for a bad
-/// .seg file.
+/// @throws PreconditionError when the sizes differ, UsageError when no shape has references,
+/// InputError for a bad .seg file.
 SegmentationEvaluation evaluate_segmentations(const std::vector<Shape>& shapes,
                                               const std::vector<std::vector<int>>& segmentations,
                                               const std::filesystem::path& gt_folder);

@@ -58,7 +58,7 @@ std::vector<int> assign_rows(const Eigen::MatrixXd& a) {
 }  // namespace
 
 std::vector<int> min_cost_assignment(const Eigen::MatrixXd& cost) {
-  if (!cost.array().isFinite().all()) throw UsageError("assignment: costs must be finite");
+  if (!cost.array().isFinite().all()) throw PreconditionError("assignment: costs must be finite");
   if (cost.rows() == 0 || cost.cols() == 0)
     return std::vector<int>(static_cast<size_t>(cost.rows()), -1);
   if (cost.rows() <= cost.cols()) return assign_rows(cost);

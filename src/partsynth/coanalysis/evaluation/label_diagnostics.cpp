@@ -21,8 +21,8 @@ LabelDiagnostics diagnose_labels(const std::vector<Shape>& shapes,
                                  const std::vector<std::string>& names,
                                  const LabelDiagnosticsOptions& options) {
   if (labels.size() != shapes.size())
-    throw UsageError("label diagnostics: " + std::to_string(labels.size()) + " labelings for " +
-                     std::to_string(shapes.size()) + " shapes");
+    throw PreconditionError("label diagnostics: " + std::to_string(labels.size()) +
+                            " labelings for " + std::to_string(shapes.size()) + " shapes");
   const size_t k = names.size();
   const auto areas = collection_face_areas(shapes);
   std::vector<double> label_area(k, 0.0);
@@ -31,17 +31,17 @@ LabelDiagnostics diagnose_labels(const std::vector<Shape>& shapes,
   LabelDiagnostics d;
   for (size_t s = 0; s < shapes.size(); ++s) {
     if (labels[s].size() != static_cast<size_t>(shapes[s].num_faces()))
-      throw UsageError("label diagnostics: shape " + shapes[s].name + ": " +
-                       std::to_string(labels[s].size()) + " labels for " +
-                       std::to_string(shapes[s].num_faces()) + " faces");
+      throw PreconditionError("label diagnostics: shape " + shapes[s].name + ": " +
+                              std::to_string(labels[s].size()) + " labels for " +
+                              std::to_string(shapes[s].num_faces()) + " faces");
     std::vector<double> a(k, 0.0);
     double shape_area = 0;
     for (size_t f = 0; f < labels[s].size(); ++f) {
       const int l = labels[s][f];
       if (l < 0 || static_cast<size_t>(l) >= k)
-        throw UsageError("label diagnostics: shape " + shapes[s].name + " face " +
-                         std::to_string(f) + ": label " + std::to_string(l) + " outside 0.." +
-                         std::to_string(k) + "-1");
+        throw PreconditionError("label diagnostics: shape " + shapes[s].name + " face " +
+                                std::to_string(f) + ": label " + std::to_string(l) +
+                                " outside 0.." + std::to_string(k) + "-1");
       a[static_cast<size_t>(l)] += areas[s][static_cast<Eigen::Index>(f)];
       shape_area += areas[s][static_cast<Eigen::Index>(f)];
     }

@@ -39,7 +39,7 @@ struct LabelDiagnostics {
 };
 
 /// The diagnostics of per-face `labels` (0..names.size()-1, per shape) on `shapes`.
-/// @throws UsageError when the counts disagree or a label is out of range.
+/// @throws PreconditionError when the counts disagree or a label is out of range.
 LabelDiagnostics diagnose_labels(const std::vector<Shape>& shapes,
                                  const std::vector<std::vector<int>>& labels,
                                  const std::vector<std::string>& names,

@@ -13,21 +13,21 @@ LabelingAccuracy labeling_accuracy(const std::vector<Eigen::VectorXd>& areas,
                                    const std::vector<std::vector<int>>& truth) {
   const size_t ns = areas.size();
   if (predicted.size() != ns || truth.size() != ns)
-    throw UsageError("labeling accuracy: " + std::to_string(ns) + " shapes but " +
-                     std::to_string(predicted.size()) + " predicted and " +
-                     std::to_string(truth.size()) + " true labelings");
+    throw PreconditionError("labeling accuracy: " + std::to_string(ns) + " shapes but " +
+                            std::to_string(predicted.size()) + " predicted and " +
+                            std::to_string(truth.size()) + " true labelings");
   int np = 0, nt = 0;
   for (size_t s = 0; s < ns; ++s) {
     if (predicted[s].size() != static_cast<size_t>(areas[s].size()) ||
         truth[s].size() != predicted[s].size())
-      throw UsageError("labeling accuracy: shape " + std::to_string(s) + ": " +
-                       std::to_string(predicted[s].size()) + " predicted and " +
-                       std::to_string(truth[s].size()) + " true labels for " +
-                       std::to_string(areas[s].size()) + " faces");
+      throw PreconditionError("labeling accuracy: shape " + std::to_string(s) + ": " +
+                              std::to_string(predicted[s].size()) + " predicted and " +
+                              std::to_string(truth[s].size()) + " true labels for " +
+                              std::to_string(areas[s].size()) + " faces");
     for (size_t f = 0; f < predicted[s].size(); ++f) {
       if (predicted[s][f] < -1 || truth[s][f] < -1)
-        throw UsageError("labeling accuracy: shape " + std::to_string(s) + ": face " +
-                         std::to_string(f) + " has a label below -1");
+        throw PreconditionError("labeling accuracy: shape " + std::to_string(s) + ": face " +
+                                std::to_string(f) + " has a label below -1");
       np = std::max(np, predicted[s][f] + 1);
       nt = std::max(nt, truth[s][f] + 1);
     }

@@ -22,7 +22,7 @@ struct LabelingAccuracy {
 ///                   (-1: not evaluated; a shape whose faces are all -1 or of zero area scores 1)
 /// Labels are matched once for the collection with the Hungarian algorithm maximizing the
 /// overall accuracy; extra predicted labels (more clusters than true labels) stay unmatched.
-/// @throws UsageError on mismatched sizes or labels below -1.
+/// @throws PreconditionError on mismatched sizes or labels below -1.
 LabelingAccuracy labeling_accuracy(const std::vector<Eigen::VectorXd>& areas,
                                    const std::vector<std::vector<int>>& predicted,
                                    const std::vector<std::vector<int>>& truth);

@@ -108,11 +108,11 @@ MeshContext mesh_context(const Mesh& mesh) {
 
 void check_lengths(const Mesh& mesh, const std::vector<int>& a_in, const std::vector<int>& b_in) {
   const int nf = mesh.num_faces();
-  if (nf < 1) throw UsageError("compare_segmentations: the mesh has no faces");
+  if (nf < 1) throw PreconditionError("compare_segmentations: the mesh has no faces");
   if (static_cast<int>(a_in.size()) != nf || static_cast<int>(b_in.size()) != nf)
-    throw UsageError("compare_segmentations: segmentations have " + std::to_string(a_in.size()) +
-                     " and " + std::to_string(b_in.size()) + " entries, the mesh has " +
-                     std::to_string(nf) + " faces");
+    throw PreconditionError("compare_segmentations: segmentations have " +
+                            std::to_string(a_in.size()) + " and " + std::to_string(b_in.size()) +
+                            " entries, the mesh has " + std::to_string(nf) + " faces");
 }
 
 /// The comparison; `cache_a` holds the distance field of a's cuts once computed.
@@ -234,7 +234,7 @@ SegmentationScores mean_scores(const std::vector<SegmentationScores>& scores) {
 
 SegmentationScores average_scores(const Mesh& mesh, const std::vector<int>& predicted,
                                   const std::vector<std::vector<int>>& humans) {
-  if (humans.empty()) throw UsageError("average_scores: no reference segmentations");
+  if (humans.empty()) throw PreconditionError("average_scores: no reference segmentations");
   for (const auto& h : humans) check_lengths(mesh, predicted, h);
   const MeshContext ctx = mesh_context(mesh);
   std::vector<double> cache;

@@ -37,14 +37,14 @@ struct SegmentationScores {
 
 /// Compare segmentation `a` (e.g. an algorithm's, the benchmark's S1) with `b` (e.g. a human
 /// one, S2) on `mesh`. Segment ids are arbitrary ints (need not be 0..k-1).
-/// @throws UsageError when a or b does not have #F entries or the mesh has no faces.
+/// @throws PreconditionError when a or b does not have #F entries or the mesh has no faces.
 SegmentationScores compare_segmentations(const Mesh& mesh, const std::vector<int>& a,
                                          const std::vector<int>& b);
 
 /// The mean of compare_segmentations(mesh, predicted, h) over every h in `humans` (the
 /// benchmark's per-mesh score). The cut discrepancy is averaged over the pairs where it is
 /// defined (cut_discrepancy_defined false when none is).
-/// @throws UsageError when humans is empty or a segmentation has the wrong length.
+/// @throws PreconditionError when humans is empty or a segmentation has the wrong length.
 SegmentationScores average_scores(const Mesh& mesh, const std::vector<int>& predicted,
                                   const std::vector<std::vector<int>>& humans);
 

@@ -17,9 +17,9 @@
 #include "partsynth/coanalysis/features/normal_orientation.h"
 #include "partsynth/coanalysis/features/sdf.h"
 #include "partsynth/coanalysis/features/shape_context.h"
-#include "partsynth/coanalysis/kmeans.h"
 #include "partsynth/coanalysis/preparation/prepare_shape.h"
 #include "partsynth/core/error.h"
+#include "partsynth/geometry/kmeans.h"
 
 namespace partsynth {
 namespace {
@@ -66,12 +66,13 @@ void FeatureOptions::validate() const {
   if (geodesic_samples < 1) throw UsageError("features: geodesic_samples must be >= 1");
   if (sdf_rays < 1) throw UsageError("features: sdf_rays must be >= 1");
   if (!(sdf_cone_degrees > 0 && sdf_cone_degrees < 180))
-    throw UsageError("features: sdf_cone_degrees must be in (0, 180)");
-  if (sc_distance_bins < 1 || sc_angle_bins < 1) throw UsageError("features: sc bins must be >= 1");
+    throw PreconditionError("features: sdf_cone_degrees must be in (0, 180)");
+  if (sc_distance_bins < 1 || sc_angle_bins < 1)
+    throw PreconditionError("features: sc bins must be >= 1");
   if (sc_clusters < 1) throw UsageError("features: sc_clusters must be >= 1");
-  if (sc_sample_rows < 1) throw UsageError("features: sc_sample_rows must be >= 1");
+  if (sc_sample_rows < 1) throw PreconditionError("features: sc_sample_rows must be >= 1");
   if (!(base_height_fraction >= 0 && base_height_fraction <= 1))
-    throw UsageError("features: base_height_fraction must be in [0, 1]");
+    throw PreconditionError("features: base_height_fraction must be in [0, 1]");
 }
 
 std::string FeatureOptions::settings_key() const {
@@ -98,7 +99,7 @@ FaceFeatures compute_shape_features(const Mesh& stored, const FeatureOptions& op
                                     PreparationReport* report) {
   options.validate();
   if (const std::string p = mesh_problem(stored); !p.empty())
-    throw UsageError("features: mesh: " + p);
+    throw PreconditionError("features: mesh: " + p);
   // Every feature is computed on the prepared working copy and then spread back onto the
   // stored faces (docs/PREPARATION.md); the stored mesh is not changed.
   const PreparedShape prepared = prepare_shape(stored, options.preparation);

@@ -63,7 +63,8 @@ struct FeatureOptions {
   /// Canonical text of every option that changes the stored values (the enabled columns, up,
   /// samples, rays, cone, bins, clusters, seed, …) — the cache's settings key.
   std::string settings_key() const;
-  /// Throws UsageError naming the option when a value is out of range.
+  /// Throws UsageError naming the option when a value a user sets (weights, up, samples, rays,
+  /// sc_clusters) is out of range, PreconditionError for the other settings.
   void validate() const;
 };
 
@@ -75,8 +76,8 @@ struct FeatureOptions {
 /// (welded, degenerate and duplicate faces set aside, winding made consistent, components
 /// bridged) and returned per face of `mesh`: a face set aside gets the values of the face it
 /// duplicates or of a neighbour. `report` (optional) receives what the preparation did.
-/// @throws UsageError on an invalid mesh (wrong shapes, index out of range, non-finite V) or
-///         options.
+/// @throws PreconditionError on an invalid mesh (wrong shapes, index out of range, non-finite
+///         V); for options as FeatureOptions::validate.
 FaceFeatures compute_shape_features(const Mesh& mesh, const FeatureOptions& options,
                                     PreparationReport* report = nullptr);
 

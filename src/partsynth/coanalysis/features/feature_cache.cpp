@@ -212,7 +212,8 @@ std::vector<FaceFeatures> load_or_compute_features(Database& db, const FeatureOp
                   compute_shape_features(shapes[j].mesh, computed_options, &rep.preparation[i]);
             else
               rep.preparation[i] = prepare_shape(shapes[j].mesh, options.preparation).report;
-          } catch (const UsageError& e) {
+          } catch (const PreconditionError& e) {
+            // The mesh came from the database: its problem is one of this shape's data.
             throw InputError(shapes[j].name, "mesh", e.what());
           }
           finished[j] = 1;

@@ -44,11 +44,11 @@ std::string PreparationOptions::key() const {
 
 void PreparationOptions::validate() const {
   if (!(weld_relative >= 0 && weld_relative <= 0.1))
-    throw UsageError("preparation: weld_relative must be in [0, 0.1]");
+    throw PreconditionError("preparation: weld_relative must be in [0, 0.1]");
   if (!(degenerate_relative_area >= 0 && degenerate_relative_area <= 1e-3))
-    throw UsageError("preparation: degenerate_relative_area must be in [0, 1e-3]");
+    throw PreconditionError("preparation: degenerate_relative_area must be in [0, 1e-3]");
   if (!(small_component_share >= 0 && small_component_share < 0.5))
-    throw UsageError("preparation: small_component_share must be in [0, 0.5)");
+    throw PreconditionError("preparation: small_component_share must be in [0, 0.5)");
 }
 
 PreparedShape prepare_shape(const Mesh& stored, const PreparationOptions& options) {

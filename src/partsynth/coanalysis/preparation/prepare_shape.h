@@ -31,7 +31,7 @@ struct PreparationOptions {
 
   /// Canonical text of the algorithm version and every setting (feature cache keys include it).
   std::string key() const;
-  /// Throws UsageError naming the setting when a value is out of range.
+  /// Throws PreconditionError naming the setting when a value is out of range.
   void validate() const;
 };
 
@@ -55,7 +55,7 @@ struct PreparedShape {
 /// components, absorb small components and compute the bridge edges (see the files of this
 /// folder for each step). Deterministic. When every face would be set aside the working copy
 /// keeps all stored faces unwelded. O(F log F); about 0.1 s for 100k faces.
-/// @throws UsageError for invalid options.
+/// @throws PreconditionError for invalid options.
 PreparedShape prepare_shape(const Mesh& stored, const PreparationOptions& options = {});
 
 /// Rows of `working_rows` (one per working face) spread onto the stored faces: row f of the

@@ -28,24 +28,26 @@ using Graph = boost::adjacency_list<
 void validate(const PottsEnergy& e, const Eigen::VectorXi& labels) {
   const Eigen::Index n = e.unary.rows(), L = e.unary.cols();
   if (labels.size() != n)
-    throw UsageError("graph cut: " + std::to_string(labels.size()) + " labels for " +
-                     std::to_string(n) + " nodes");
+    throw PreconditionError("graph cut: " + std::to_string(labels.size()) + " labels for " +
+                            std::to_string(n) + " nodes");
   if (e.weights.size() != e.edges.size())
-    throw UsageError("graph cut: " + std::to_string(e.weights.size()) + " weights for " +
-                     std::to_string(e.edges.size()) + " edges");
+    throw PreconditionError("graph cut: " + std::to_string(e.weights.size()) + " weights for " +
+                            std::to_string(e.edges.size()) + " edges");
   for (Eigen::Index i = 0; i < n; ++i)
     if (labels[i] < 0 || labels[i] >= L)
-      throw UsageError("graph cut: node " + std::to_string(i) + " has label " +
-                       std::to_string(labels[i]) + " outside [0, " + std::to_string(L) + ")");
+      throw PreconditionError("graph cut: node " + std::to_string(i) + " has label " +
+                              std::to_string(labels[i]) + " outside [0, " + std::to_string(L) +
+                              ")");
   for (size_t k = 0; k < e.edges.size(); ++k) {
     const auto [a, b] = e.edges[k];
     if (a < 0 || b < 0 || a >= n || b >= n || a == b)
-      throw UsageError("graph cut: edge " + std::to_string(k) + " has invalid nodes");
+      throw PreconditionError("graph cut: edge " + std::to_string(k) + " has invalid nodes");
     if (!(e.weights[k] >= 0) || !std::isfinite(e.weights[k]))
-      throw UsageError("graph cut: edge " + std::to_string(k) +
-                       " has a negative or non-finite weight");
+      throw PreconditionError("graph cut: edge " + std::to_string(k) +
+                              " has a negative or non-finite weight");
   }
-  if (!e.unary.array().isFinite().all()) throw UsageError("graph cut: non-finite unary costs");
+  if (!e.unary.array().isFinite().all())
+    throw PreconditionError("graph cut: non-finite unary costs");
 }
 
 /// One expansion move for label alpha: x_i = 1 switches node i to alpha. Returns the new labels.

@@ -19,7 +19,7 @@ struct AlphaExpansionOptions {
   int max_cycles = 10;  ///< sweeps over all labels; stops earlier when a sweep changes nothing
 };
 
-/// E(labels) of `energy`. @throws UsageError on sizes or labels out of range.
+/// E(labels) of `energy`. @throws PreconditionError on sizes or labels out of range.
 double potts_energy(const PottsEnergy& energy, const Eigen::VectorXi& labels);
 
 /// Minimize `energy` by alpha expansion from `initial` (#nodes labels in [0, #labels)). Each
@@ -27,7 +27,8 @@ double potts_energy(const PottsEnergy& energy, const Eigen::VectorXi& labels);
 /// energy (Potts is a metric) built into an s–t graph after Kolmogorov–Zabih 2004 and solved
 /// exactly with Boost.Graph's boykov_kolmogorov_max_flow; a move is kept only when it lowers the
 /// energy. The result is a local minimum within a factor 2 of the global one (exact for 2 labels).
-/// @throws UsageError on inconsistent sizes, labels out of range, negative or non-finite weights.
+/// @throws PreconditionError on inconsistent sizes, labels out of range, negative or non-finite
+/// weights.
 Eigen::VectorXi alpha_expansion(const PottsEnergy& energy, const Eigen::VectorXi& initial,
                                 const AlphaExpansionOptions& options = {});
 

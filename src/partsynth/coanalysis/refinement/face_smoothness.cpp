@@ -12,9 +12,9 @@ FaceSmoothness face_smoothness(const DualGraph& graph, const SmoothnessOptions& 
   if (!(options.smoothness >= 0) || !std::isfinite(options.smoothness))
     throw UsageError("refinement: smoothness must be finite and >= 0");
   if (!(options.convex_factor >= 0) || !std::isfinite(options.convex_factor))
-    throw UsageError("refinement: convex factor must be finite and >= 0");
+    throw PreconditionError("refinement: convex factor must be finite and >= 0");
   if (!(options.min_angle_fraction > 0 && options.min_angle_fraction <= 1))
-    throw UsageError("refinement: minimum angle fraction must be in (0, 1]");
+    throw PreconditionError("refinement: minimum angle fraction must be in (0, 1]");
   FaceSmoothness s;
   double mean_len = 0;
   for (const DualEdge& e : graph.edges) mean_len += e.length;

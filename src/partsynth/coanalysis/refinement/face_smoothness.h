@@ -29,7 +29,8 @@ struct FaceSmoothness {
   std::vector<double> weights;  ///< >= 0, finite
 };
 
-/// @throws UsageError for negative or non-finite options.
+/// @throws UsageError for a negative or non-finite smoothness (a user option), PreconditionError
+///         for the other options out of range.
 FaceSmoothness face_smoothness(const DualGraph& graph, const SmoothnessOptions& options = {});
 
 }  // namespace partsynth

@@ -30,23 +30,23 @@ LabelFeatureModel fit_label_model(const std::vector<FaceFeatures>& features,
                                   const std::vector<Eigen::VectorXd>& areas,
                                   const std::vector<std::vector<int>>& labels, int num_labels,
                                   const LabelModelOptions& options) {
-  if (num_labels < 1) throw UsageError("refinement: at least one label is required");
-  if (!(options.pseudo_count > 0)) throw UsageError("refinement: pseudo count must be > 0");
+  if (num_labels < 1) throw PreconditionError("refinement: at least one label is required");
+  if (!(options.pseudo_count > 0)) throw PreconditionError("refinement: pseudo count must be > 0");
   if (!(options.kernel_bins >= 0) || !std::isfinite(options.kernel_bins))
-    throw UsageError("refinement: kernel width must be finite and >= 0 bins");
+    throw PreconditionError("refinement: kernel width must be finite and >= 0 bins");
   if (features.size() != labels.size() || areas.size() != labels.size())
-    throw UsageError("refinement: features, areas and labels must cover the same shapes");
+    throw PreconditionError("refinement: features, areas and labels must cover the same shapes");
   LabelFeatureModel m;
   m.binning = make_feature_binning(features, options.binning);
   const int nc = m.binning.num_columns();
   m.weights = options.feature_weights.empty() ? std::vector<double>(static_cast<size_t>(nc), 1.0)
                                               : options.feature_weights;
   if (static_cast<int>(m.weights.size()) != nc)
-    throw UsageError("refinement: " + std::to_string(m.weights.size()) + " feature weights for " +
-                     std::to_string(nc) + " features");
+    throw PreconditionError("refinement: " + std::to_string(m.weights.size()) +
+                            " feature weights for " + std::to_string(nc) + " features");
   for (double w : m.weights)
     if (!(w >= 0) || !std::isfinite(w))
-      throw UsageError("refinement: feature weights must be finite and >= 0");
+      throw PreconditionError("refinement: feature weights must be finite and >= 0");
   std::vector<Eigen::MatrixXd> hist(static_cast<size_t>(nc));
   for (int c = 0; c < nc; ++c)
     hist[static_cast<size_t>(c)] =
@@ -55,16 +55,16 @@ LabelFeatureModel fit_label_model(const std::vector<FaceFeatures>& features,
   for (size_t s = 0; s < features.size(); ++s) {
     const int nf = features[s].num_faces();
     if (static_cast<int>(labels[s].size()) != nf || areas[s].size() != nf)
-      throw UsageError("refinement: shape " + std::to_string(s) + ": " +
-                       std::to_string(labels[s].size()) + " labels, " +
-                       std::to_string(areas[s].size()) + " areas for " + std::to_string(nf) +
-                       " feature rows");
+      throw PreconditionError("refinement: shape " + std::to_string(s) + ": " +
+                              std::to_string(labels[s].size()) + " labels, " +
+                              std::to_string(areas[s].size()) + " areas for " + std::to_string(nf) +
+                              " feature rows");
     for (int f = 0; f < nf; ++f) {
       const int l = labels[s][static_cast<size_t>(f)];
       if (l < 0 || l >= num_labels)
-        throw UsageError("refinement: shape " + std::to_string(s) + ": face " + std::to_string(f) +
-                         " has label " + std::to_string(l) + " outside [0, " +
-                         std::to_string(num_labels) + ")");
+        throw PreconditionError("refinement: shape " + std::to_string(s) + ": face " +
+                                std::to_string(f) + " has label " + std::to_string(l) +
+                                " outside [0, " + std::to_string(num_labels) + ")");
       const double a = areas[s][f] > 0 ? areas[s][f] : 0.0;
       label_area[l] += a;
       for (int c = 0; c < nc; ++c)
@@ -101,8 +101,8 @@ LabelFeatureModel fit_label_model(const std::vector<FaceFeatures>& features,
 Eigen::MatrixXd label_costs(const LabelFeatureModel& m, const FaceFeatures& features) {
   const int nf = features.num_faces(), L = m.num_labels();
   if (features.num_features() != m.binning.num_columns())
-    throw UsageError("refinement: features have " + std::to_string(features.num_features()) +
-                     " columns, the model " + std::to_string(m.binning.num_columns()));
+    throw PreconditionError("refinement: features have " + std::to_string(features.num_features()) +
+                            " columns, the model " + std::to_string(m.binning.num_columns()));
   Eigen::MatrixXd cost(nf, L);
   Eigen::VectorXd lp(L);
   for (int f = 0; f < nf; ++f) {

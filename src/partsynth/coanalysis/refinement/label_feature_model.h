@@ -50,7 +50,7 @@ struct LabelFeatureModel {
 /// Fit the model to the current labels of the whole collection. A label no face carries gets
 /// uniform feature histograms and a prior of pseudo_count (it can still be chosen, rarely).
 /// @param labels  per shape, a label in [0, num_labels) per face
-/// @throws UsageError on mismatched sizes, labels out of range, bad options.
+/// @throws PreconditionError on mismatched sizes, labels out of range, bad options.
 LabelFeatureModel fit_label_model(const std::vector<FaceFeatures>& features,
                                   const std::vector<Eigen::VectorXd>& areas,
                                   const std::vector<std::vector<int>>& labels, int num_labels,

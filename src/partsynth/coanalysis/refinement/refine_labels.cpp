@@ -30,15 +30,15 @@ std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
                                             int num_labels, const RefinementOptions& options,
                                             Progress* progress) {
   if (features.size() != shapes.size() || initial.size() != shapes.size())
-    throw UsageError("refinement: " + std::to_string(shapes.size()) + " shapes, " +
-                     std::to_string(features.size()) + " feature sets, " +
-                     std::to_string(initial.size()) + " labelings");
+    throw PreconditionError("refinement: " + std::to_string(shapes.size()) + " shapes, " +
+                            std::to_string(features.size()) + " feature sets, " +
+                            std::to_string(initial.size()) + " labelings");
   if (options.iterations < 0) throw UsageError("refinement: iterations must be >= 0");
   if (shapes.empty() || options.iterations == 0) return initial;
   for (size_t s = 0; s < shapes.size(); ++s)
     if (features[s].num_faces() != shapes[s].num_faces() || features[s].num_features() == 0)
-      throw UsageError("refinement: shape " + shapes[s].name + " has no features for its " +
-                       std::to_string(shapes[s].num_faces()) + " faces");
+      throw PreconditionError("refinement: shape " + shapes[s].name + " has no features for its " +
+                              std::to_string(shapes[s].num_faces()) + " faces");
   const std::vector<Eigen::VectorXd> areas = collection_face_areas(shapes);
   // The smoothness term depends only on the geometry. It is rebuilt per shape and round rather
   // than kept for every shape (the dual edge lists were a fifth of the stage's memory).

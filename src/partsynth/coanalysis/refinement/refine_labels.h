@@ -36,8 +36,8 @@ struct RefinementOptions {
 /// Shapes run in parallel (TBB). One-face shapes and shapes without adjacency are labeled by the
 /// data term alone. `progress` ticks once per shape and iteration.
 /// @param initial  per shape a label in [0, num_labels) per face (e.g. the clustering output)
-/// @throws UsageError on mismatched sizes, labels out of range, shapes without feature columns
-///         or bad options.
+/// @throws UsageError for iterations < 0 (a user option), PreconditionError on mismatched sizes,
+///         labels out of range, shapes without feature columns or other bad options.
 std::vector<std::vector<int>> refine_labels(const std::vector<Shape>& shapes,
                                             const std::vector<FaceFeatures>& features,
                                             const std::vector<std::vector<int>>& initial,

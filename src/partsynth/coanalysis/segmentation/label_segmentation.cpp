@@ -11,7 +11,7 @@ namespace {
 /// Segment id per face: label index + 1, 0 for unlabeled faces (label_segment_id).
 std::vector<int> imported_labels(const std::string& algo, const Shape& shape) {
   const int nf = shape.num_faces();
-  if (nf < 1) throw UsageError(algo + ": shape " + shape.name + ": the mesh has no faces");
+  if (nf < 1) throw PreconditionError(algo + ": shape " + shape.name + ": the mesh has no faces");
   if (shape.labels.size() != nf || (shape.labels.array() < 0).all())
     throw UsageError(algo + ": shape " + shape.name +
                      " has no labels (import it with labels, or choose another method)");
@@ -44,7 +44,8 @@ class ComponentSegmentation : public SegmentationAlgorithm {
   std::string name() const override { return "components"; }
   std::vector<int> segment(const Shape& shape, int) const override {
     const int nf = shape.num_faces();
-    if (nf < 1) throw UsageError(name() + ": shape " + shape.name + ": the mesh has no faces");
+    if (nf < 1)
+      throw PreconditionError(name() + ": shape " + shape.name + ": the mesh has no faces");
     std::vector<int> labels;
     if (shape.components.size() == nf) {
       labels.assign(shape.components.data(), shape.components.data() + nf);

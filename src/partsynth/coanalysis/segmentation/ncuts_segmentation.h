@@ -3,9 +3,9 @@
 /// and Shi & Malik 2000), and its recursive 2-way variant (second option).
 #include <memory>
 
-#include "partsynth/coanalysis/kmeans.h"
 #include "partsynth/coanalysis/segmentation/affinity_graph.h"
 #include "partsynth/coanalysis/segmentation/segmentation_algorithm.h"
+#include "partsynth/geometry/kmeans.h"
 
 namespace partsynth {
 

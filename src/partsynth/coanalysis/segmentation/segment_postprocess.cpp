@@ -15,10 +15,10 @@ namespace partsynth {
 void check_segment_request(const std::string& algorithm, const Shape& shape, int n_segments) {
   const int nf = shape.num_faces();
   const std::string who = algorithm + ": shape " + (shape.name.empty() ? "?" : shape.name);
-  if (nf < 1) throw UsageError(who + ": the mesh has no faces");
+  if (nf < 1) throw PreconditionError(who + ": the mesh has no faces");
   if (n_segments < 1)
-    throw UsageError(who + ": the number of segments must be >= 1, got " +
-                     std::to_string(n_segments));
+    throw PreconditionError(who + ": the number of segments must be >= 1, got " +
+                            std::to_string(n_segments));
   if (n_segments > nf)
     throw UsageError(who + ": cannot make " + std::to_string(n_segments) +
                      " segments of a mesh with " + std::to_string(nf) + " faces");

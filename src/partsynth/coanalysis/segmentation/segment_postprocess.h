@@ -10,7 +10,9 @@
 
 namespace partsynth {
 
-/// Throws UsageError "ALGO: shape NAME: …" unless 1 <= n_segments <= #F and the mesh has faces.
+/// Throws "ALGO: shape NAME: …": UsageError when n_segments > #F (the user asked for more
+/// segments than the mesh has faces), PreconditionError when n_segments < 1 or the mesh has no
+/// faces (the callers check both first).
 void check_segment_request(const std::string& algorithm, const Shape& shape, int n_segments);
 
 /// Segments per connected component of `g` for a requested total n: every component gets one,

@@ -79,8 +79,8 @@ Eigen::MatrixXd smallest_eigenvectors(const AffinityGraph& g, const std::vector<
                                       Eigen::VectorXd* eigenvalues) {
   const int m = static_cast<int>(faces.size());
   if (k < 1 || k > m)
-    throw UsageError("smallest_eigenvectors: k must be in [1, " + std::to_string(m) + "], got " +
-                     std::to_string(k));
+    throw PreconditionError("smallest_eigenvectors: k must be in [1, " + std::to_string(m) +
+                            "], got " + std::to_string(k));
   Eigen::VectorXd degree;
   const SpMat L = induced_laplacian(g, faces, degree);
   if (m <= 300 || k * 3 >= m) {

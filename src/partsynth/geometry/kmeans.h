@@ -1,7 +1,9 @@
 #pragma once
 /// k-means clustering of the rows of a matrix (Lloyd's algorithm, k-means++ seeding), used by
 /// the spectral methods (thesis §2.4 step 4: cluster the rows of the eigenvector matrix) and
-/// by the Shape Context quantization (§5.2).
+/// by the Shape Context quantization (§5.2). It sits in geometry/, below coanalysis/, because
+/// three co-analysis folders use it and clustering/ includes features/: in clustering/ it would
+/// make features/ and segmentation/ include the folder that includes them.
 #include <Eigen/Core>
 #include <cstdint>
 
@@ -20,7 +22,7 @@ struct KMeansResult {
 };
 
 /// Cluster the rows of `X` (n × d) into k = min(k, number of distinct rows) clusters.
-/// @throws UsageError when X has no rows or k < 1.
+/// @throws PreconditionError when X has no rows or k < 1.
 KMeansResult kmeans(const Eigen::MatrixXd& X, int k, const KMeansOptions& options = {});
 
 }  // namespace partsynth

@@ -1,4 +1,4 @@
-#include "partsynth/coanalysis/kmeans.h"
+#include "partsynth/geometry/kmeans.h"
 
 #include <gtest/gtest.h>
 
@@ -41,8 +41,8 @@ TEST(KMeans, DeterministicForASeed) {
 }
 
 TEST(KMeans, RejectsEmptyInputAndBadK) {
-  EXPECT_THROW(kmeans(Eigen::MatrixXd(0, 2), 2), UsageError);
-  EXPECT_THROW(kmeans(Eigen::MatrixXd::Zero(3, 2), 0), UsageError);
+  EXPECT_THROW(kmeans(Eigen::MatrixXd(0, 2), 2), PreconditionError);
+  EXPECT_THROW(kmeans(Eigen::MatrixXd::Zero(3, 2), 0), PreconditionError);
 }
 
 }  // namespace

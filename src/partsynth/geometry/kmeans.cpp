@@ -1,4 +1,4 @@
-#include "partsynth/coanalysis/kmeans.h"
+#include "partsynth/geometry/kmeans.h"
 
 #include <algorithm>
 #include <limits>
@@ -74,8 +74,9 @@ int distinct_rows(const Eigen::MatrixXd& X, int cap) {
 }  // namespace
 
 KMeansResult kmeans(const Eigen::MatrixXd& X, int k, const KMeansOptions& options) {
-  if (X.rows() == 0) throw UsageError("k-means: no points to cluster");
-  if (k < 1) throw UsageError("k-means: k must be at least 1 (got " + std::to_string(k) + ")");
+  if (X.rows() == 0) throw PreconditionError("k-means: no points to cluster");
+  if (k < 1)
+    throw PreconditionError("k-means: k must be at least 1 (got " + std::to_string(k) + ")");
   k = distinct_rows(X, k);
   std::mt19937_64 rng(options.seed);
   KMeansResult best;
