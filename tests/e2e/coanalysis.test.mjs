@@ -12,7 +12,7 @@
 //   (or PARTSYNTH_BIN / PARTSYNTH_E2E_ARTIFACTS in the environment)
 import { browserTest, poll } from './lib.mjs';
 
-const { bin, artifacts, ok, check, shot, H, idle, start } =
+const { check, shot, H, idle, start } =
   browserTest({ name: 'e2e_coanalysis', artifacts: 'build/e2e-coanalysis-artifacts', count: 12 });
 const snap = (page) => H(page, () => window.partsynth.coanalysis.snapshot());
 /** The stored labels of collection shape `index` (GET /api/shapes/{index}/mesh, PSM1). */
@@ -132,7 +132,7 @@ async function scenario(context, url) {
   await page.locator('#coanalysis-view').check();
   await poll(async () => (await snap(page)).active && (await snap(page)).labels, { what: 'the co-analysis view' });
   await idle(page);
-  await H(page, () => window.partsynth._viewer.nextFrame());
+  await H(page, () => window.partsynth.viewer.nextFrame());
   const s0 = await snap(page);
   check(JSON.stringify(s0.labels) === JSON.stringify(await dbLabels(page, s0.shapeIndex)),
     `co-analysis view shows stored shape ${s0.shapeName} with its database labels`);
@@ -141,7 +141,7 @@ async function scenario(context, url) {
 
   await page.locator('#feature-map').selectOption('sdf');
   await poll(async () => (await snap(page)).feature?.feature === 'sdf', { what: 'the sdf color map', timeoutMs: 120000 });
-  await H(page, () => window.partsynth._viewer.nextFrame());
+  await H(page, () => window.partsynth.viewer.nextFrame());
   const api = await H(page, (i) => fetch(`/api/shapes/${i}/features?feature=sdf`).then((r) => r.json()), s0.shapeIndex);
   const sdfPixels = await canvasPixels(page);
   const changed = changedFraction(labelsPixels, sdfPixels);
@@ -169,12 +169,12 @@ async function scenario(context, url) {
   await shot(page, 'feature-sdf');
   await page.locator('#feature-map').selectOption('base');
   await poll(async () => (await snap(page)).feature?.feature === 'base', { what: 'the base color map', timeoutMs: 120000 });
-  await H(page, () => window.partsynth._viewer.nextFrame());
+  await H(page, () => window.partsynth.viewer.nextFrame());
   const basePixels = await canvasPixels(page);
   check(changedFraction(sdfPixels, basePixels) > 0.01, `another feature (base) recolors the shape: ${(changedFraction(sdfPixels, basePixels) * 100).toFixed(1)}%`);
   await shot(page, 'feature-base');
   await page.locator('#feature-map').selectOption('');
-  await H(page, () => window.partsynth._viewer.nextFrame());
+  await H(page, () => window.partsynth.viewer.nextFrame());
   check(changedFraction(labelsPixels, await canvasPixels(page)) < 0.01, 'back to labels: the canvas shows the label colors again');
 
   // ---------------------------------------------------------------- 3. a co-analysis job from the panel
@@ -292,7 +292,7 @@ async function scenario(context, url) {
   s = await snap(page);
   check(s.shapeName === paintedShape && JSON.stringify(s.labels) === JSON.stringify(painted),
     `after a reload the view shows ${paintedShape} with the painted labels`);
-  await H(page, () => window.partsynth._viewer.nextFrame());
+  await H(page, () => window.partsynth.viewer.nextFrame());
   await shot(page, 'reloaded');
 
   // ---------------------------------------------------------------- 6. unsaved paint guards an unload

@@ -61,7 +61,7 @@ async function scenario(context, url) {
   await poll(() => H(page, (n) => window.partsynth.state?.shape?.origin_shape === n, LAST), { what: `shape ${LAST} in the session`, timeoutMs: 30000 });
   await idle(page);
   const shown = await H(page, () => ({ name: document.getElementById('shape-name').textContent,
-    faces: window.partsynth._viewer.current?.mesh?.nf ?? null, parts: window.partsynth.state.shape.parts.length }));
+    faces: window.partsynth.viewer.current?.mesh?.nf ?? null, parts: window.partsynth.state.shape.parts.length }));
   check(shown.name.includes(LAST) && shown.parts === 6, `shape ${N - 1} (${LAST}) loaded: ${shown.parts} parts, ${shown.faces} faces drawn`);
   check(await page.locator(`#shape-list li[data-name="${LAST}"].selected`).count() === 1, `${LAST} is highlighted in the list`);
   await shot(page, 'last-shape');

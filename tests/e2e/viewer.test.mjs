@@ -13,7 +13,7 @@ import path from 'node:path';
 import { spawnSync } from 'node:child_process';
 import { browserTest, ROOT, run, median, poll } from './lib.mjs';
 
-const { bin, artifacts, ok, check, shot, H, idle, start } =
+const { bin, artifacts, check, shot, H, idle, start } =
   browserTest({ name: 'e2e_viewer', artifacts: 'build/e2e-artifacts', count: 400 });
 
 async function scenario(context, url, sample) {
@@ -152,7 +152,7 @@ async function scenario(context, url, sample) {
   }
   await page.mouse.up();
   const moved = await H(page, () => {
-    const m = window.partsynth._viewer?.editTransform?.();
+    const m = window.partsynth.viewer?.editTransform?.();
     return m ? m.elements.slice(12, 15) : null;
   });
   await shot(page, 'gizmo-dragged');
@@ -225,7 +225,7 @@ async function scenario(context, url, sample) {
     page_ms_median: median(all.map((t) => t.apply_ms)),
     render_ms_median: median(all.map((t) => t.render_ms)),
     preview_mesh_fetched: all.filter((t) => t.mesh_fetched).length,
-    first_shape_render_ms: await H(page, () => window.partsynth._viewer.renderStats.firstShapeMs ?? null),
+    first_shape_render_ms: await H(page, () => window.partsynth.viewer.renderStats.firstShapeMs ?? null),
     total_ms_median: median(all.map((t) => t.total_ms)),
     total_ms_max: Math.max(...all.map((t) => t.total_ms)),
   };

@@ -13,7 +13,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { browserTest, poll } from './lib.mjs';
 
-const { bin, artifacts, ok, check, shot, H, idle, start } =
+const { check, shot, H, idle, start } =
   browserTest({ name: 'e2e_viewer_edit', artifacts: 'build/e2e-edit-artifacts', count: 40 });
 /** JSON of an API call made from the page (same origin). */
 const apiGet = (page, url) => H(page, (u) => fetch(u).then((r) => r.json()), url);
@@ -163,7 +163,7 @@ async function scenario(context, url, coll) {
   const ring = await H(page, () => window.partsynth.gizmoHandlePoint('Y') || window.partsynth.gizmoHandlePoint('Z'));
   check(!!ring, `a rotate ring of the gizmo at (${ring?.x}, ${ring?.y})`);
   await drag(page, ring, 45, 25);
-  const rot = await H(page, () => window.partsynth._viewer.editTransformAboutCenter());
+  const rot = await H(page, () => window.partsynth.viewer.editTransformAboutCenter());
   check(rot.rotate.radians > 0.02, `dragging the ring rotated the OBB by ${rot.rotate.radians.toFixed(3)} rad`);
   await shot(page, 'gizmo-rotated');
   req = nextStepsRequest(page, 'gizmo');
@@ -193,7 +193,7 @@ async function scenario(context, url, coll) {
   const len = Math.hypot(dx, dy) || 1;
   dx /= len; dy /= len;
   await drag(page, sx, dx * 40, dy * 40);
-  const scl = await H(page, () => window.partsynth._viewer.editTransformAboutCenter());
+  const scl = await H(page, () => window.partsynth.viewer.editTransformAboutCenter());
   check(Math.abs(scl.scale - 1) > 0.02, `dragging the X scale handle scaled by ${scl.scale.toFixed(3)} (kept uniform)`);
   req = nextStepsRequest(page, 'gizmo');
   await page.locator('#edit-accept').click();
@@ -330,9 +330,9 @@ async function scenario(context, url, coll) {
   const e2 = st.shape.edges.find((e) => e.relation && (e.parameters || []).length);
   await page.locator('#exclude-self').check(); // the shown shape is the removed one: not as its own fit
   await selectEdgeByDropdowns(page, e2.p, e2.q);
-  await poll(() => H(page, () => !!window.partsynth.preview && !!window.partsynth._viewer.preview), { what: 'a preview after the removal' });
+  await poll(() => H(page, () => !!window.partsynth.preview && !!window.partsynth.viewer.preview), { what: 'a preview after the removal' });
   await idle(page);
-  const pv = await H(page, () => ({ name: window.partsynth.preview.name, faces: window.partsynth._viewer.preview.mesh.nf }));
+  const pv = await H(page, () => ({ name: window.partsynth.preview.name, faces: window.partsynth.viewer.preview.mesh.nf }));
   const fitsNow = await H(page, () => window.partsynth.lastFits);
   const shifted = fitsNow.filter((f) => { const x = c2.shapes.find((y) => y.name === f.name); return x && x.index !== f.shape; }).length;
   check(c2.shapes.find((x) => x.name === pv.name)?.faces === pv.faces,

@@ -44,6 +44,9 @@ export class SessionClient extends EventTarget {
 
   get busy() { return this._busy > 0; }
 
+  /** True while a coalesced request of `key` waits to be sent (a newer runLatest call). */
+  hasPending(key) { return this._coalesced.has(key); }
+
   /** Run steps (serialized with every other request); resolves with the response. */
   run(steps) {
     return this._enqueue(() => api.steps(this.id, steps));

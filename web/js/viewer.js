@@ -360,7 +360,9 @@ export class Viewer extends EventTarget {
   gizmoHandlePoint(name = 'X') {
     if (!this.editing) return null;
     this.scene.updateMatrixWorld(true);
-    const gz = this.gizmo._gizmo;
+    // The gizmo (its pickers) is the helper's TransformControlsGizmo child: getHelper() is the
+    // public way to it.
+    const gz = this.gizmo.getHelper().children.find((c) => c.isTransformControlsGizmo);
     gz.updateMatrixWorld(true);
     const picker = gz.picker[this.gizmo.mode];
     const handle = picker.children.find((c) => c.name === name);
