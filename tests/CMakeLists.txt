@@ -58,7 +58,7 @@ partsynth_test_suite(features     DIR coanalysis/features     DEPS partsynth_coa
 partsynth_test_suite(segmentation DIR coanalysis/segmentation DEPS partsynth_coanalysis partsynth_io partsynth_sample)
 partsynth_test_suite(clustering   DIR coanalysis/clustering   DEPS partsynth_coanalysis partsynth_io partsynth_sample)
 partsynth_test_suite(preparation  DIR coanalysis/preparation  DEPS partsynth_coanalysis partsynth_io partsynth_sample)
-partsynth_test_suite(cli      DEPS partsynth_core partsynth_io partsynth_store nlohmann_json::nlohmann_json)
+partsynth_test_suite(cli      DEPS partsynth_core partsynth_io partsynth_store partsynth_cli nlohmann_json::nlohmann_json)
 # Suites that run the built binary as a user would.
 if(TARGET test_clustering)
   add_dependencies(test_clustering partsynth)  # the co-analysis CLI tests run the binary

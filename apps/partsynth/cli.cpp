@@ -72,6 +72,7 @@ int run(const std::vector<std::string>& args) {
   std::vector<std::string> storage{"partsynth"};
   storage.insert(storage.end(), args.begin(), args.end());
   std::vector<char*> argv;
+  argv.reserve(storage.size());
   for (auto& s : storage) argv.push_back(s.data());
   return run(static_cast<int>(argv.size()), argv.data());
 }

@@ -1,3 +1,5 @@
+// Tested by tests/cli/analyze_relations_test.cpp (runs `partsynth analyze` as a user would).
+
 // `partsynth analyze DB`: the parameterization stage (thesis §4.3) over a collection database.
 #include <cstdio>
 #include <filesystem>

@@ -1,3 +1,6 @@
+// Tested by tests/coanalysis/clustering/coanalyze_cli_test.cpp (runs `partsynth coanalyze` as a
+// user would).
+
 // `partsynth coanalyze DB`: the co-analysis stage (thesis §4.2): features, segmentation,
 // clustering, optional refinement; writes consistent per-face labels into the database.
 #include <cstdio>

@@ -1,3 +1,6 @@
+// Tested by tests/coanalysis/clustering/coanalyze_cli_test.cpp (runs `partsynth eval` on the
+// sample's gt/).
+
 // `partsynth eval DB --gt DIR`: evaluate the database's co-segmentation (labeling accuracy,
 // COSEG layout DIR/<shape>.seg) or its stored segmentation (Princeton benchmark layout
 // DIR/<id>/<id>_<k>.seg: Rand Index, cut discrepancy, Hamming distance, consistency error).

@@ -1,3 +1,5 @@
+// Tested by tests/synth/cli_test.cpp (runs `partsynth explore` as a user would).
+
 // `partsynth explore DB --shape NAME --edge P:Q --set a[,b]`: alter the parameters of one
 // adjacency edge and list the best-fitting shapes (thesis §4.4).
 #include <cstdio>

@@ -1,3 +1,5 @@
+// Tested by tests/cli/export_all_test.cpp (runs `partsynth export` in every format).
+
 // `partsynth export DB --shape NAME -o FILE`: write one shape as OBJ, PLY, GLB or OFF (by
 // extension); `export DB --all -o DIR --format off|obj|ply|glb`: the whole collection as a
 // folder that `import` reads back (meshes, .seg files, labels.csv, manifest.json).

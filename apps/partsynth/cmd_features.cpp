@@ -1,3 +1,6 @@
+// Tested by tests/coanalysis/features/compute_features_test.cpp (the features it stores; no test
+// runs the command itself).
+
 // `partsynth features DB`: per-face features of the co-analysis stage (thesis §4.2.1, §3.1.1),
 // computed or read from the database's cache, with a per-feature summary.
 #include <algorithm>

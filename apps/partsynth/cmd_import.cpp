@@ -1,3 +1,5 @@
+// Tested by tests/cli/import_info_test.cpp (runs `partsynth import` as a user would).
+
 // `partsynth import DIR -o DB`: read a collection folder or manifest, or a PartNet, ShapeNetCore
 // or ShapeNet-Part folder (--format), into a collection database.
 #include <cstdio>

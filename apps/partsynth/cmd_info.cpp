@@ -1,3 +1,5 @@
+// Tested by tests/cli/import_info_test.cpp (runs `partsynth info` after each import).
+
 // `partsynth info DB`: what a collection database holds — shapes, faces, labels, parts per label.
 #include <cstdio>
 #include <filesystem>

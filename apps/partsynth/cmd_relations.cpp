@@ -1,3 +1,6 @@
+// Tested by tests/cli/analyze_relations_test.cpp (runs `partsynth relations`: table, --json,
+// --svg).
+
 // `partsynth relations DB`: the relations of an analyzed collection in the layout of the
 // thesis's Tables B.1–B.3, as JSON, or as SVG plots.
 #include <cstdio>

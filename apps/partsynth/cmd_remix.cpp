@@ -1,3 +1,5 @@
+// Tested by tests/synth/remix_glb_test.cpp (runs `partsynth remix` and its option errors).
+
 // `partsynth remix DB --count N -o DIR`: many new shapes from an analyzed collection, each kept
 // only when it passes every plausibility check (docs/REMIX.md; thesis §4.4–4.5 automated).
 #include <chrono>

@@ -1,3 +1,6 @@
+// Tested by tests/cli/collection_folder_test.cpp (runs `partsynth sample` into new and existing
+// folders).
+
 // `partsynth sample`: write a built-in sample collection (sample/) as a collection folder.
 #include <cstdio>
 #include <filesystem>

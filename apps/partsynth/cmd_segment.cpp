@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/clustering/coanalyze_cli_test.cpp (runs `partsynth segment`).
+
 // `partsynth segment DB --method ncuts --segments 8`: individual segmentation (thesis §4.2.2)
 // of every shape of a collection database, stored for the co-analysis and `eval`.
 #include <cstdio>

@@ -1,3 +1,5 @@
+// Tested by tests/server/serve_cli_test.cpp (starts `partsynth serve` as a user would).
+
 // `partsynth serve DB [--host H] [--port P] [--token T] [--web DIR] [--node-modules DIR]`: the
 // HTTP server of the browser viewer (docs/API.md; thesis §5.4's interface over §4.4–4.5's
 // exploration and synthesis). Prints one line "serving http://HOST:PORT/?token=TOKEN" once it

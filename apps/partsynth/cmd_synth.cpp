@@ -1,3 +1,5 @@
+// Tested by tests/synth/cli_test.cpp (runs `partsynth synth --script`).
+
 // `partsynth synth DB --script FILE.json -o OUT.glb`: replay a synthesis script (the steps a
 // viewer would send, docs/SCRIPT.md) and write the resulting shape (thesis §4.4–4.5).
 #include <algorithm>

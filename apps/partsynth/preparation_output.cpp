@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/clustering/coanalyze_cli_test.cpp (the preparation line and JSON of
+// `coanalyze`).
 #include "partsynth/preparation_output.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/cli/analyze_relations_test.cpp (`relations --svg` writes the plot).
 #include "partsynth/relation_plot.h"
 
 #include <algorithm>

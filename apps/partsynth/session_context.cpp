@@ -1,3 +1,4 @@
+// Tested by tests/synth/cli_test.cpp (`explore` and `synth` open their session through it).
 #include "partsynth/session_context.h"
 
 #include "partsynth/store/database.h"

@@ -6,13 +6,13 @@
 
 namespace partsynth::cli {
 
+/// The feature names for help texts: "agd, gc, cf, sdf, sc, normal, base" (feature_names()).
+std::string feature_name_list();
+
 /// "agd=1,sdf=0.5" → {agd: 1, sdf: 0.5}, laid over `defaults` (names not given keep their
 /// default). Empty items are skipped.
 /// @throws UsageError naming --weights for a missing '=', an unknown feature name (the list of
 ///         known names is given), a value that is not a number, or a negative / non-finite one.
-/// The feature names for help texts: "agd, gc, cf, sdf, sc, normal, base" (feature_names()).
-std::string feature_name_list();
-
 std::map<std::string, double> parse_weights_option(const std::string& text,
                                                    std::map<std::string, double> defaults = {});
 

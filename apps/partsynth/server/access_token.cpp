@@ -1,3 +1,4 @@
+// Tested by tests/server/trust_model_test.cpp (tokens, loopback and wildcard hosts).
 #include "server/access_token.h"
 
 #include <arpa/inet.h>

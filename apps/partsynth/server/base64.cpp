@@ -1,3 +1,5 @@
+// Tested by tests/server/preview_mesh_test.cpp (decodes the base64 preview meshes the server
+// sends).
 #include "server/base64.h"
 
 namespace partsynth::server {

@@ -1,3 +1,4 @@
+// Tested by tests/server/slow_clients_test.cpp (per-client limits (429, Retry-After)).
 #include "server/client_limits.h"
 
 #include <algorithm>

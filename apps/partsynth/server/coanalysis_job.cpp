@@ -1,3 +1,4 @@
+// Tested by tests/server/coanalysis_api_test.cpp (the coanalyze job over HTTP).
 #include "server/coanalysis_job.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/server/coanalysis_api_test.cpp (valid and invalid coanalyze request bodies).
 #include "server/coanalysis_request.h"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// Tested by tests/server/coanalysis_api_test.cpp (every co-analysis route over HTTP).
+
 // The co-analysis side of docs/API.md (thesis §5.4's features, segmentation and co-analysis
 // panels): the options the panels offer, one feature of one shape as per-face values for the
 // color map (through the database's feature cache), and the coanalyze job.

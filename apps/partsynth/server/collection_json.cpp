@@ -1,3 +1,4 @@
+// Tested by tests/server/collection_api_test.cpp (GET /api/collection and its pages).
 #include "server/collection_json.h"
 
 #include <algorithm>

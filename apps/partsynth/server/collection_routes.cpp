@@ -1,3 +1,5 @@
+// Tested by tests/server/collection_api_test.cpp (every collection route over HTTP).
+
 // The collection side of docs/API.md: the collection answer, shape meshes, shape upload and
 // delete, and the label editing of the co-analysis panel (thesis §5.4). Writes are transactions.
 #include <algorithm>

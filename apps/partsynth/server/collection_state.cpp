@@ -1,3 +1,5 @@
+// Tested by tests/server/collection_api_test.cpp (the collection reloaded after uploads and
+// removals).
 #include "server/collection_state.h"
 
 #include "partsynth/core/error.h"

@@ -1,3 +1,4 @@
+// Tested by tests/server/slow_clients_test.cpp (slow and stalled connections time out).
 #include "server/connection_stream.h"
 
 #include <netdb.h>

@@ -1,3 +1,5 @@
+// Tested by tests/server/hostile_input_api_test.cpp (malformed bodies and paths answer 4xx JSON
+// errors).
 #include "server/http_json.h"
 
 #include <charconv>

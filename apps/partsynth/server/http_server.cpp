@@ -1,3 +1,4 @@
+// Tested by tests/server/slow_clients_test.cpp (the server under slow and many clients).
 #include "server/http_server.h"
 
 #include <sys/socket.h>

@@ -1,3 +1,5 @@
+// Tested by tests/server/jobs_api_test.cpp (the job routes over HTTP).
+
 // The jobs of docs/API.md: long work on the background thread of JobRunner. An analyze job runs
 // the parameterization (thesis §4.3, analyze_database) on its own database connection and then
 // swaps the reloaded collection context in; sessions keep theirs until they select a shape.

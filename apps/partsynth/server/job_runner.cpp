@@ -1,3 +1,4 @@
+// Tested by tests/server/job_cancel_test.cpp (jobs run, report progress and cancel).
 #include "server/job_runner.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/server/preview_mesh_test.cpp (decodes the PSM1 meshes the server sends).
 #include "server/mesh_binary.h"
 
 #include <cstdint>

@@ -1,3 +1,5 @@
+// Tested by tests/server/session_api_test.cpp (session ids created and resumed; their randomness is
+// not tested).
 #include "server/random_id.h"
 
 #include <cstdio>

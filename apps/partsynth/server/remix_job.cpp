@@ -1,3 +1,4 @@
+// Tested by tests/server/remix_api_test.cpp (the remix job over HTTP).
 #include "server/remix_job.h"
 
 #include <algorithm>

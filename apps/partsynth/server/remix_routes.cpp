@@ -1,3 +1,5 @@
+// Tested by tests/server/remix_api_test.cpp (the remix routes over HTTP).
+
 // The remix side of docs/API.md: a finished remix job's remix.json, thumbnails and GLBs (the job
 // itself starts through POST /api/jobs {"kind": "remix"}, remix_job.cpp).
 #include <cctype>

@@ -1,3 +1,4 @@
+// Tested by tests/server/trust_model_test.cpp (tokens, origins and hosts a request must have).
 #include "server/request_guard.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/server/robustness_test.cpp (unknown paths and methods).
 #include "server/router.h"
 
 #include <cctype>
@@ -48,7 +49,7 @@ void Router::add(const std::string& method, const std::string& pattern, Handler 
   else if (method == "DELETE")
     http_.Delete(pattern, wrapped);
   else
-    throw std::logic_error("Router: unsupported method " + method);
+    throw PreconditionError("Router: unsupported method " + method);
 }
 
 namespace {

@@ -1,3 +1,4 @@
+// Tested by tests/server/serve_cli_test.cpp (the server started as `partsynth serve`).
 #include "server/server.h"
 
 #include <sys/socket.h>

@@ -1,3 +1,5 @@
+// Tested by tests/server/session_api_test.cpp (every session route over HTTP).
+
 // The exploration side of docs/API.md: sessions, their meshes, steps and exports. A viewer session
 // is a synthesis script replayed one step at a time (docs/SCRIPT.md, thesis §4.4–4.5): the steps
 // are parsed by parse_step and run by the same ScriptRunner as `partsynth synth --script`.

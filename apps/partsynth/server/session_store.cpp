@@ -1,3 +1,4 @@
+// Tested by tests/server/session_api_test.cpp (sessions created, resumed and forgotten).
 #include "server/session_store.h"
 
 #include <algorithm>

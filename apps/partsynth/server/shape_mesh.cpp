@@ -1,3 +1,4 @@
+// Tested by tests/server/collection_api_test.cpp (GET /api/shapes/N/mesh decoded and compared).
 #include "server/shape_mesh.h"
 
 #include "server/http_json.h"

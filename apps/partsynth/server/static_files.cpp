@@ -1,3 +1,5 @@
+// Tested by tests/server/robustness_test.cpp (the viewer's files, MIME types, paths outside the
+// root).
 #include "server/static_files.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/server/collection_api_test.cpp (uploads are read through a temporary folder).
 #include "server/temp_folder.h"
 
 #include <system_error>

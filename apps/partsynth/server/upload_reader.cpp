@@ -1,3 +1,4 @@
+// Tested by tests/server/collection_api_test.cpp (shape and label uploads, and the hostile ones).
 #include "server/upload_reader.h"
 
 #include <exception>

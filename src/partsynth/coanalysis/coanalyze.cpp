@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/clustering/coanalyze_cli_test.cpp (the whole co-analysis;
+// coseg_chairs_test.cpp runs it on real chairs).
 #include "partsynth/coanalysis/coanalyze.h"
 
 #include <tbb/parallel_for.h>

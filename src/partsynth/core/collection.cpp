@@ -1,3 +1,4 @@
+// Tested by tests/store/database_test.cpp (collections stored and loaded).
 #include "partsynth/core/collection.h"
 
 namespace partsynth {

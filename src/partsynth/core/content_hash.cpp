@@ -1,3 +1,5 @@
+// Tested by tests/store/database_test.cpp (content hashes that change with the geometry and only
+// then).
 #include "partsynth/core/content_hash.h"
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// Tested by tests/io/hostile_input_test.cpp ("FILE: ELEMENT: PROBLEM" messages of bad files).
 #include "partsynth/core/error.h"
 
 namespace partsynth {

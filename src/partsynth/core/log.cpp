@@ -1,3 +1,5 @@
+// Tested by tests/io/collection_reader_test.cpp (the readers' warnings, caught through
+// set_warning_sink).
 #include "partsynth/core/log.h"
 
 #include <cstdio>

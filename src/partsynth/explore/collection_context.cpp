@@ -1,3 +1,4 @@
+// Tested by tests/explore/scenarios_test.cpp (every exploration scenario starts from one).
 #include "partsynth/explore/collection_context.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/explore/part_edits_test.cpp (contacts of copied parts).
 #include "partsynth/explore/contact_from_obbs.h"
 
 #include <algorithm>

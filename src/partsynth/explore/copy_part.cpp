@@ -1,3 +1,4 @@
+// Tested by tests/explore/part_edits_test.cpp (copy, relabel and delete edits).
 #include "partsynth/explore/copy_part.h"
 
 #include "partsynth/core/error.h"

@@ -1,3 +1,4 @@
+// Tested by tests/explore/edit_parameters_test.cpp (the JSON of edits and shapes).
 #include "partsynth/explore/explore_json.h"
 
 #include "partsynth/graph/graph_json.h"

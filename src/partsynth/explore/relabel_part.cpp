@@ -1,3 +1,4 @@
+// Tested by tests/explore/part_edits_test.cpp (copy, relabel and delete edits).
 #include "partsynth/explore/relabel_part.h"
 
 #include <map>

@@ -1,3 +1,4 @@
+// Tested by tests/explore/part_edits_test.cpp (the part and edge bookkeeping of every edit).
 #include "partsynth/explore/session_parts.h"
 
 #include <algorithm>

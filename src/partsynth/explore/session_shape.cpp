@@ -1,3 +1,5 @@
+// Tested by tests/explore/part_edits_test.cpp (edge references, parts and geometry of session
+// shapes).
 #include "partsynth/explore/session_shape.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/coanalysis/features/gaussian_curvature_test.cpp (through the conformal factor).
 #include "partsynth/geometry/cotangent_laplacian.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/coanalysis/features/geodesics_test.cpp (Dijkstra distances on small graphs).
 #include "partsynth/geometry/mesh_geodesics.h"
 
 #include <algorithm>

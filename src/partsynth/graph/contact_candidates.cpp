@@ -1,3 +1,4 @@
+// Tested by tests/graph/build_shape_graph_test.cpp (contacts of touching and gapped parts).
 #include "partsynth/graph/contact_candidates.h"
 
 namespace partsynth {

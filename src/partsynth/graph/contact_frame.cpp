@@ -1,3 +1,4 @@
+// Tested by tests/graph/build_shape_graph_test.cpp (contact centers and normals).
 #include "partsynth/graph/contact_frame.h"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// Tested by tests/graph/build_shape_graph_test.cpp (adjacency of shared-edge, intersecting and
+// gapped parts).
 #include "partsynth/graph/find_adjacency.h"
 
 #include <algorithm>

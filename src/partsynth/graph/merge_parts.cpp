@@ -1,3 +1,4 @@
+// Tested by tests/graph/build_shape_graph_test.cpp (intersecting parts of one label merged).
 #include "partsynth/graph/merge_parts.h"
 
 #include <algorithm>

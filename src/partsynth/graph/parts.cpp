@@ -1,3 +1,4 @@
+// Tested by tests/graph/build_shape_graph_test.cpp (parts per label and component).
 #include "partsynth/graph/parts.h"
 
 #include <algorithm>

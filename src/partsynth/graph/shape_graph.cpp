@@ -1,3 +1,4 @@
+// Tested by tests/graph/graph_invariants_test.cpp (invariants over every sample shape).
 #include "partsynth/graph/shape_graph.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/cli/collection_folder_test.cpp (new, existing and trailing-slash output folders).
 #include "partsynth/io/atomic_folder.h"
 
 #include <unistd.h>

@@ -1,3 +1,4 @@
+// Tested by tests/coanalysis/clustering/coanalyze_cli_test.cpp (`eval --gt` reads them).
 #include "partsynth/io/ground_truth_labels.h"
 
 #include <map>

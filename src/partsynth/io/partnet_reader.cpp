@@ -1,3 +1,4 @@
+// Tested by tests/datasets/partnet_import_test.cpp (PartNet layouts built from the samples).
 #include "partsynth/io/partnet_reader.h"
 
 #include <algorithm>

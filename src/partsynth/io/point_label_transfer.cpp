@@ -1,3 +1,4 @@
+// Tested by tests/datasets/shapenet_import_test.cpp (labels moved from points to faces).
 #include "partsynth/io/point_label_transfer.h"
 
 #include <array>

@@ -1,3 +1,4 @@
+// Tested by tests/datasets/shapenet_import_test.cpp (ShapeNet-Part layouts built from the samples).
 #include "partsynth/io/shapenet_part_reader.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/datasets/shapenet_import_test.cpp (ShapeNetCore layouts built from the samples).
 #include "partsynth/io/shapenet_reader.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/cli/export_all_test.cpp (`export --format off` files read back equal).
 #include "partsynth/io/write_off.h"
 
 #include <array>

@@ -1,3 +1,4 @@
+// Tested by tests/cli/collection_folder_test.cpp (`partsynth sample` writes through it).
 #include "partsynth/io/write_sample_folder.h"
 
 #include <fstream>

@@ -1,3 +1,4 @@
+// Tested by tests/explore/edit_parameters_test.cpp (the in-memory analysis the edits run on).
 #include "partsynth/param/analyze_collection.h"
 
 #include <tbb/parallel_for.h>

@@ -1,3 +1,4 @@
+// Tested by tests/param/sample_structure_test.cpp (relations of the sample families).
 #include "partsynth/param/collection_analysis.h"
 
 #include <algorithm>

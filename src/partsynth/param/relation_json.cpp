@@ -1,3 +1,4 @@
+// Tested by tests/param/relation_test.cpp (relations through JSON).
 #include "partsynth/param/relation_json.h"
 
 #include "partsynth/core/error.h"

@@ -1,3 +1,4 @@
+// Tested by tests/sample/structure_test.cpp (the parts, labels and components of assembled shapes).
 #include "partsynth/sample/assembly.h"
 
 #include "partsynth/core/error.h"

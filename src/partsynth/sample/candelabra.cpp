@@ -1,3 +1,4 @@
+// Tested by tests/sample/families_test.cpp (every family's shapes and labels).
 #include "partsynth/sample/candelabra.h"
 
 #include <algorithm>

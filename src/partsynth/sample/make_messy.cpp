@@ -1,3 +1,4 @@
+// Tested by tests/sample/messy_test.cpp (every defect on the sample families).
 #include "partsynth/sample/make_messy.h"
 
 namespace partsynth::sample {

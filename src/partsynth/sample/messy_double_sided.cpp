@@ -1,3 +1,4 @@
+// Tested by tests/sample/messy_test.cpp (every defect on the sample families).
 #include "partsynth/sample/messy_defects.h"
 
 namespace partsynth::sample {

@@ -1,3 +1,4 @@
+// Tested by tests/sample/messy_test.cpp (every defect on the sample families).
 #include <limits>
 #include <map>
 #include <vector>

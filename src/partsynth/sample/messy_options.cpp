@@ -1,3 +1,4 @@
+// Tested by tests/sample/messy_test.cpp (defect names and levels).
 #include "partsynth/sample/messy_options.h"
 
 #include <algorithm>

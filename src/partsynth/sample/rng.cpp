@@ -1,3 +1,4 @@
+// Tested by tests/sample/primitives_test.cpp (seeded shapes are reproducible).
 #include "partsynth/sample/rng.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// Tested by tests/synth/synth_script_test.cpp (field errors naming the step).
 #include "partsynth/synth/script_fields.h"
 
 #include <algorithm>

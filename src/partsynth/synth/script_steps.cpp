@@ -1,3 +1,4 @@
+// Tested by tests/synth/synth_script_test.cpp (every step kind replayed).
 #include "partsynth/synth/script_steps.h"
 
 #include <algorithm>

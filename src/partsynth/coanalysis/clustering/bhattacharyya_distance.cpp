@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/clustering/histogram_clustering_test.cpp (exact distances of small
+// histograms).
 #include "partsynth/coanalysis/clustering/bhattacharyya_distance.h"
 
 #include <algorithm>

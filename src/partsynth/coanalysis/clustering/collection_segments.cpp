@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/clustering/histogram_clustering_test.cpp (through the clustering
+// algorithms).
 #include "partsynth/coanalysis/clustering/collection_segments.h"
 
 #include <map>

@@ -1,3 +1,4 @@
+// Tested by tests/coanalysis/clustering/refine_labels_test.cpp (the label model's bins).
 #include "partsynth/coanalysis/clustering/feature_bins.h"
 
 #include <algorithm>

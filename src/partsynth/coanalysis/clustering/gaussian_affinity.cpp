@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/clustering/histogram_clustering_test.cpp (exact affinities of small
+// distance matrices).
 #include "partsynth/coanalysis/clustering/gaussian_affinity.h"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/clustering/histogram_clustering_test.cpp (segment distances and their
+// weight checks).
 #include "partsynth/coanalysis/clustering/histogram_metric.h"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/clustering/histogram_clustering_test.cpp (known and unknown algorithm
+// names).
 #include "partsynth/coanalysis/clustering/make_clustering_algorithm.h"
 
 #include "partsynth/coanalysis/clustering/histogram_clustering.h"

@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/clustering/histogram_clustering_test.cpp (normalized cuts of small
+// affinity matrices).
 #include "partsynth/coanalysis/clustering/normalized_cuts.h"
 
 #include <Spectra/MatOp/SparseSymMatProd.h>

@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/segmentation/label_segmentation_test.cpp (labels + passthrough keeps a
+// labeled collection).
 #include "partsynth/coanalysis/clustering/passthrough_clustering.h"
 
 #include <map>

@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/clustering/histogram_clustering_test.cpp (through the histogram
+// clustering).
 #include "partsynth/coanalysis/clustering/segment_histograms.h"
 
 #include "partsynth/core/error.h"

@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/clustering/structural_clustering_test.cpp (through the structural
+// clustering).
 #include "partsynth/coanalysis/clustering/structural_graph.h"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/segmentation/psb_benchmark_test.cpp (scores on the Princeton
+// benchmark).
 #include "partsynth/coanalysis/evaluation/evaluate_segmentations.h"
 
 #include <map>

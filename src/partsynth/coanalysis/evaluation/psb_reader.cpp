@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/segmentation/segmentation_metrics_test.cpp (reads reference
+// segmentations).
 #include "partsynth/coanalysis/evaluation/psb_reader.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/coanalysis/features/geodesics_test.cpp (sampled AGD against exact geodesics).
 #include "partsynth/coanalysis/features/agd.h"
 
 #include <algorithm>

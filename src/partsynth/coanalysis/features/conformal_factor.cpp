@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/features/gaussian_curvature_test.cpp (the conformal factor beside the
+// curvature it integrates).
 #include "partsynth/coanalysis/features/conformal_factor.h"
 
 #include <cmath>

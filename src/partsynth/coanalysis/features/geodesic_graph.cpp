@@ -1,3 +1,4 @@
+// Tested by tests/coanalysis/features/geodesics_test.cpp (the bridged vertex graph).
 #include "partsynth/coanalysis/features/geodesic_graph.h"
 
 #include <Eigen/Geometry>

@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/features/invariance_test.cpp (the histograms are invariant to rigid
+// motion and scale).
 #include "partsynth/coanalysis/features/shape_context.h"
 
 #include <algorithm>

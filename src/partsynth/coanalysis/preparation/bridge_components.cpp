@@ -1,3 +1,4 @@
+// Tested by tests/coanalysis/features/geodesics_test.cpp (the bridged graph's distances).
 #include "partsynth/coanalysis/preparation/bridge_components.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/coanalysis/preparation/prepare_shape_test.cpp (the report of each step).
 #include "partsynth/coanalysis/preparation/preparation_report.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// Tested by tests/coanalysis/preparation/prepare_shape_test.cpp (labels of the set-aside faces).
 #include "partsynth/coanalysis/preparation/set_aside_labels.h"
 
 namespace partsynth {

@@ -1,3 +1,4 @@
+// Tested by tests/coanalysis/preparation/prepare_shape_test.cpp (one step of prepare_shape).
 #include "partsynth/coanalysis/preparation/weld_vertices.h"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/clustering/refine_labels_test.cpp (exact boundary weights on a tiny
+// mesh).
 #include "partsynth/coanalysis/refinement/face_smoothness.h"
 
 #include <algorithm>

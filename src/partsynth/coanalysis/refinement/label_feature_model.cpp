@@ -1,3 +1,4 @@
+// Tested by tests/coanalysis/clustering/refine_labels_test.cpp (the fitted model's probabilities).
 #include "partsynth/coanalysis/refinement/label_feature_model.h"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/segmentation/auto_segmentation_test.cpp (through the auto
+// segmentation).
 #include "partsynth/coanalysis/segmentation/group_pieces.h"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/segmentation/ncuts_segmentation_test.cpp (beside the one-shot
+// normalized cuts).
 #include <algorithm>
 
 #include "partsynth/coanalysis/segmentation/ncuts_segmentation.h"

@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/segmentation/ncuts_segmentation_test.cpp (segment counts and
+// connectivity of every method).
 #include "partsynth/coanalysis/segmentation/segment_postprocess.h"
 
 #include <algorithm>

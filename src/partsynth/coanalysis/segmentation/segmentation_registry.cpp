@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/segmentation/ncuts_segmentation_test.cpp (known and unknown method
+// names).
 #include "partsynth/coanalysis/segmentation/segmentation_registry.h"
 
 #include <functional>

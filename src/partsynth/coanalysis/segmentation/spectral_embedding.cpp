@@ -1,3 +1,5 @@
+// Tested by tests/coanalysis/segmentation/ncuts_segmentation_test.cpp (through normalized-cuts
+// segmentation).
 #include "partsynth/coanalysis/segmentation/spectral_embedding.h"
 
 #include <algorithm>

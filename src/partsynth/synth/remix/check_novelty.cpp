@@ -1,3 +1,5 @@
+// Tested by tests/synth/remix_glb_test.cpp (the novelty value against the nearest collection
+// shape).
 #include "partsynth/synth/remix/check_novelty.h"
 
 #include <limits>

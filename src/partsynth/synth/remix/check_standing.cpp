@@ -1,3 +1,4 @@
+// Tested by tests/synth/remix_checks_test.cpp (each remix check on built shapes).
 #include "partsynth/synth/remix/check_standing.h"
 
 #include <Eigen/Geometry>

@@ -1,3 +1,4 @@
+// Tested by tests/synth/remix_glb_test.cpp (the symmetric pairs of a remixed shape found again).
 #include "partsynth/synth/remix/check_symmetry.h"
 
 #include <numeric>

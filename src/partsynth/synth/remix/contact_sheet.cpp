@@ -1,3 +1,4 @@
+// Tested by tests/synth/remix_glb_test.cpp (the remix folder's contact sheet).
 #include "partsynth/synth/remix/contact_sheet.h"
 
 #include <cstdio>

@@ -1,3 +1,4 @@
+// Tested by tests/synth/remix_checks_test.cpp (through the checks that use it).
 #include "partsynth/synth/remix/part_layout.h"
 
 #include <algorithm>

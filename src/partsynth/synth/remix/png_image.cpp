@@ -1,3 +1,4 @@
+// Tested by tests/synth/remix_checks_test.cpp (exact bytes and CRCs of a tiny image).
 #include "partsynth/synth/remix/png_image.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/synth/remix_glb_test.cpp (whole remix runs).
 #include "partsynth/synth/remix/remix.h"
 
 #include <tbb/parallel_for.h>

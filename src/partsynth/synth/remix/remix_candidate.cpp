@@ -1,3 +1,4 @@
+// Tested by tests/synth/remix_glb_test.cpp (candidates built in whole remix runs).
 #include "partsynth/synth/remix/remix_candidate.h"
 
 #include <algorithm>

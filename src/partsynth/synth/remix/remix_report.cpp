@@ -1,3 +1,4 @@
+// Tested by tests/synth/remix_glb_test.cpp (the remix folder and its scripts replayed).
 #include "partsynth/synth/remix/remix_report.h"
 
 #include <set>

@@ -1,3 +1,4 @@
+// Tested by tests/synth/remix_checks_test.cpp (distances of equal and different shapes).
 #include "partsynth/synth/remix/shape_distance.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// Tested by tests/synth/remix_checks_test.cpp (targets drawn inside the relation's range).
 #include "partsynth/synth/remix/target_sampling.h"
 
 #include <algorithm>

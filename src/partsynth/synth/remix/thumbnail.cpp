@@ -1,3 +1,4 @@
+// Tested by tests/synth/remix_checks_test.cpp (rendered thumbnails).
 #include "partsynth/synth/remix/thumbnail.h"
 
 #include <Eigen/Geometry>
