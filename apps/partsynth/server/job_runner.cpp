@@ -64,7 +64,7 @@ std::string JobRunner::start(const std::string& kind, Work work) {
     throw HttpError(409, "job " + running_ + " (" + jobs_[running_].kind + ") is still running");
   if (writes_ > 0) throw HttpError(409, "a shape is being written; try again");
   if (thread_.joinable()) thread_.join();  // the previous job has finished
-  const std::string id = random_hex_id();
+  std::string id = random_hex_id();
   JobStatus& s = jobs_[id];
   s.id = id;
   s.kind = kind;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "partsynth/core/error.h"
 #include "partsynth/geometry/sub_mesh.h"
@@ -130,7 +131,7 @@ int append_part(SessionShape& shape, const Mesh& mesh, int label, const PartOrig
   geo->part_of_face.tail(mesh.num_faces()).setConstant(index);
   geo->provenance = old.provenance;
   geo->provenance.insert(geo->provenance.end(), provenance.begin(), provenance.end());
-  geo->provenance.resize(static_cast<size_t>(nf + mesh.num_faces()));
+  geo->provenance.resize(static_cast<size_t>(nf) + static_cast<size_t>(mesh.num_faces()));
 
   PartNode node;
   node.label = label;
@@ -164,7 +165,7 @@ int add_edge(SessionShape& shape, const CollectionContext& ctx, int a, int b, Co
   edge.p = A.label < B.label ? a : b;
   edge.q = A.label < B.label ? b : a;
   edge.kind = kind;
-  edge.contact = contact;
+  edge.contact = std::move(contact);
   const Eigen::Vector3d pq = shape.graph.parts[static_cast<size_t>(edge.p)].obb.center -
                              shape.graph.parts[static_cast<size_t>(edge.q)].obb.center;
   if (edge.contact.normal().dot(pq) < 0) {

@@ -26,12 +26,12 @@ struct Item {
 /// Nodes with more faces than this get the iterative (accurate) eigen-solver, smaller ones the
 /// closed form (3× faster; any orthonormal frame bounds correctly). Keeps the root and upper
 /// levels equal to obb_from_faces while the ~2n small nodes stay cheap.
-constexpr std::ptrdiff_t kAccurateMinFaces = 64;
+constexpr std::ptrdiff_t k_accurate_min_faces = 64;
 
 /// PCA OBB of the distinct vertices of items [begin, end) (stamp-based deduplication).
 Obb fit_node(const Item* begin, const Item* end, const std::vector<Eigen::Vector3d>& P,
              std::vector<uint32_t>& stamp, uint32_t gen) {
-  const Eigen::Vector3d ref = P[static_cast<size_t>(begin->v[0])];
+  const Eigen::Vector3d& ref = P[static_cast<size_t>(begin->v[0])];
   Eigen::Vector3d s1 = Eigen::Vector3d::Zero();
   double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
   int m = 0;
@@ -55,8 +55,8 @@ Obb fit_node(const Item* begin, const Item* end, const std::vector<Eigen::Vector
   Eigen::Matrix3d cov;
   cov << xx * inv, xy * inv, xz * inv, xy * inv, yy * inv, yz * inv, xz * inv, yz * inv, zz * inv;
   cov -= md * md.transpose();
-  const Pca3 pca = end - begin > kAccurateMinFaces ? pca3_from_covariance(ref + md, cov)
-                                                   : pca3_from_covariance_direct(ref + md, cov);
+  const Pca3 pca = end - begin > k_accurate_min_faces ? pca3_from_covariance(ref + md, cov)
+                                                      : pca3_from_covariance_direct(ref + md, cov);
 
   Obb box;
   box.axes = pca.axes;

@@ -28,8 +28,8 @@ bool same_side(const double* d) {
   return (d[0] > 0.0 && d[1] > 0.0 && d[2] > 0.0) || (d[0] < 0.0 && d[1] < 0.0 && d[2] < 0.0);
 }
 
-/// Coplanar case: clip A against B's edge half-planes (inward normals nB × edge).
-TriTriResult coplanar_overlap(const Vec* A, const Vec* B, const Vec& nB, double eps) {
+/// Coplanar case: clip A against B's edge half-planes (inward normals n_b × edge).
+TriTriResult coplanar_overlap(const Vec* A, const Vec* B, const Vec& n_b, double eps) {
   TriTriResult r;
   r.coplanar = true;
   std::array<Vec, 8> poly{}, next{};
@@ -37,7 +37,7 @@ TriTriResult coplanar_overlap(const Vec* A, const Vec* B, const Vec& nB, double 
   for (int i = 0; i < 3; ++i) poly[static_cast<size_t>(i)] = A[i];
   for (int k = 0; k < 3 && n > 0; ++k) {
     const Vec& o = B[k];
-    Vec m = nB.cross(B[(k + 1) % 3] - o);
+    Vec m = n_b.cross(B[(k + 1) % 3] - o);
     const double len = m.norm();
     if (len == 0.0) continue;
     m /= len;
@@ -97,32 +97,32 @@ TriTriResult tri_tri_intersection(const Vec& a0, const Vec& a1, const Vec& a2, c
   if (!std::isfinite(L2) || L2 == 0.0) return none;
   const double L = std::sqrt(L2);
   const double eps = rel_eps * L;
-  Vec nA = (a1 - a0).cross(a2 - a0);
-  Vec nB = (b1 - b0).cross(b2 - b0);
-  const double lenA = nA.norm(), lenB = nB.norm();
+  Vec n_a = (a1 - a0).cross(a2 - a0);
+  Vec n_b = (b1 - b0).cross(b2 - b0);
+  const double len_a = n_a.norm(), len_b = n_b.norm();
   const double min_len = 2e-14 * L2;  // |n| = 2·area
-  if (!(lenA > min_len) || !(lenB > min_len)) return none;
-  nA /= lenA;
-  nB /= lenB;
+  if (!(len_a > min_len) || !(len_b > min_len)) return none;
+  n_a /= len_a;
+  n_b /= len_b;
 
   // Signed distances of A's vertices to plane B, and of B's to plane A (Möller step 1–2).
   double da[3], db[3];
   for (int i = 0; i < 3; ++i) {
-    da[i] = nB.dot(A[i] - b0);
+    da[i] = n_b.dot(A[i] - b0);
     if (std::abs(da[i]) < eps) da[i] = 0.0;
   }
   if (same_side(da)) return none;
   for (int i = 0; i < 3; ++i) {
-    db[i] = nA.dot(B[i] - a0);
+    db[i] = n_a.dot(B[i] - a0);
     if (std::abs(db[i]) < eps) db[i] = 0.0;
   }
   if (same_side(db)) return none;
 
   const bool a_in_b = da[0] == 0.0 && da[1] == 0.0 && da[2] == 0.0;
   const bool b_in_a = db[0] == 0.0 && db[1] == 0.0 && db[2] == 0.0;
-  Vec D = nA.cross(nB);
+  Vec D = n_a.cross(n_b);
   const double dlen = D.norm();
-  if (a_in_b || b_in_a || dlen < 1e-12) return coplanar_overlap(A, B, nB, eps);
+  if (a_in_b || b_in_a || dlen < 1e-12) return coplanar_overlap(A, B, n_b, eps);
   D /= dlen;
 
   // Each triangle meets the other plane in a segment on L; compare their parameter intervals.
