@@ -159,7 +159,7 @@ void add_collection_routes(Router& router, ServerState& state) {
                std::string name;
                std::string bytes = collection_shape_psm1(state, index_in_path(req), &name);
                res.set_header("X-Shape-Name", name);
-               res.set_content(std::move(bytes), "application/octet-stream");
+               res.set_content(bytes, "application/octet-stream");
              });
   router.add(
       "POST", "/api/shapes",

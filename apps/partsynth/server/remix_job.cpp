@@ -96,7 +96,7 @@ std::string start_remix_job(ServerState& state, const json& body) {
     throw HttpError(400, e.what());
   }
   auto output = std::make_shared<RemixOutput>();
-  const std::string id = state.jobs.start("remix", [ctx, o, output](JobProgress& progress) {
+  std::string id = state.jobs.start("remix", [ctx, o, output](JobProgress& progress) {
     progress.report(0.0, "remix: building candidates");
     // The callback runs between batches, outside the parallel loops: a cancel stops there.
     const RemixResult r = run_remix(ctx, o, [&](int kept, int considered) {
