@@ -1,3 +1,5 @@
+// Tested by tests/server/collection_api_test.cpp (every collection route over HTTP).
+
 // The collection side of docs/API.md: the collection answer, shape meshes, shape upload and
 // delete, and the label editing of the co-analysis panel (thesis §5.4). Writes are transactions.
 #include <algorithm>
@@ -157,7 +159,7 @@ void add_collection_routes(Router& router, ServerState& state) {
                std::string name;
                std::string bytes = collection_shape_psm1(state, index_in_path(req), &name);
                res.set_header("X-Shape-Name", name);
-               res.set_content(std::move(bytes), "application/octet-stream");
+               res.set_content(bytes, "application/octet-stream");
              });
   router.add(
       "POST", "/api/shapes",

@@ -1,7 +1,9 @@
+// Tested by tests/explore/part_edits_test.cpp (the part and edge bookkeeping of every edit).
 #include "partsynth/explore/session_parts.h"
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "partsynth/core/error.h"
 #include "partsynth/geometry/sub_mesh.h"
@@ -129,7 +131,7 @@ int append_part(SessionShape& shape, const Mesh& mesh, int label, const PartOrig
   geo->part_of_face.tail(mesh.num_faces()).setConstant(index);
   geo->provenance = old.provenance;
   geo->provenance.insert(geo->provenance.end(), provenance.begin(), provenance.end());
-  geo->provenance.resize(static_cast<size_t>(nf + mesh.num_faces()));
+  geo->provenance.resize(static_cast<size_t>(nf) + static_cast<size_t>(mesh.num_faces()));
 
   PartNode node;
   node.label = label;
@@ -158,12 +160,12 @@ int add_edge(SessionShape& shape, const CollectionContext& ctx, int a, int b, Co
              AdjacencyKind kind) {
   const PartNode& A = shape.graph.parts.at(static_cast<size_t>(a));
   const PartNode& B = shape.graph.parts.at(static_cast<size_t>(b));
-  if (A.label == B.label) throw UsageError("adjacency edges join parts of different labels");
+  if (A.label == B.label) throw PreconditionError("adjacency edges join parts of different labels");
   AdjacencyEdge edge;
   edge.p = A.label < B.label ? a : b;
   edge.q = A.label < B.label ? b : a;
   edge.kind = kind;
-  edge.contact = contact;
+  edge.contact = std::move(contact);
   const Eigen::Vector3d pq = shape.graph.parts[static_cast<size_t>(edge.p)].obb.center -
                              shape.graph.parts[static_cast<size_t>(edge.q)].obb.center;
   if (edge.contact.normal().dot(pq) < 0) {
