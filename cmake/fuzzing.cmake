@@ -5,6 +5,7 @@
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "PARTSYNTH_FUZZ needs clang++ (configure with -DCMAKE_CXX_COMPILER=clang++-14)")
 endif()
+# Line tables only (-gline-tables-only): the reports keep file:line, the compile is cheaper than -g.
 add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                    -fno-omit-frame-pointer -g)
+                    -fno-omit-frame-pointer -gline-tables-only)
 add_link_options(-fsanitize=address,undefined)
