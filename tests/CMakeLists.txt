@@ -126,4 +126,10 @@ add_test(NAME doc_commands
                  --datasets ${PARTSYNTH_DATASETS} --work ${PROJECT_BINARY_DIR}/doc-commands
                  README.md docs/SCRIPT.md docs/FORMATS.md docs/SAMPLE.md docs/BENCHMARKS.md
                  docs/REMIX.md)
-set_tests_properties(doc_commands PROPERTIES TIMEOUT 900)
+# Under the sanitizers the instrumented binary is 3-5x slower (520 s of 900 measured on a loaded
+# machine): twice the time there.
+if(PARTSYNTH_SANITIZE)
+  set_tests_properties(doc_commands PROPERTIES TIMEOUT 1800)
+else()
+  set_tests_properties(doc_commands PROPERTIES TIMEOUT 900)
+endif()
