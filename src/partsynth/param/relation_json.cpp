@@ -12,6 +12,11 @@ nlohmann::json vec(const Eigen::VectorXd& v) {
 /// Matrix as an array of rows.
 nlohmann::json rows(const Eigen::MatrixXd& m) {
   nlohmann::json out = nlohmann::json::array();
+  // A rows x 0 matrix has no storage: taking its row would offset a null pointer (UB).
+  if (m.cols() == 0) {
+    for (Eigen::Index i = 0; i < m.rows(); ++i) out.push_back(nlohmann::json::array());
+    return out;
+  }
   for (Eigen::Index i = 0; i < m.rows(); ++i) out.push_back(vec(m.row(i).transpose()));
   return out;
 }
