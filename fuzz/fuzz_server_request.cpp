@@ -59,7 +59,8 @@ nlohmann::json answer_body(const std::string& answer) {
 /// bytes of body); an answer 500 means an exception no handler expected: a finding.
 void check_statuses(const std::string& answers) {
   size_t at = 0;
-  while (answers.compare(at, 9, "HTTP/1.1 ") == 0) {
+  // A HEAD answer has a Content-Length but no body: `at` can pass the end.
+  while (at < answers.size() && answers.compare(at, 9, "HTTP/1.1 ") == 0) {
     const size_t head_end = answers.find("\r\n\r\n", at);
     if (head_end == std::string::npos) return;
     const std::string head = answers.substr(at, head_end - at);
@@ -113,10 +114,10 @@ class FuzzServer {
   void run(const std::string& input) {
     const nlohmann::json created =
         answer_body(server_->answer_in_process(request("POST", "/api/sessions", "{}")));
-    if (!created.is_object() || !created.contains("id") || !created["id"].is_string())
-      fail("POST /api/sessions did not answer an id: " + created.dump());
+    if (!created.is_object() || !created.contains("session") || !created["session"].is_string())
+      fail("POST /api/sessions did not answer a session id: " + created.dump());
     std::string bytes = input;
-    const std::string id = created["id"].get<std::string>();
+    const std::string id = created["session"].get<std::string>();
     for (auto at = bytes.find("SESSION"); at != std::string::npos;
          at = bytes.find("SESSION", at + id.size()))
       bytes.replace(at, 7, id);

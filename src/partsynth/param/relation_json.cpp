@@ -37,7 +37,7 @@ Eigen::MatrixXd to_rows(const nlohmann::json& j, Eigen::Index cols) {
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     Eigen::VectorXd r = to_vec(j[static_cast<size_t>(i)]);
     if (r.size() != cols) throw StoreError("relation: row of wrong length");
-    m.row(i) = r.transpose();
+    if (cols > 0) m.row(i) = r.transpose();  // no row of a storage-less rows x 0 matrix
   }
   return m;
 }
@@ -137,7 +137,7 @@ Relation relation_from_json(const nlohmann::json& j) {
       re.x = to_vec4(e.at("x"));
       const Eigen::VectorXd y = to_vec(e.at("y"));
       if (y.size() != r.num_params) throw StoreError("relation: edge score of wrong length");
-      r.scores.row(static_cast<Eigen::Index>(i)) = y.transpose();
+      if (r.num_params > 0) r.scores.row(static_cast<Eigen::Index>(i)) = y.transpose();
       r.edges.push_back(re);
     }
     return r;
