@@ -60,7 +60,9 @@ json poll_job(httplib::Client& c, const std::string& id,
   while (Clock::now() < deadline) {
     status = body_json(c.Get(("/api/jobs/" + id).c_str()));
     if (status["state"] != "running" || done(status)) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    // 5 ms: well under the server's per-client limit of 300 requests a second (a 429 is no
+    // status), and still many reads while the analyze loop runs (0.2-0.4 s in Release).
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return status;
 }
@@ -76,8 +78,9 @@ long progress_count(const json& status) {
 
 TEST(JobCancel, AnalyzeStopsMidLoopAndWritesNothing) {
   // 160 shapes: several of analyze_database's batches of 32, whose results it commits per batch.
-  // The loop takes 0.2-0.4 s on an idle 2-core machine, so the job's status is read every
-  // millisecond (not every 100 ms) to see it past its first batch while it still runs.
+  // The loop takes 0.2-0.4 s on an idle 2-core machine, so the server reads the job's counter
+  // into its status every millisecond (not every 100 ms), and the test sees it past its first
+  // batch while it still runs.
   const auto dir = testing::scratch_dir();
   const auto db = dir / "shapes.psdb";
   ASSERT_EQ(cli::run({"--quiet", "sample", "--family", "chairs", "--count", "160", "--seed", "3",
