@@ -35,7 +35,8 @@ std::map<std::string, double> parse_weights_option(const std::string& text,
     double v = 0;
     if (!parse_double(value, v))
       throw UsageError("--weights: '" + value + "' is not a number (feature " + name + ")");
-    if (!(v >= 0) || !std::isfinite(v)) throw UsageError("--weights: " + name + " must be >= 0");
+    // isfinite first: an ordered comparison with a NaN raises FE_INVALID (a trap in test builds).
+    if (!std::isfinite(v) || v < 0) throw UsageError("--weights: " + name + " must be >= 0");
     w[name] = v;
   }
   return w;
