@@ -242,6 +242,13 @@ INSTANTIATE_TEST_SUITE_P(
                "face 0: vertex index -2 out of range [0, 3)"},
         BadPly{"polygon_2", PLY_HEAD PLY_FACE PLY_VERTS "2 0 1\n", "line 13",
                "face 0: face has 2 vertices (need at least 3)"},
+        // Found by fuzz_ply: a face element with labels and a second one without read past the
+        // end of the labels.
+        BadPly{"face_twice",
+               PLY_HEAD "element face 1\nproperty list uchar int vertex_indices\nproperty int "
+                        "label\nelement face 1\nproperty list uchar int vertex_indices\n"
+                        "end_header\n" PLY_VERTS "3 0 1 2 0\n3 0 1 2\n",
+               "line 10", "element 'face' is declared twice"},
         BadPly{"bad_label",
                PLY_HEAD "element face 1\nproperty list uchar int vertex_indices\nproperty int "
                         "label\nend_header\n" PLY_VERTS "3 0 1 2 -4\n",

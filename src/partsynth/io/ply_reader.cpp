@@ -140,6 +140,10 @@ PlyHeader parse_header(const std::string& fname, std::string_view data) {
       if (!text::parse_int(count, e.count) || e.count < 0)
         fail("element count " + quoted(count) + " is not a non-negative integer");
       e.name = std::string(name);
+      // A second element of one name would be read into the same arrays with its own property
+      // layout (a face element with labels and one without: fewer labels than faces).
+      for (const PlyElement& other : h.elements)
+        if (other.name == e.name) fail("element " + text::quoted(e.name) + " is declared twice");
       h.elements.push_back(std::move(e));
       continue;
     }
