@@ -1,6 +1,9 @@
 // Tested by tests/cli/import_info_test.cpp (runs `partsynth info` after each import).
 
 // `partsynth info DB`: what a collection database holds — shapes, faces, labels, parts per label.
+// Reads no mesh: faces and shapes per label come from the stored labels, the parts per label
+// (after merging intersecting same-label parts, thesis §4.3.1) from the stored analysis, and are
+// not reported when there is no current one.
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -12,7 +15,6 @@
 #include "partsynth/commands.h"
 #include "partsynth/core/error.h"
 #include "partsynth/core/progress.h"
-#include "partsynth/graph/build_shape_graph.h"
 #include "partsynth/param/analyze_database.h"
 #include "partsynth/store/database.h"
 
@@ -36,10 +38,12 @@ int run_info(const InfoSettings& s) {
   long total_faces = 0, total_vertices = 0, unlabeled_faces = 0;
   nlohmann::json shapes_json = nlohmann::json::array();
   // Parts and adjacencies of the stored analysis, when there is a current one.
-  const std::optional<CollectionAnalysis> analysis = read_analysis(db).analysis;
-  // Labels and components only (Database::list_shape_labels): no mesh is read when the database
-  // is analyzed. Without an analysis the parts per label are computed as `analyze` makes them —
-  // intersecting same-label parts merged (thesis §4.3.1) — which needs each shape's geometry.
+  const StoredAnalysis stored = read_analysis(db);
+  const std::optional<CollectionAnalysis>& analysis = stored.analysis;
+  // Labels and components only (Database::list_shape_labels): no mesh is read. The parts per
+  // label are those of the stored analysis — intersecting same-label parts merged (thesis
+  // §4.3.1), which needs the geometry; without a current analysis they are not reported (faces
+  // and shapes per label come from the stored labels either way).
   const auto shapes = db.list_shape_labels();
   Progress progress("info", static_cast<long>(shapes.size()));
   for (size_t si = 0; si < shapes.size(); ++si) {
@@ -47,8 +51,6 @@ int run_info(const InfoSettings& s) {
     const auto& row = sl.row;
     total_faces += row.num_faces;
     total_vertices += row.num_vertices;
-    const std::vector<PartNode> parts =
-        analysis ? analysis->graphs[si].parts : shape_graph_parts(db.load_shape(row.name));
     std::vector<long> faces_of(labels.size(), 0), parts_of(labels.size(), 0);
     for (Eigen::Index f = 0; f < sl.labels.size(); ++f) {
       const int l = sl.labels[f];
@@ -57,27 +59,31 @@ int run_info(const InfoSettings& s) {
       else
         ++faces_of[l];
     }
-    for (const PartNode& p : parts)
-      if (p.label >= 0 && p.label < labels.size()) parts_of[p.label] += 1;
     Shape components;  // for Shape::num_components
     components.components = sl.components;
-    nlohmann::json parts_json = nlohmann::json::object();
+    nlohmann::json faces_json = nlohmann::json::object();
     for (int l = 0; l < labels.size(); ++l) {
-      if (parts_of[l] == 0) continue;
+      if (faces_of[l] == 0) continue;
       stats[l].shapes += 1;
       stats[l].faces += faces_of[l];
-      stats[l].parts += parts_of[l];
-      parts_json[labels.names[l]] = parts_of[l];
+      faces_json[labels.names[l]] = faces_of[l];
     }
     shapes_json.push_back({{"name", row.name},
                            {"source", row.source_path},
                            {"faces", row.num_faces},
                            {"vertices", row.num_vertices},
                            {"components", components.num_components()},
-                           {"parts", static_cast<long>(parts.size())},
-                           {"parts_per_label", parts_json}});
+                           {"faces_per_label", faces_json}});
     if (analysis) {
       const ShapeGraph& g = analysis->graphs[si];
+      nlohmann::json parts_json = nlohmann::json::object();
+      for (const PartNode& p : g.parts)
+        if (p.label >= 0 && p.label < labels.size()) parts_of[p.label] += 1;
+      for (int l = 0; l < labels.size(); ++l) {
+        if (parts_of[l] == 0) continue;
+        stats[l].parts += parts_of[l];
+        parts_json[labels.names[l]] = parts_of[l];
+      }
       nlohmann::json adj = nlohmann::json::array();
       for (const AdjacencyEdge& e : g.adjacency)
         adj.push_back(
@@ -85,6 +91,8 @@ int run_info(const InfoSettings& s) {
              {"q", e.q},
              {"labels", {labels.names.at(g.parts[e.p].label), labels.names.at(g.parts[e.q].label)}},
              {"kind", adjacency_kind_name(e.kind)}});
+      shapes_json.back()["parts"] = static_cast<long>(g.parts.size());
+      shapes_json.back()["parts_per_label"] = parts_json;
       shapes_json.back()["graph_parts"] = g.parts.size();
       shapes_json.back()["adjacencies"] = adj;
       shapes_json.back()["symmetries"] = g.symmetry.size();
@@ -94,12 +102,13 @@ int run_info(const InfoSettings& s) {
   progress.done();
 
   nlohmann::json labels_json = nlohmann::json::array();
-  for (int l = 0; l < labels.size(); ++l)
+  for (int l = 0; l < labels.size(); ++l) {
     labels_json.push_back({{"name", labels.names[l]},
                            {"color", labels.colors[l]},
                            {"shapes", stats[l].shapes},
-                           {"faces", stats[l].faces},
-                           {"parts", stats[l].parts}});
+                           {"faces", stats[l].faces}});
+    if (analysis) labels_json.back()["parts"] = stats[l].parts;
+  }
   if (s.json) {
     nlohmann::json j = {{"database", s.db.string()},
                         {"schema_version", Database::k_schema_version},
@@ -109,7 +118,9 @@ int run_info(const InfoSettings& s) {
                         {"vertices", total_vertices},
                         {"unlabeled_faces", unlabeled_faces},
                         {"labels", labels_json},
-                        {"analyzed", analysis.has_value()}};
+                        {"analyzed", analysis.has_value()},
+                        {"analysis", analysis_status_name(stored.status)},
+                        {"parts_counted", analysis.has_value()}};
     if (analysis) {
       long edges = 0;
       for (const auto& g : analysis->graphs) edges += static_cast<long>(g.adjacency.size());
@@ -124,10 +135,14 @@ int run_info(const InfoSettings& s) {
               total_faces, total_vertices);
   if (auto fam = db.meta("family")) std::printf(", family %s", fam->c_str());
   std::printf("\n\n%-16s %8s %10s %8s %12s\n", "label", "shapes", "faces", "parts", "parts/shape");
-  for (int l = 0; l < labels.size(); ++l)
-    std::printf("%-16s %8ld %10ld %8ld %12.2f\n", labels.names[l].c_str(), stats[l].shapes,
-                stats[l].faces, stats[l].parts,
-                stats[l].shapes ? double(stats[l].parts) / double(stats[l].shapes) : 0.0);
+  for (int l = 0; l < labels.size(); ++l) {
+    std::printf("%-16s %8ld %10ld", labels.names[l].c_str(), stats[l].shapes, stats[l].faces);
+    if (analysis)
+      std::printf(" %8ld %12.2f\n", stats[l].parts,
+                  stats[l].shapes ? double(stats[l].parts) / double(stats[l].shapes) : 0.0);
+    else
+      std::printf(" %8s %12s\n", "-", "-");
+  }
   if (unlabeled_faces) std::printf("(%ld unlabeled faces)\n", unlabeled_faces);
   if (analysis) {
     long edges = 0, sym = 0;
@@ -136,16 +151,21 @@ int run_info(const InfoSettings& s) {
     std::printf("analyzed: %ld adjacency edges, %ld symmetry edges, %zu relations\n", edges, sym,
                 analysis->relations.size());
   } else {
-    std::printf("not analyzed yet (run `partsynth analyze`)\n");
+    // The parts are counted after merging intersecting same-label parts, from the geometry:
+    // that is `analyze`'s work, which info does not redo.
+    std::printf(
+        "%s\nparts per label: not counted without a current analysis (faces and shapes "
+        "come from the stored labels)\n",
+        stored.message.c_str());
   }
   if (s.per_shape) {
     std::printf("\n%-24s %9s %9s %6s %6s %6s %6s\n", "shape", "faces", "vertices", "comps", "parts",
                 "adj", "sym");
     for (const auto& j : shapes_json)
       std::printf(
-          "%-24s %9d %9d %6d %6ld %6s %6s\n", j["name"].get<std::string>().c_str(),
+          "%-24s %9d %9d %6d %6s %6s %6s\n", j["name"].get<std::string>().c_str(),
           j["faces"].get<int>(), j["vertices"].get<int>(), j["components"].get<int>(),
-          j.value("graph_parts", j["parts"].get<long>()),
+          j.contains("parts") ? std::to_string(j["parts"].get<long>()).c_str() : "-",
           j.contains("adjacencies") ? std::to_string(j["adjacencies"].size()).c_str() : "-",
           j.contains("symmetries") ? std::to_string(j["symmetries"].get<long>()).c_str() : "-");
   }

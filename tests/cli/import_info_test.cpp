@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../store/store_test_shapes.h"
 #include "run_cli.h"
 #include "test_data.h"
 #include "test_meshes.h"
@@ -166,7 +167,7 @@ void write_off_with_seg(const fs::path& folder, const std::string& name,
 }  // namespace
 
 // thesis §4.3.1: same-label parts whose triangles intersect are one part; `info` counts parts as
-// `analyze` has them, before and after the analysis.
+// `analyze` has them (from the stored analysis) and, before the analysis, does not count them.
 TEST(CliInfo, PartsPerLabelAreCountedAfterMerging) {
   using partsynth::testing::box_mesh;
   const fs::path dir = scratch_dir();
@@ -177,24 +178,80 @@ TEST(CliInfo, PartsPerLabelAreCountedAfterMerging) {
   ASSERT_EQ(
       run_cli("import " + q(dir / "c") + " -o " + q(dir / "c.psdb") + " --quiet", dir).exit_code,
       0);
-  auto parts_of = [&](const std::string& label) {
+  auto info = [&] {
     auto r = run_cli("info " + q(dir / "c.psdb") + " --json --shapes", dir);
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    const auto j = nlohmann::json::parse(r.out);
-    for (const auto& l : j["labels"])
-      if (l["name"] == label) {
-        EXPECT_EQ(j["per_shape"][0]["parts_per_label"][label], l["parts"]);
-        return l["parts"].get<int>();
-      }
-    ADD_FAILURE() << "no label " << label << " in " << r.out;
-    return -1;
+    return nlohmann::json::parse(r.out);
   };
-  EXPECT_EQ(parts_of("0"), 1);  // not 2: the boxes intersect
-  EXPECT_EQ(parts_of("1"), 1);
+  auto label_of = [](const nlohmann::json& j, const std::string& label) {
+    for (const auto& l : j["labels"])
+      if (l["name"] == label) return l;
+    ADD_FAILURE() << "no label " << label << " in " << j.dump();
+    return nlohmann::json();
+  };
+  // Not analyzed: faces and shapes per label from the stored labels, no part count.
+  const auto before = info();
+  EXPECT_EQ(before["parts_counted"], false);
+  EXPECT_EQ(before["analysis"], "not_analyzed");
+  EXPECT_EQ(label_of(before, "0")["faces"], 24);  // two boxes of 12 triangles
+  EXPECT_EQ(label_of(before, "0")["shapes"], 1);
+  EXPECT_FALSE(label_of(before, "0").contains("parts"));
+  EXPECT_EQ(before["per_shape"][0]["faces_per_label"]["1"], 12);
+  EXPECT_FALSE(before["per_shape"][0].contains("parts_per_label"));
+  const auto text = run_cli("info " + q(dir / "c.psdb"), dir).out;
+  EXPECT_NE(text.find("parts per label: not counted"), std::string::npos) << text;
+
   ASSERT_EQ(run_cli("analyze " + q(dir / "c.psdb") + " --quiet", dir).exit_code, 0);
-  EXPECT_EQ(parts_of("0"), 1);
-  auto r = run_cli("info " + q(dir / "c.psdb") + " --json --shapes", dir);
-  EXPECT_EQ(nlohmann::json::parse(r.out)["per_shape"][0]["graph_parts"], 2);
+  const auto after = info();
+  EXPECT_EQ(after["parts_counted"], true);
+  EXPECT_EQ(after["analysis"], "current");
+  EXPECT_EQ(label_of(after, "0")["parts"], 1);  // not 2: the boxes intersect
+  EXPECT_EQ(label_of(after, "1")["parts"], 1);
+  EXPECT_EQ(after["per_shape"][0]["parts_per_label"]["0"], 1);
+  EXPECT_EQ(after["per_shape"][0]["graph_parts"], 2);
+}
+
+// issue 14 item 2: `info` and `relations` read labels and stored results, never a mesh. With
+// every vertex and face blob destroyed (a mesh read is then a StoreError, as `export` shows) they
+// answer exactly as before, analyzed or not.
+TEST(CliInfo, InfoAndRelationsReadNoMesh) {
+  const fs::path dir = scratch_dir();
+  ASSERT_EQ(
+      run_cli("sample --family chairs --count 4 -o " + q(dir / "c") + " --quiet", dir).exit_code,
+      0);
+  auto destroy_meshes = [](const fs::path& db) {
+    partsynth::store_testing::raw_sql(db.string(),
+                                      "UPDATE shapes SET vertices = x'00', faces = x'00'");
+  };
+  for (const bool analyzed : {false, true}) {
+    SCOPED_TRACE(analyzed ? "analyzed" : "not analyzed");
+    const fs::path db = dir / (analyzed ? "a.psdb" : "n.psdb");
+    ASSERT_EQ(run_cli("import " + q(dir / "c") + " -o " + q(db) + " --quiet", dir).exit_code, 0);
+    if (analyzed) {
+      ASSERT_EQ(run_cli("analyze " + q(db) + " --quiet", dir).exit_code, 0);
+    }
+    const auto json = run_cli("info " + q(db) + " --json --shapes", dir);
+    const auto text = run_cli("info " + q(db) + " --shapes", dir);
+    const auto rel = run_cli("relations " + q(db) + " --json", dir);
+    ASSERT_EQ(json.exit_code, 0) << json.err;
+    EXPECT_EQ(nlohmann::json::parse(json.out)["parts_counted"], analyzed);
+    destroy_meshes(db);
+    const std::string first =
+        nlohmann::json::parse(json.out)["per_shape"][0]["name"].get<std::string>();
+    const auto e =
+        run_cli("export " + q(db) + " --shape " + first + " -o " + q(dir / "x.obj"), dir);
+    EXPECT_EQ(e.exit_code, 4) << "the meshes are unreadable: " << e.err;
+    const auto json2 = run_cli("info " + q(db) + " --json --shapes", dir);
+    EXPECT_EQ(json2.exit_code, 0) << json2.err;
+    EXPECT_EQ(json2.out, json.out);
+    EXPECT_EQ(run_cli("info " + q(db) + " --shapes", dir).out, text.out);
+    const auto rel2 = run_cli("relations " + q(db) + " --json", dir);
+    EXPECT_EQ(rel2.exit_code, rel.exit_code) << rel2.err;
+    EXPECT_EQ(rel2.out, rel.out);
+    if (analyzed) {
+      EXPECT_EQ(rel2.exit_code, 0) << rel2.err;
+    }
+  }
 }
 
 // `import --no-labels`: every face unlabeled although gt/*.seg is there (for `coanalyze`).

@@ -158,6 +158,18 @@ StoredAnalysis read_relations(const Database& db, const std::vector<Database::Sh
 
 }  // namespace
 
+const char* analysis_status_name(AnalysisStatus status) {
+  switch (status) {
+    case AnalysisStatus::current:
+      return "current";
+    case AnalysisStatus::stale:
+      return "stale";
+    case AnalysisStatus::not_analyzed:
+      break;
+  }
+  return "not_analyzed";
+}
+
 StoredAnalysis read_analysis(const Database& db) {
   const auto rows = db.list_shapes();
   std::string shash;

@@ -37,6 +37,9 @@ enum class AnalysisStatus {
   stale,         ///< analyzed, but shapes changed since (added, removed or edited)
 };
 
+/// "current", "not_analyzed" or "stale" (`info --json`'s "analysis").
+const char* analysis_status_name(AnalysisStatus status);
+
 /// The stored analysis of a database, when there is a current one.
 struct StoredAnalysis {
   AnalysisStatus status = AnalysisStatus::not_analyzed;
