@@ -3,8 +3,10 @@
 // tiny chairs (tiny_chairs.mjs, 72 triangles each) imported and analyzed, `partsynth serve`, the
 // page loads with a virtualized collection list (a few dozen rows in the page, not 10,000), the
 // list scrolls to its end, a click on the last shape (index 9,999) loads it into the session, the
-// paged API answers its last page, and a slider move on that shape finds best fits. The page load
-// time is printed (never asserted: docs/BENCHMARKS.md "Collection list at scale" records it).
+// paged API answers its last page, and a slider move on that shape finds best fits. The shapes
+// reach the page a page of /api/shapes at a time (never in the collection answer). The page load
+// time is printed (never asserted: tests/e2e/page_load_bench.mjs measures it for
+// docs/BENCHMARKS.md).
 //
 // Usage: node tests/e2e/scale.test.mjs PARTSYNTH_BINARY [ARTIFACT_DIR]
 //   PARTSYNTH_SCALE_SHAPES=N changes the number of shapes (default 10000).
@@ -27,7 +29,7 @@ function tinyCollection(bin) {
   return { dir, db, seconds: (Date.now() - t0) / 1000 };
 }
 
-const { check, shot, H, idle, start } =
+const { check, ok, shot, H, idle, start } =
   browserTest({ name: 'e2e_scale', artifacts: 'build/e2e-scale-artifacts', collection: tinyCollection });
 
 async function scenario(context, url) {
@@ -35,6 +37,8 @@ async function scenario(context, url) {
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  const requests = [];
+  page.on('request', (r) => { const u = new URL(r.url()); if (u.pathname === '/api/collection' || u.pathname === '/api/shapes') requests.push(u.pathname + u.search); });
 
   const t0 = Date.now();
   await page.goto(url);
@@ -46,6 +50,19 @@ async function scenario(context, url) {
   check((await page.locator('#collection-count').textContent()) === `(${N})`, `the panel counts ${N} shapes`);
   const rows = await page.locator('#shape-list li[data-index]').count();
   check(rows > 0 && rows < 100, `the list is virtualized: ${rows} rows in the page for ${N} shapes`);
+  // The shapes are paged: the collection answer comes without them, then pages of /api/shapes
+  // (the first with the page, the rest in the background) until every shape is known.
+  check(requests.includes('/api/collection?shapes=none') && !requests.includes('/api/collection'),
+    `the page asks for the collection without its shapes: ${requests.slice(0, 3).join(', ')}`);
+  await poll(() => requests.filter((r) => r.startsWith('/api/shapes?')).length >= Math.ceil(N / 500), { what: 'the shape pages', timeoutMs: 60000 });
+  const pages = requests.filter((r) => r.startsWith('/api/shapes?'));
+  check(pages.length === Math.ceil(N / 500) && pages.every((r) => /limit=500$/.test(r)),
+    `${pages.length} pages of /api/shapes read: ${pages.slice(0, 2).join(', ')}, …`);
+  // The filter sees the whole collection once the pages are in.
+  await page.locator('#shape-filter').fill(LAST);
+  await poll(() => H(page, (n) => document.querySelectorAll('#shape-list li[data-index]').length === 1 && !!document.querySelector(`#shape-list li[data-name="${n}"]`), LAST), { what: `the filter finds ${LAST}` });
+  ok(`the filter finds ${LAST}`);
+  await page.locator('#shape-filter').fill('');
   await shot(page, 'loaded');
 
   // Scroll the list to its end (as a user drags its scrollbar) and click the last shape.

@@ -106,6 +106,18 @@ TEST(CollectionApi, ShapesArePagedWithTheirTotal) {
   const json past = body_json(srv.client().Get("/api/shapes?offset=40&limit=5"));
   EXPECT_EQ(past["total"], 30);
   EXPECT_TRUE(past["shapes"].empty());
+  // The collection answer without its shapes (the viewer pages them): everything else the same.
+  const json small = body_json(srv.client().Get("/api/collection?shapes=none"));
+  EXPECT_FALSE(small.contains("shapes"));
+  json rest = all;
+  rest.erase("shapes");
+  EXPECT_EQ(small, rest);
+  EXPECT_EQ(small["shape_count"], 30);
+  EXPECT_EQ(body_json(srv.client().Get("/api/collection?shapes=all")), all);
+  const auto bad = srv.client().Get("/api/collection?shapes=some");
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->status, 400);
+  EXPECT_NE(bad->body.find("shapes"), std::string::npos) << bad->body;
   // Bad parameters: 400 naming the parameter.
   for (const std::string q : {"limit=0", "limit=1001", "limit=ten", "offset=-1", "offset=1e3"}) {
     const auto r = srv.client().Get("/api/shapes?" + q);

@@ -51,7 +51,8 @@ test('collection title and analysis state in words', () => {
 });
 
 test('a fit\'s collection index follows its name after a removal', () => {
-  const c = { shapes: [{ name: 'a', index: 0 }, { name: 'c', index: 1 }] }; // 'b' (1) was removed
+  const byName = new Map([['a', { name: 'a', index: 0 }], ['c', { name: 'c', index: 1 }]]); // 'b' (1) was removed
+  const c = { named: (n) => byName.get(n) }; // as ShapeIndex
   assert.equal(collectionIndexOfFit(c, { name: 'c', shape: 2 }), 1);
   assert.equal(collectionIndexOfFit(c, { name: 'gone', shape: 4 }), 4);
   assert.equal(collectionIndexOfFit(null, { name: 'c', shape: 2 }), 2);

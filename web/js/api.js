@@ -61,7 +61,9 @@ function serverTiming(header) {
 }
 
 export const api = {
-  collection: () => request('GET', '/api/collection'),
+  // Without the shapes: the page reads them a page at a time (shape_index.js).
+  collection: () => request('GET', '/api/collection?shapes=none'),
+  shapes: (offset, limit) => request('GET', `/api/shapes?offset=${offset}&limit=${limit}`),
   shapeMesh: (index) => request('GET', `/api/shapes/${index}/mesh`, { binary: true }),
   addShape: (name, format, bytes) =>
     request('POST', `/api/shapes?name=${encodeURIComponent(name)}&format=${encodeURIComponent(format)}`,

@@ -1,10 +1,10 @@
 // Start-up work that does not need the modules: a classic script in <head> that runs while the
 // browser still fetches and compiles three.js (~2 MB of modules). It starts the first API requests
-// so their answers are waiting when main.js asks (api.js takes them): the collection, and a
-// stored session's state and mesh — or, on a first visit, it creates the session and selects the
-// collection's first shape (what main.js would do next, three round trips later; SessionClient
-// awaits `session`). (Creating the WebGL context here as well was measured: no gain, the GPU
-// process start-up only moved from main.js to here.)
+// so their answers are waiting when main.js asks (api.js takes them): the collection and its first
+// page of shapes, and a stored session's state and mesh — or, on a first visit, it creates the
+// session and selects the collection's first shape (what main.js would do next, three round trips
+// later; SessionClient awaits `session`). (Creating the WebGL context here as well was measured:
+// no gain, the GPU process start-up only moved from main.js to here.)
 (() => {
   // The access token (docs/API.md "Trust model"): `partsynth serve` announces the page as
   // /?token=TOKEN. Taken from the address once, kept in this tab's sessionStorage (a reload still
@@ -41,10 +41,14 @@
     fetches.set(`GET ${path}`, p);
     return p;
   };
-  const collection = prefetch('/api/collection');
-  // A copy for the first visit below, cloned before main.js can read the body.
+  // The collection without its shapes, and their first page (shape_index.js: PAGE_SIZE).
+  const collection = prefetch('/api/collection?shapes=none');
+  const firstPage = prefetch('/api/shapes?offset=0&limit=500');
+  // Copies for the first visit below, cloned before main.js can read the bodies.
   const collectionCopy = collection.then((r) => r.clone());
   collectionCopy.catch(() => {});
+  const firstPageCopy = firstPage.then((r) => r.clone());
+  firstPageCopy.catch(() => {});
   let stored = null;
   try { stored = localStorage.getItem(KEY); } catch { /* storage disabled */ }
   let session = null;
@@ -61,7 +65,8 @@
       if (!/^[0-9a-f]{1,64}$/.test(id || '')) return null;
       localStorage.setItem(KEY, id);
       const c = await (await collectionCopy).json();
-      const first = c.analyzed && c.shapes?.length ? c.shapes[0].name : null;
+      const shapes = c.analyzed ? (await (await firstPageCopy).json()).shapes : null;
+      const first = shapes?.length ? shapes[0].name : null;
       if (first) {
         await fetch(`/api/sessions/${id}/steps`, { method: 'POST', headers: { 'Content-Type': 'application/json' },
           body: JSON.stringify({ steps: [{ op: 'select_shape', shape: first }] }) });

@@ -136,9 +136,8 @@ const jobs = new JobRunner({
     }
     // Sessions keep the old context until they select a shape again.
     // (The shape shown before may have been removed meanwhile: then the first one.)
-    const shapes = store.get().collection.shapes || [];
     const origin = session.state?.shape?.origin_shape;
-    const name = origin && collection.shapeNamed(origin) ? origin : shapes[0]?.name;
+    const name = origin && collection.shapeNamed(origin) ? origin : store.get().shapes?.at(0)?.name;
     if (name) await steps.selectShape(name);
     setStatus('parameterization done: the collection can be explored');
   },
@@ -189,7 +188,7 @@ session.addEventListener('state', (e) => steps.applyState(e.detail));
 async function start() {
   try {
     setStatus('loading the collection…', { busy: true });
-    await collection.load();
+    await collection.load({ fill: false });
     performance.mark('partsynth:collection');
     let resumed = false;
     try {
@@ -201,17 +200,19 @@ async function start() {
       hook.ready = true;
       hook.readyAt = performance.now();
       setStatus(`${e.message} — run the parameterization first`, { error: true });
+      collection.fill();
       return;
     }
     hook.sessionId = session.id;
     performance.mark('partsynth:session');
     steps.applyState(session.state);
     const c = store.get().collection;
+    const first = store.get().shapes?.at(0);
     if (session.state?.has_shape) {
       await steps.reloadMesh({ refit: true });
       if (session.state.last_fits?.length && steps.selectedEdge()) await fits.show(session.state.last_fits, 0);
-    } else if (c.shapes?.length) {
-      await steps.selectShape(c.shapes[0].name);
+    } else if (first) {
+      await steps.selectShape(first.name);
     }
     performance.mark('partsynth:shape');
     await viewer.nextFrame();
@@ -221,6 +222,7 @@ async function start() {
     hook.ready = true;
     setStatus(`${resumed ? 'session resumed' : 'new session'} · ${c.analyzed ? 'click a part, shift-click an adjacent one' : 'run the parameterization to explore'}`);
     document.body.dataset.ready = '1';
+    collection.fill(); // the rest of the shape list, now that the page is shown
     // Not needed for the first paint: the preview's renderer and shader, before the first fit.
     setTimeout(() => viewer.warmUpPreview().catch(() => {}), 0);
   } catch (e) {

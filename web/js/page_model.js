@@ -54,8 +54,8 @@ export function analyzeStateText(c) {
  * The collection (database) index of a best fit: fits carry the index of the session's analysis,
  * which differs after a shape was removed and before the parameterization runs again.
  */
-export function collectionIndexOfFit(collection, fit) {
-  const s = collection?.shapes?.find((x) => x.name === fit.name);
+export function collectionIndexOfFit(shapes, fit) {
+  const s = shapes?.named(fit.name);
   return s ? s.index : fit.shape;
 }
 

@@ -5,7 +5,8 @@
 /** The viewer's model: what the page shows besides the session state the server owns. */
 export function initialPageModel() {
   return {
-    collection: null, // GET /api/collection
+    collection: null, // GET /api/collection?shapes=none
+    shapes: null, // the collection's shapes, paged (shape_index.js)
     palette: [], // label index -> color
     relations: new Map(), // relation name -> relation
     p: null, // selected part (may be picked before q)

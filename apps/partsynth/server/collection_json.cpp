@@ -98,6 +98,13 @@ nlohmann::json build_collection_json(const Database& db, const CollectionContext
 
 namespace partsynth::server {
 
+nlohmann::json collection_without_shapes(const nlohmann::json& collection) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [key, value] : collection.items())
+    if (key != "shapes") out[key] = value;
+  return out;
+}
+
 nlohmann::json shape_page_json(const nlohmann::json& collection, long offset, long limit) {
   const nlohmann::json& shapes = collection.at("shapes");
   const long total = static_cast<long>(shapes.size());

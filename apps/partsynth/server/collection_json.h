@@ -30,6 +30,10 @@ std::vector<double> score_density(const Relation& relation, int param, int bins 
 nlohmann::json build_collection_json(const Database& db, const CollectionContext* ctx,
                                      bool analysis_stale);
 
+/// GET /api/collection?shapes=none: the collection answer without its "shapes" (they are paged
+/// through GET /api/shapes); "shape_count" stays.
+nlohmann::json collection_without_shapes(const nlohmann::json& collection);
+
 /// GET /api/shapes?offset=&limit=: {"total", "offset", "limit", "shapes"} with the entries
 /// [offset, offset + limit) of the collection answer's "shapes" (fewer at the end, none past it).
 nlohmann::json shape_page_json(const nlohmann::json& collection, long offset, long limit);

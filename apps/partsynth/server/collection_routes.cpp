@@ -144,9 +144,19 @@ void add_label(ServerState& state, const httplib::Request& req, httplib::Respons
 }  // namespace
 
 void add_collection_routes(Router& router, ServerState& state) {
-  router.add("GET", "/api/collection", [&state](const httplib::Request&, httplib::Response& res) {
-    send_json(res, *state.collection.collection_json());
-  });
+  // `?shapes=none` leaves the shapes out (the viewer pages through /api/shapes): at 10,000
+  // shapes they are nearly all of the answer's megabyte.
+  router.add(
+      "GET", "/api/collection", [&state](const httplib::Request& req, httplib::Response& res) {
+        const std::string shapes = req.has_param("shapes") ? req.get_param_value("shapes") : "all";
+        if (shapes != "all" && shapes != "none")
+          throw HttpError(400, "shapes must be all or none, not '" + shapes + "'");
+        const auto collection = state.collection.collection_json();
+        if (shapes == "all")
+          send_json(res, *collection);
+        else
+          send_json(res, collection_without_shapes(*collection));
+      });
   // The shapes a page at a time (docs/API.md "Shapes, paged"): a list of 10,000 shapes is read
   // in pages of at most 1,000 entries.
   router.add("GET", "/api/shapes", [&state](const httplib::Request& req, httplib::Response& res) {

@@ -4,6 +4,7 @@ import { api } from '../api.js';
 import { setStatus, showError } from '../status.js';
 import { thumbnailKey } from '../thumbnails.js';
 import { analyzeStateText, collectionTitle, splitFileName } from '../page_model.js';
+import { PAGE_SIZE, ShapeIndex } from '../shape_index.js';
 
 export class CollectionController {
   /** `app`: the store, the viewer, the thumbnails, the mesh cache and the panels (main.js). */
@@ -17,21 +18,34 @@ export class CollectionController {
     return this._changing > 0;
   }
 
-  async load() {
+  /**
+   * Load the collection and the first page of its shapes; `fill` also reads the other pages in
+   * the background (start() does that once the page is shown).
+   */
+  async load({ fill = true } = {}) {
     const { store, viewer, thumbs, panels } = this.app;
-    const c = await api.collection();
+    const [c, first] = await Promise.all([api.collection(), api.shapes(0, PAGE_SIZE)]);
+    const shapes = new ShapeIndex(first.total, (offset, limit) => api.shapes(offset, limit));
+    shapes.seed(0, first);
     performance.mark('partsynth:collection-fetched');
     const palette = [];
     for (const l of c.labels || []) palette[l.index] = new THREE.Color(l.color);
-    store.set({ collection: c, palette, relations: new Map((c.relations || []).map((r) => [r.name, r])) });
+    store.set({ collection: c, shapes, palette, relations: new Map((c.relations || []).map((r) => [r.name, r])) });
     viewer.setPalette(palette);
     thumbs.clear();
-    panels.collection.setShapes(c.shapes || []);
+    panels.collection.setShapes(shapes);
     panels.explore.setLabels(c.labels || []);
-    panels.coanalysis.setCollection(c);
+    panels.coanalysis.setCollection(c, shapes);
     document.getElementById('collection-name').textContent = collectionTitle(c);
     panels.explore.setAnalyzeState(analyzeStateText(c));
     renderLegend(c.labels || []);
+    if (fill) this.fill();
+  }
+
+  /** Read the pages of the collection's shapes not read yet (background). */
+  fill() {
+    const shapes = this.app.store.get().shapes;
+    shapes?.fill().catch((e) => { if (this.app.store.get().shapes === shapes) showError(e, 'collection list'); });
   }
 
   /** The thumbnail cache key of a collection shape. */
@@ -42,7 +56,7 @@ export class CollectionController {
 
   /** The shape of the collection named `name`, or undefined. */
   shapeNamed(name) {
-    return this.app.store.get().collection?.shapes?.find((x) => x.name === name);
+    return this.app.store.get().shapes?.named(name);
   }
 
   async add(file) {

@@ -43,7 +43,7 @@ export class FitsController {
 
   /** The collection index of a best fit (see collectionIndexOfFit). */
   fitIndex(f) {
-    return collectionIndexOfFit(this.app.store.get().collection, f);
+    return collectionIndexOfFit(this.app.store.get().shapes, f);
   }
 
   /** Asks the server to send the best fit's mesh along unless the page has it (docs/API.md). */

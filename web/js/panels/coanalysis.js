@@ -88,7 +88,7 @@ export class CoanalysisPanel {
     Object.assign(this, { viewer, palette, onView, onCollectionChanged });
     this.options = null;        // GET /api/coanalysis/options
     this.labels = [];           // the collection's labels [{index, name, color}]
-    this.shapes = [];           // the collection's shapes [{index, name, faces}]
+    this.shapes = null;         // the collection's shapes (ShapeIndex: at(i), named(name))
     this.shapeIndex = null;     // the collection shape of the view
     this.mesh = null;           // its decoded mesh; mesh.labels is the edited labeling
     this.neighbours = null;     // faceNeighbours(mesh), built on the first shift-click
@@ -176,17 +176,17 @@ export class CoanalysisPanel {
     this._renderCounts();
   }
 
-  /** The collection answer changed: its labels (paint choices) and shapes. */
-  setCollection(c) {
+  /** The collection answer changed: its labels (paint choices) and shapes (a ShapeIndex). */
+  setCollection(c, shapes) {
     this.labels = c.labels || [];
-    this.shapes = c.shapes || [];
+    this.shapes = shapes;
     const keep = this.el.paintLabel.value;
     this.el.paintLabel.replaceChildren(new Option('unlabeled (−1)', '-1'),
       ...this.labels.map((l) => new Option(`${l.index}: ${l.name}`, String(l.index))));
     this.el.paintLabel.value = [...this.el.paintLabel.options].some((x) => x.value === keep) ? keep
       : (this.labels.length ? '0' : '-1');
     this._renderSwatch();
-    if (this.shapeIndex == null && this.shapes.length) this.shapeIndex = 0;
+    if (this.shapeIndex == null && shapes.total) this.shapeIndex = 0;
     this._renderPaintState();
   }
 
@@ -200,7 +200,7 @@ export class CoanalysisPanel {
   }
 
   setShapeByName(name) {
-    const s = this.shapes.find((x) => x.name === name);
+    const s = this.shapes?.named(name);
     if (s && this.shapeIndex !== s.index && !this.active) this.shapeIndex = s.index;
   }
 
@@ -223,7 +223,7 @@ export class CoanalysisPanel {
     this.onView?.(on);
   }
 
-  get shapeName() { return this.shapes.find((s) => s.index === this.shapeIndex)?.name ?? null; }
+  get shapeName() { return this.shapeIndex == null ? null : this.shapes?.at(this.shapeIndex)?.name ?? null; }
 
   /** Fetch the stored mesh of the current shape and show it (with its unsaved paint, if any). */
   async load({ refit = false } = {}) {
@@ -446,7 +446,7 @@ export class CoanalysisPanel {
     if (!entries.length) return;
     try {
       for (const [name, labels] of entries) {
-        const s = this.shapes.find((x) => x.name === name);
+        const s = this.shapes?.named(name);
         if (!s) throw new Error(`shape ${name} is no longer in the collection`);
         setStatus(`saving the labels of ${name}…`, { busy: true });
         await api.putLabels(s.index, Array.from(labels));

@@ -2,8 +2,9 @@
 // pick the shape to show, add shapes from files, remove shapes. The list is virtualized: only the
 // rows in view (and a few either side) are in the page, between two spacers that keep the
 // scrollbar true to the whole list, so 10,000 shapes cost as much as 20 (docs/BENCHMARKS.md
-// "Collection list at scale"). Thumbnails are asked for only when a row scrolls into view
-// (IntersectionObserver), and drawn when the page is quiet (thumbnails.js).
+// "Collection list at scale"). The shapes come a page at a time (shape_index.js): a row whose page
+// is not in yet shows a placeholder and asks for its page. Thumbnails are asked for only when a
+// row scrolls into view (IntersectionObserver), and drawn when the page is quiet (thumbnails.js).
 
 /** Height of one row in CSS pixels (style.css `#shape-list li`). */
 export const ROW_HEIGHT = 36;
@@ -31,9 +32,11 @@ export class CollectionPanel {
     this.count = document.getElementById('collection-count');
     this.removeBtn = document.getElementById('remove-shape');
     this.file = document.getElementById('add-shape-file');
-    this.shapes = [];
-    this.shown = [];       // the shapes that pass the filter, in order
+    this.index = null;     // the collection's shapes (ShapeIndex)
+    this.filtered = null;  // with a filter: the loaded shapes that pass it, in order
     this.range = null;     // rows in the page: {first, last}
+    this.missing = false;  // some rows in the page wait for their page of shapes
+    this.pendingCurrent = null; // setCurrent's name while its page is not in
     this.current = null;   // name of the shape the session started from
     this.chosen = null;    // index of the highlighted list item
     this.filter.addEventListener('input', () => this.render());
@@ -46,10 +49,10 @@ export class CollectionPanel {
       if (!li || li.dataset.index === undefined) return;
       this.chosen = Number(li.dataset.index);
       this._paint(true);
-      onSelect(this.shapes.find((s) => s.index === this.chosen));
+      onSelect(this.index.at(this.chosen));
     });
     this.removeBtn.addEventListener('click', () => {
-      const s = this.shapes.find((x) => x.index === this.chosen);
+      const s = this.index?.at(this.chosen);
       if (s) onRemove(s);
     });
     this.file.addEventListener('change', async () => {
@@ -59,18 +62,44 @@ export class CollectionPanel {
     });
   }
 
-  setShapes(shapes) {
-    this.shapes = shapes;
-    this.count.textContent = `(${shapes.length})`;
+  /** The collection's shapes (a ShapeIndex: total, at(i), named(name), pages on demand). */
+  setShapes(index) {
+    this.unsubscribe?.();
+    this.index = index;
+    this.unsubscribe = index.onChange(() => this._pagesIn());
+    this.count.textContent = `(${index.total})`;
     this.render();
   }
 
   setCurrent(name) {
     if (name === this.current) return;
     this.current = name;
-    const s = this.shapes.find((x) => x.name === name);
+    const s = this.index?.named(name);
+    this.pendingCurrent = s ? null : name;
     if (s) this.chosen = s.index;
     if (!this.reveal(name)) this._paint(true);
+  }
+
+  /** A page of shapes came in: the current shape's row, filter matches, placeholders. */
+  _pagesIn() {
+    const name = this.pendingCurrent;
+    if (name && this.index.named(name)) {
+      this.current = null;
+      this.setCurrent(name);
+      return;
+    }
+    if (this.filtered) this.render();
+    else if (this.missing) this._paint(true);
+  }
+
+  /** Rows in the list (every shape, or the filter's matches). */
+  _shownCount() {
+    return this.filtered ? this.filtered.length : this.index?.total ?? 0;
+  }
+
+  /** The shape of row `i`, undefined while its page is not in. */
+  _shownAt(i) {
+    return this.filtered ? this.filtered[i] : this.index.at(i);
   }
 
   /**
@@ -78,7 +107,8 @@ export class CollectionPanel {
    * has that name (unknown, or filtered out).
    */
   reveal(name) {
-    const i = this.shown.findIndex((s) => s.name === name);
+    const i = this.filtered ? this.filtered.findIndex((s) => s.name === name)
+      : this.index?.named(name)?.index ?? -1; // unfiltered, row i is shape i
     if (i < 0) return false;
     const h = this.list.clientHeight || ROW_HEIGHT * 5;
     const top = i * ROW_HEIGHT;
@@ -93,7 +123,7 @@ export class CollectionPanel {
     for (const e of entries) {
       if (!e.isIntersecting) continue;
       this.observer.unobserve(e.target);
-      const s = this.shapes.find((x) => x.index === Number(e.target.dataset.index));
+      const s = this.index?.at(Number(e.target.dataset.index));
       if (s) this.thumbnails.request(s, () => this.thumbnailReady(s));
     }
   }
@@ -108,7 +138,7 @@ export class CollectionPanel {
   /** The filter or the shapes changed: the shown rows anew. */
   render() {
     const q = this.filter.value.trim().toLowerCase();
-    this.shown = q ? this.shapes.filter((s) => s.name.toLowerCase().includes(q)) : this.shapes;
+    this.filtered = q && this.index ? this.index.loaded().filter((s) => s.name.toLowerCase().includes(q)) : null;
     this._paint(true);
     this.removeBtn.disabled = this.chosen == null;
   }
@@ -147,16 +177,35 @@ export class CollectionPanel {
     return li;
   }
 
+  /** The row of a shape whose page is not in yet. */
+  static _placeholder() {
+    const li = document.createElement('li');
+    li.className = 'pending';
+    li.setAttribute('aria-hidden', 'true');
+    const name = document.createElement('span');
+    name.className = 'name';
+    name.textContent = '…';
+    li.append(name);
+    return li;
+  }
+
   /** Render the rows in view; `force` also when they are the same rows (selection, new list). */
   _paint(force = false) {
     const h = Math.max(this.list.clientHeight, ROW_HEIGHT * 5);
-    const range = visibleRange(this.shown.length, this.list.scrollTop, h);
+    const count = this._shownCount();
+    const range = visibleRange(count, this.list.scrollTop, h);
     if (!force && this.range && range.first === this.range.first && range.last === this.range.last) return;
     this.range = range;
     const frag = document.createDocumentFragment();
     if (range.first > 0) frag.appendChild(CollectionPanel._spacer(range.first));
-    for (let i = range.first; i < range.last; ++i) frag.appendChild(this._row(this.shown[i]));
-    if (range.last < this.shown.length) frag.appendChild(CollectionPanel._spacer(this.shown.length - range.last));
+    this.missing = false;
+    for (let i = range.first; i < range.last; ++i) {
+      const s = this._shownAt(i);
+      if (!s) this.missing = true;
+      frag.appendChild(s ? this._row(s) : CollectionPanel._placeholder());
+    }
+    if (range.last < count) frag.appendChild(CollectionPanel._spacer(count - range.last));
+    if (this.missing) this.index.ensure(range.first, range.last).catch(() => {}); // retried on the next paint
     this.observer?.disconnect();
     this.list.replaceChildren(frag);
     if (this.observer)
