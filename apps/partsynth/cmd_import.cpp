@@ -44,6 +44,34 @@ void drop_labels(Collection& c) {
   for (Shape& sh : c.shapes) sh.labels = Eigen::VectorXi::Constant(sh.num_faces(), -1);
 }
 
+/// The shapes of a stream as `import` writes them: counted (shapes, faces) and, with
+/// --no-labels, every face unlabeled (drop_labels one shape at a time).
+class ImportedShapes final : public ShapeStream {
+ public:
+  ImportedShapes(ShapeStream& in, bool no_labels) : in_(in), no_labels_(no_labels) {}
+  const Shape* next() override {
+    const Shape* s = in_.next();
+    if (!s) return nullptr;
+    ++shapes;
+    faces += s->num_faces();
+    if (!no_labels_) return s;
+    unlabeled_ = *s;
+    unlabeled_.labels = Eigen::VectorXi::Constant(s->num_faces(), -1);
+    return &unlabeled_;
+  }
+  const LabelSet& labels() const override { return no_labels_ ? none_ : in_.labels(); }
+  const std::string& family() const override { return in_.family(); }
+  size_t size() const override { return in_.size(); }
+
+  long shapes = 0, faces = 0;
+
+ private:
+  ShapeStream& in_;
+  bool no_labels_;
+  Shape unlabeled_;
+  LabelSet none_;
+};
+
 std::set<std::string> split_ids(const std::string& list) {
   std::set<std::string> out;
   std::stringstream in(list);
@@ -86,11 +114,17 @@ void check_options(const ImportSettings& s) {
   only(!s.label_names.empty(), "--label-names", {"folder"});
 }
 
-/// Read the input in its format; everything is validated before the database is touched.
-DatasetCollection read_input(const ImportSettings& s) {
+ImportOptions import_options(const ImportSettings& s) {
   ImportOptions opt;
   opt.label_names_csv = s.label_names;
   opt.labels_from = parse_label_source(s.labels_from);
+  return opt;
+}
+
+/// Read a dataset (--format partnet, shapenet, shapenet-part) whole: its reader matches labels
+/// across the dataset's files before any shape is final.
+DatasetCollection read_dataset(const ImportSettings& s) {
+  const ImportOptions opt = import_options(s);
   if (s.format == "partnet") {
     PartNetOptions o;
     o.level = s.level >= 0 ? s.level : 1;
@@ -113,37 +147,44 @@ DatasetCollection read_input(const ImportSettings& s) {
     Progress progress("read", count_shapenet_part(s.input));
     return read_shapenet_part(s.input, o, &progress);
   }
-  DatasetCollection d;
-  Progress progress("read", static_cast<long>(list_collection(s.input).size()));
-  d.collection = read_collection(s.input, opt, &progress);
-  return d;
+  throw PreconditionError("read_dataset: not a dataset format: " + s.format);
 }
 
 int run_import(const ImportSettings& s) {
   check_options(s);
-  // Read and validate everything first: a bad file stops the import before the database exists.
-  DatasetCollection d = read_input(s);
-  Collection& c = d.collection;
-  if (s.no_labels) drop_labels(c);
   // All or nothing: a new database appears only when complete, an existing one changes in one
-  // transaction (import_collection_file).
+  // transaction (import_collection_file), so a bad file found while importing leaves nothing.
+  // A collection folder is read one shape at a time while it is written (one shape in memory);
+  // a dataset is read whole first.
   ImportReport report;
-  {
+  DatasetCollection d;
+  long shapes = 0, faces = 0;
+  if (s.format == "folder") {
+    CollectionReader reader(open_collection_source(s.input), import_options(s));
+    ImportedShapes imported(reader, s.no_labels);
+    Progress progress("import", static_cast<long>(imported.size()));
+    report = import_collection_file(s.db, imported, &progress);
+    shapes = imported.shapes;
+    faces = imported.faces;
+  } else {
+    d = read_dataset(s);
+    Collection& c = d.collection;
+    if (s.no_labels) drop_labels(c);
     Progress progress("import", static_cast<long>(c.shapes.size()));
     report = import_collection_file(s.db, c, &progress, d.meta);
+    shapes = static_cast<long>(c.shapes.size());
+    for (const Shape& sh : c.shapes) faces += sh.num_faces();
   }
   const Database db = Database::open(s.db);
-  long faces = 0;
-  for (const Shape& sh : c.shapes) faces += sh.num_faces();
   if (s.json) {
     nlohmann::json j = {
-        {"database", s.db.string()}, {"shapes", c.shapes.size()}, {"faces", faces},
+        {"database", s.db.string()}, {"shapes", shapes},          {"faces", faces},
         {"written", report.written}, {"skipped", report.skipped}, {"labels", db.labels().names}};
     if (!d.report.empty()) j["dataset"] = d.report;
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::printf("%s: %zu shapes (%ld faces): %d written, %d unchanged\n", s.db.string().c_str(),
-                c.shapes.size(), faces, report.written, report.skipped);
+    std::printf("%s: %ld shapes (%ld faces): %d written, %d unchanged\n", s.db.string().c_str(),
+                shapes, faces, report.written, report.skipped);
     if (d.report.contains("ambiguous_fraction"))
       std::printf(
           "label transfer: %ld of %ld faces ambiguous (%.2f%%), %ld far from every point "

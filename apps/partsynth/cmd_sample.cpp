@@ -54,16 +54,24 @@ int run_sample(const SampleSettings& s) {
       }
     }
   }
-  Collection c = sample::generate_collection(*family, opt);
-  Progress progress("write", static_cast<long>(c.shapes.size()));
-  write_sample_folder(s.out, c, s.force, &progress);
-  progress.done();
+  // One shape in memory at a time: generated, written, dropped (10,000 chairs would hold 0.9 GB).
+  const int count = sample::checked_count(*family, opt);
+  const std::string family_name = sample::family_name(*family);
+  const LabelSet labels = sample::family_labels(*family);
   long faces = 0;
-  for (const Shape& sh : c.shapes) faces += sh.num_faces();
+  Progress progress("write", count);
+  write_sample_folder(
+      s.out, family_name, labels, count,
+      [&](int i) {
+        Shape shape = sample::generate_collection_shape(*family, opt, labels, i);
+        faces += shape.num_faces();
+        return shape;
+      },
+      s.force, &progress);
+  progress.done();
   if (s.json) {
-    nlohmann::json j = {{"family", c.family}, {"shapes", c.shapes.size()},
-                        {"faces", faces},     {"labels", c.labels.names},
-                        {"seed", s.seed},     {"output", s.out.string()}};
+    nlohmann::json j = {{"family", family_name},  {"shapes", count}, {"faces", faces},
+                        {"labels", labels.names}, {"seed", s.seed},  {"output", s.out.string()}};
     if (opt.messy.active()) {
       nlohmann::json d = nlohmann::json::array();
       for (sample::Defect x : sample::all_defects())
@@ -72,8 +80,8 @@ int run_sample(const SampleSettings& s) {
     }
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::printf("wrote %zu %s (%ld faces, labels:", c.shapes.size(), c.family.c_str(), faces);
-    for (const auto& n : c.labels.names) std::printf(" %s", n.c_str());
+    std::printf("wrote %d %s (%ld faces, labels:", count, family_name.c_str(), faces);
+    for (const auto& n : labels.names) std::printf(" %s", n.c_str());
     std::printf(
         ")%s to %s\n",
         opt.messy.active() ? (", messy level " + std::to_string(opt.messy.level)).c_str() : "",

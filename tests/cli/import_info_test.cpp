@@ -282,3 +282,50 @@ TEST(CliImport, NoLabelsImportsEveryFaceUnlabeled) {
                 .exit_code,
             2);
 }
+
+// `import` of a folder reads and writes one shape at a time; a bad file found after many good
+// ones still leaves nothing: no new database, an existing one unchanged.
+TEST(CliImport, ABadShapeAfterManyGoodOnesLeavesNothing) {
+  const fs::path dir = scratch_dir();
+  ASSERT_EQ(
+      run_cli("sample --family vases --count 40 -o " + q(dir / "v") + " --quiet", dir).exit_code,
+      0);
+  // A manifest listing the 40 shapes and then a truncated mesh (three batches of 16 in).
+  fs::create_directories(dir / "bad");
+  std::ofstream(dir / "bad" / "broken.off") << "OFF\n3 1 0\n0 0 0\n1 0 0\n";
+  nlohmann::json m = nlohmann::json::parse(std::ifstream(dir / "v" / "manifest.json"));
+  for (auto& s : m["shapes"]) {
+    s["mesh"] = (dir / "v" / s["mesh"].get<std::string>()).string();
+    s["labels"] = (dir / "v" / s["labels"].get<std::string>()).string();
+  }
+  m["shapes"].push_back({{"name", "broken"}, {"mesh", (dir / "bad" / "broken.off").string()}});
+  std::ofstream(dir / "bad.json") << m.dump();
+  const fs::path db = dir / "new.psdb";
+  auto r = run_cli("import " + q(dir / "bad.json") + " -o " + q(db), dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("broken.off"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(db));
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".new.psdb.importing"), std::string::npos)
+        << "temporary file left: " << e.path();
+  // Into an existing database (3 shapes): unchanged.
+  const fs::path existing = dir / "old.psdb";
+  ASSERT_EQ(
+      run_cli("sample --family chairs --count 3 -o " + q(dir / "c") + " --quiet", dir).exit_code,
+      0);
+  ASSERT_EQ(run_cli("import " + q(dir / "c") + " -o " + q(existing) + " --quiet", dir).exit_code,
+            0);
+  const auto before = run_cli("info " + q(existing) + " --json --shapes", dir).out;
+  r = run_cli("import " + q(dir / "bad.json") + " -o " + q(existing), dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(run_cli("info " + q(existing) + " --json --shapes", dir).out, before);
+  // The good shapes alone import, labels as the whole-collection reader names them.
+  m["shapes"].erase(m["shapes"].size() - 1);
+  std::ofstream(dir / "good.json") << m.dump();
+  r = run_cli("import " + q(dir / "good.json") + " -o " + q(db) + " --json --quiet", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["shapes"], 40);
+  EXPECT_EQ(j["written"], 40);
+  EXPECT_EQ(j["labels"], nlohmann::json({"body", "neck", "base", "handle"}));
+}

@@ -249,6 +249,99 @@ Collection read_collection(const std::filesystem::path& dir_or_manifest,
   return read_collection_source(open_collection_source(dir_or_manifest), options, progress);
 }
 
+namespace {
+
+/// The shape of entry `e` with its raw labels mapped to names, the new names added to `labels`
+/// (see the header's file comment).
+Shape read_entry(const CollectionEntry& e, const CollectionSource& src,
+                 const ImportOptions& options, const std::optional<LabelNameTable>& csv,
+                 LabelSet& labels) {
+  MeshFile mf = read_mesh_file(e.mesh);
+  take_labels_from(mf, options.labels_from, e.mesh);
+  Shape& shape = mf.shape;
+  shape.name = e.name;
+  const int nf = shape.num_faces();
+  if (!e.components.empty()) read_component_file(shape, e.components);
+  if (!e.component_names.empty()) shape.component_names = e.component_names;
+  Eigen::VectorXi raw = shape.labels;
+  const bool from_seg = !e.labels.empty() && options.labels_from == LabelSource::file;
+  if (from_seg) raw = read_seg(e.labels, nf);
+  const std::string label_file = from_seg ? e.labels.string() : e.mesh.string();
+
+  std::map<int, int> count;
+  for (int f = 0; f < nf; ++f)
+    if (raw[f] >= 0) ++count[raw[f]];
+  std::map<int, int> mapped;
+  for (const auto& [r, n] : count) {
+    std::string name;
+    if (csv) {
+      const std::string* found = csv->find(shape.name, r);
+      if (!found)
+        throw InputError(csv->file, "shape '" + shape.name + "' label " + std::to_string(r),
+                         "no row for this label, which " + std::to_string(n) + " faces of " +
+                             label_file + " use (every raw label of every shape needs a row)");
+      name = *found;
+    } else if (!from_seg && r < static_cast<int>(mf.raw_label_names.size()) &&
+               !mf.raw_label_names[static_cast<size_t>(r)].empty()) {
+      name = mf.raw_label_names[static_cast<size_t>(r)];
+    } else if (src.has_manifest_labels) {
+      if (r >= src.manifest_labels.size())
+        throw InputError(label_file, "",
+                         "raw label " + std::to_string(r) + " (" + std::to_string(n) +
+                             " faces) but the manifest lists only " +
+                             std::to_string(src.manifest_labels.size()) +
+                             " labels (raw label k means labels[k], 0-based)");
+      name = src.manifest_labels.names[static_cast<size_t>(r)];
+    } else {
+      name = std::to_string(r);
+    }
+    mapped[r] = labels.add(name);
+  }
+  shape.labels.resize(nf);
+  for (int f = 0; f < nf; ++f) shape.labels[f] = raw[f] >= 0 ? mapped[raw[f]] : -1;
+
+  warn_mesh_check(e.mesh.string(), check_mesh(shape.mesh));
+  return std::move(shape);
+}
+
+}  // namespace
+
+struct CollectionReader::State {
+  CollectionSource source;
+  ImportOptions options;
+  std::optional<LabelNameTable> csv;
+  LabelSet labels;
+  size_t next = 0;
+  Shape current;
+};
+
+CollectionReader::CollectionReader(CollectionSource source, ImportOptions options)
+    : state_(std::make_unique<State>()) {
+  State& st = *state_;
+  st.source = std::move(source);
+  st.options = std::move(options);
+  const fs::path csv_path =
+      st.options.label_names_csv.empty() ? st.source.csv : st.options.label_names_csv;
+  if (!csv_path.empty()) st.csv = read_label_csv(csv_path);
+  st.labels = st.source.manifest_labels;
+}
+
+CollectionReader::~CollectionReader() = default;
+
+const Shape* CollectionReader::next() {
+  State& st = *state_;
+  if (st.next >= st.source.entries.size()) return nullptr;
+  st.current = read_entry(st.source.entries[st.next], st.source, st.options, st.csv, st.labels);
+  ++st.next;
+  return &st.current;
+}
+
+const LabelSet& CollectionReader::labels() const { return state_->labels; }
+
+const std::string& CollectionReader::family() const { return state_->source.family; }
+
+size_t CollectionReader::size() const { return state_->source.entries.size(); }
+
 Collection read_collection_source(const CollectionSource& src, const ImportOptions& options,
                                   Progress* progress) {
   std::optional<LabelNameTable> csv;
@@ -259,52 +352,7 @@ Collection read_collection_source(const CollectionSource& src, const ImportOptio
   c.family = src.family;
   c.labels = src.manifest_labels;
   for (const CollectionEntry& e : src.entries) {
-    MeshFile mf = read_mesh_file(e.mesh);
-    take_labels_from(mf, options.labels_from, e.mesh);
-    Shape& shape = mf.shape;
-    shape.name = e.name;
-    const int nf = shape.num_faces();
-    if (!e.components.empty()) read_component_file(shape, e.components);
-    if (!e.component_names.empty()) shape.component_names = e.component_names;
-    Eigen::VectorXi raw = shape.labels;
-    const bool from_seg = !e.labels.empty() && options.labels_from == LabelSource::file;
-    if (from_seg) raw = read_seg(e.labels, nf);
-    const std::string label_file = from_seg ? e.labels.string() : e.mesh.string();
-
-    std::map<int, int> count;
-    for (int f = 0; f < nf; ++f)
-      if (raw[f] >= 0) ++count[raw[f]];
-    std::map<int, int> mapped;
-    for (const auto& [r, n] : count) {
-      std::string name;
-      if (csv) {
-        const std::string* found = csv->find(shape.name, r);
-        if (!found)
-          throw InputError(csv->file, "shape '" + shape.name + "' label " + std::to_string(r),
-                           "no row for this label, which " + std::to_string(n) + " faces of " +
-                               label_file + " use (every raw label of every shape needs a row)");
-        name = *found;
-      } else if (!from_seg && r < static_cast<int>(mf.raw_label_names.size()) &&
-                 !mf.raw_label_names[static_cast<size_t>(r)].empty()) {
-        name = mf.raw_label_names[static_cast<size_t>(r)];
-      } else if (src.has_manifest_labels) {
-        if (r >= src.manifest_labels.size())
-          throw InputError(label_file, "",
-                           "raw label " + std::to_string(r) + " (" + std::to_string(n) +
-                               " faces) but the manifest lists only " +
-                               std::to_string(src.manifest_labels.size()) +
-                               " labels (raw label k means labels[k], 0-based)");
-        name = src.manifest_labels.names[static_cast<size_t>(r)];
-      } else {
-        name = std::to_string(r);
-      }
-      mapped[r] = c.labels.add(name);
-    }
-    shape.labels.resize(nf);
-    for (int f = 0; f < nf; ++f) shape.labels[f] = raw[f] >= 0 ? mapped[raw[f]] : -1;
-
-    warn_mesh_check(e.mesh.string(), check_mesh(shape.mesh));
-    c.shapes.push_back(std::move(shape));
+    c.shapes.push_back(read_entry(e, src, options, csv, c.labels));
     if (progress) progress->tick();
   }
   return c;

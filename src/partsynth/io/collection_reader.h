@@ -24,12 +24,14 @@
 /// LabelSet in shape order, raw labels ascending; manifest labels come first, in their order.
 /// Raw label -1 stays unlabeled.
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "partsynth/core/collection.h"
 #include "partsynth/core/progress.h"
+#include "partsynth/core/shape_stream.h"
 #include "partsynth/io/labels_from.h"
 
 namespace partsynth {
@@ -91,6 +93,24 @@ Collection read_collection(const std::filesystem::path& dir_or_manifest,
 /// scanner, such as list_shapenet).
 Collection read_collection_source(const CollectionSource& source, const ImportOptions& options = {},
                                   Progress* progress = nullptr);
+
+/// read_collection_source one shape at a time: next() reads the next entry's mesh and labels
+/// (with the same checks and messages), so only that shape is in memory; labels() grows as
+/// read_collection_source's LabelSet does. `import` of a collection folder reads through it.
+class CollectionReader final : public ShapeStream {
+ public:
+  /// Reads the label CSV (options or the manifest's) at once: InputError when it is bad.
+  CollectionReader(CollectionSource source, ImportOptions options);
+  ~CollectionReader() override;
+  const Shape* next() override;
+  const LabelSet& labels() const override;
+  const std::string& family() const override;
+  size_t size() const override;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 /// What a collection folder or manifest describes (list_collection with the family and the
 /// manifest's labels).

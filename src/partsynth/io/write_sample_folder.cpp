@@ -14,18 +14,27 @@ namespace fs = std::filesystem;
 
 void write_sample_folder(const fs::path& given, const Collection& c, bool force,
                          Progress* progress) {
+  write_sample_folder(
+      given, c.family, c.labels, static_cast<int>(c.shapes.size()),
+      [&](int i) { return c.shapes[static_cast<size_t>(i)]; }, force, progress);
+}
+
+void write_sample_folder(const fs::path& given, const std::string& family, const LabelSet& labels,
+                         int count, const std::function<Shape(int)>& shape, bool force,
+                         Progress* progress) {
   write_folder_atomically(given, force, [&](const fs::path& tmp) {
     fs::create_directories(tmp / "shapes");
     fs::create_directories(tmp / "gt");
     nlohmann::json manifest;
-    manifest["family"] = c.family;
+    manifest["family"] = family;
     manifest["generator"] = "partsynth sample";
     manifest["labels"] = nlohmann::json::array();
-    for (int i = 0; i < c.labels.size(); ++i)
-      manifest["labels"].push_back({{"name", c.labels.names[i]}, {"color", c.labels.colors[i]}});
+    for (int i = 0; i < labels.size(); ++i)
+      manifest["labels"].push_back({{"name", labels.names[i]}, {"color", labels.colors[i]}});
     manifest["shapes"] = nlohmann::json::array();
-    for (const Shape& s : c.shapes) {
-      write_obj(tmp / "shapes" / (s.name + ".obj"), s, c.labels);
+    for (int i = 0; i < count; ++i) {
+      const Shape s = shape(i);
+      write_obj(tmp / "shapes" / (s.name + ".obj"), s, labels);
       write_seg(tmp / "gt" / (s.name + ".seg"), s.labels);
       manifest["shapes"].push_back({{"name", s.name},
                                     {"mesh", "shapes/" + s.name + ".obj"},

@@ -4,6 +4,8 @@
 /// index per face) — the COSEG layout of docs/SAMPLE.md. `export --all` writes the general
 /// layout (write_collection.h).
 #include <filesystem>
+#include <functional>
+#include <string>
 
 #include "partsynth/core/collection.h"
 #include "partsynth/core/progress.h"
@@ -17,5 +19,11 @@ namespace partsynth {
 /// parent folder does not exist.
 void write_sample_folder(const std::filesystem::path& dir, const Collection& c, bool force,
                          Progress* progress = nullptr);
+
+/// write_sample_folder of the `count` shapes made by shape(0), shape(1), … one at a time (only
+/// one is in memory: `sample` at 10,000 chairs), with collection `family` and `labels`.
+void write_sample_folder(const std::filesystem::path& dir, const std::string& family,
+                         const LabelSet& labels, int count, const std::function<Shape(int)>& shape,
+                         bool force, Progress* progress = nullptr);
 
 }  // namespace partsynth

@@ -101,23 +101,32 @@ std::string shape_name(Family family, int index) {
   return family_name(family) + "_" + digits;
 }
 
-Collection generate_collection(Family family, const SampleOptions& options) {
+int checked_count(Family family, const SampleOptions& options) {
   if (options.count < -1)
     throw UsageError("sample: count must be >= 0 (or -1 for the default), got " +
                      std::to_string(options.count));
   if (options.resolution < 6)
     throw UsageError("sample: resolution must be >= 6, got " + std::to_string(options.resolution));
-  const int count = options.count == -1 ? default_count(family) : options.count;
+  if (options.messy.level != 0) messy_intensity(options.messy.level);  // validates the level
+  return options.count == -1 ? default_count(family) : options.count;
+}
+
+Shape generate_collection_shape(Family family, const SampleOptions& options, const LabelSet& labels,
+                                int index) {
+  return options.messy.active()
+             ? generate_messy_shape(family, options.seed, index, options.resolution, labels,
+                                    options.messy)
+             : generate_shape(family, options.seed, index, options.resolution, labels);
+}
+
+Collection generate_collection(Family family, const SampleOptions& options) {
+  const int count = checked_count(family, options);
   Collection c;
   c.family = family_name(family);
   c.labels = family_labels(family);
   c.shapes.reserve(count);
-  if (options.messy.level != 0) messy_intensity(options.messy.level);  // validates the level
   for (int i = 0; i < count; ++i)
-    c.shapes.push_back(options.messy.active()
-                           ? generate_messy_shape(family, options.seed, i, options.resolution,
-                                                  c.labels, options.messy)
-                           : generate_shape(family, options.seed, i, options.resolution, c.labels));
+    c.shapes.push_back(generate_collection_shape(family, options, c.labels, i));
   return c;
 }
 

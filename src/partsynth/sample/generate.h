@@ -52,6 +52,15 @@ struct SampleOptions {
 /// component_names like "seat", "leg_2"). Throws UsageError for count < -1 or resolution < 6.
 Collection generate_collection(Family family, const SampleOptions& options);
 
+/// The number of shapes generate_collection makes for `options` (default_count for -1), after
+/// the same checks (UsageError for count < -1, resolution < 6 or an unknown messy level).
+int checked_count(Family family, const SampleOptions& options);
+
+/// Shape `index` of generate_collection(family, options) alone, with labels indexing `labels`
+/// (family_labels): one shape at a time, for writers that hold one shape in memory.
+Shape generate_collection_shape(Family family, const SampleOptions& options, const LabelSet& labels,
+                                int index);
+
 /// Shape `index` of the seeded sequence (what generate_collection puts at position `index`), with
 /// face labels indexing `labels`, which must contain the family's label names (UsageError
 /// otherwise). The same (family, seed, index, resolution) gives a bit-identical mesh on every run:

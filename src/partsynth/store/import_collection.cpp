@@ -50,6 +50,7 @@ const Shape& reindexed(const Shape& s, const std::vector<int>& map, bool identit
 
 ImportReport import_collection(Database& db, const Collection& collection, Progress* progress,
                                const std::map<std::string, std::string>& meta) {
+  // Every name is checked before anything is written (the stream form checks them as it reads).
   {
     std::unordered_set<std::string> names;
     for (size_t i = 0; i < collection.shapes.size(); ++i) {
@@ -67,37 +68,65 @@ ImportReport import_collection(Database& db, const Collection& collection, Progr
       check_name(value, "import", "meta " + key, "meta value");
     }
   }
+  CollectionStream stream(collection);
+  return import_collection(db, stream, progress, meta);
+}
+
+ImportReport import_collection(Database& db, ShapeStream& shapes, Progress* progress,
+                               const std::map<std::string, std::string>& meta) {
+  check_name(shapes.family(), "import", "family", "family name");
+  for (const auto& [key, value] : meta) {
+    check_name(key, "import", "meta " + key, "meta key");
+    check_name(value, "import", "meta " + key, "meta value");
+  }
   ImportReport report;
   std::vector<int> map;
   bool identity = true;
-  const size_t n = collection.shapes.size();
-  size_t next = 0;
+  int merged_count = 0;  // labels of the stream merged into the database so far
+  // Merge the stream's labels into the database's when they grew (inside a transaction).
+  const auto merge = [&] {
+    const LabelSet& incoming = shapes.labels();
+    for (int i = merged_count; i < incoming.size(); ++i)
+      check_name(incoming.names[i], "import", "label " + std::to_string(i), "label name");
+    LabelSet merged = db.labels();
+    const int before = merged.size();
+    map = merge_labels(merged, incoming);
+    identity = true;
+    for (int i = 0; i < static_cast<int>(map.size()); ++i) identity = identity && map[i] == i;
+    if (merged.size() != before) db.put_labels(merged);
+    merged_count = incoming.size();
+  };
+  std::unordered_set<std::string> names;
+  size_t index = 0;
   Shape scratch;
-  bool first = true;
-  while (first || next < n) {
+  bool first = true, done = false;
+  while (!done) {
     db.transaction([&] {
       if (first) {
-        LabelSet merged = db.labels();
-        const int before = merged.size();
-        map = merge_labels(merged, collection.labels);
-        for (int i = 0; i < static_cast<int>(map.size()); ++i) identity = identity && map[i] == i;
-        if (merged.size() != before) db.put_labels(merged);
-        if (!collection.family.empty() && !db.meta("family"))
-          db.set_meta("family", collection.family);
+        merge();
+        if (!shapes.family().empty() && !db.meta("family")) db.set_meta("family", shapes.family());
         for (const auto& [key, value] : meta) db.set_meta(key, value);
       }
-      const size_t end = std::min(n, next + k_import_batch_size);
-      for (size_t i = next; i < end; ++i) {
-        if (db.put_shape(reindexed(collection.shapes[i], map, identity, scratch)))
+      for (int k = 0; k < k_import_batch_size; ++k) {
+        const Shape* s = shapes.next();
+        if (!s) {
+          done = true;
+          break;
+        }
+        check_name(s->name, s->source_path.empty() ? "import" : s->source_path,
+                   "shape " + std::to_string(index), "shape name");
+        if (!names.insert(s->name).second)
+          throw UsageError("the collection has two shapes named " + s->name);
+        if (shapes.labels().size() != merged_count) merge();
+        if (db.put_shape(reindexed(*s, map, identity, scratch)))
           ++report.written;
         else
           ++report.skipped;
+        ++index;
         if (progress) progress->tick();
       }
     });
-    // Advance only after the batch committed.
     first = false;
-    next = std::min(n, next + k_import_batch_size);
   }
   return report;
 }
@@ -105,12 +134,19 @@ ImportReport import_collection(Database& db, const Collection& collection, Progr
 ImportReport import_collection_file(const std::filesystem::path& file, const Collection& collection,
                                     Progress* progress,
                                     const std::map<std::string, std::string>& meta) {
+  CollectionStream stream(collection);
+  return import_collection_file(file, stream, progress, meta);
+}
+
+ImportReport import_collection_file(const std::filesystem::path& file, ShapeStream& shapes,
+                                    Progress* progress,
+                                    const std::map<std::string, std::string>& meta) {
   namespace fs = std::filesystem;
   std::error_code ec;
   ImportReport report;
   if (fs::exists(file, ec)) {
     Database db = Database::open(file);
-    db.transaction([&] { report = import_collection(db, collection, progress, meta); });
+    db.transaction([&] { report = import_collection(db, shapes, progress, meta); });
     return report;
   }
   const fs::path parent = file.parent_path();
@@ -130,7 +166,7 @@ ImportReport import_collection_file(const std::filesystem::path& file, const Col
   try {
     {
       Database db = Database::create_or_open(temp);
-      db.transaction([&] { report = import_collection(db, collection, progress, meta); });
+      db.transaction([&] { report = import_collection(db, shapes, progress, meta); });
     }  // closed: SQLite checkpoints the WAL into the file and removes it
     fs::rename(temp, file, ec);
     if (ec)

@@ -5,6 +5,7 @@
 
 #include "partsynth/core/collection.h"
 #include "partsynth/core/progress.h"
+#include "partsynth/core/shape_stream.h"
 #include "partsynth/store/database.h"
 
 namespace partsynth {
@@ -36,6 +37,14 @@ ImportReport import_collection(Database& db, const Collection& collection,
                                Progress* progress = nullptr,
                                const std::map<std::string, std::string>& meta = {});
 
+/// import_collection of shapes read one at a time (one shape in memory). The same batches,
+/// label merging and checks, except that a shape's name and the labels it brings are checked
+/// when it is read, so the batches before a bad shape are written (import_collection_file's
+/// stream form is still all or nothing). The stream's labels are merged again whenever they
+/// grow; the database's labels end up as import_collection of the whole collection leaves them.
+ImportReport import_collection(Database& db, ShapeStream& shapes, Progress* progress = nullptr,
+                               const std::map<std::string, std::string>& meta = {});
+
 /// import_collection into the database file `file`, all or nothing:
 /// - `file` does not exist: the shapes go into a new temporary database
 ///   ".<file name>.importing-<pid>" in the same folder, renamed to `file` once complete and
@@ -46,6 +55,12 @@ ImportReport import_collection(Database& db, const Collection& collection,
 /// Throws what Database::create_or_open and import_collection throw, StoreError when the
 /// temporary file cannot be renamed.
 ImportReport import_collection_file(const std::filesystem::path& file, const Collection& collection,
+                                    Progress* progress = nullptr,
+                                    const std::map<std::string, std::string>& meta = {});
+
+/// import_collection_file of shapes read one at a time (what `import` of a collection folder
+/// does): the same all-or-nothing rules, with a bad shape found while reading.
+ImportReport import_collection_file(const std::filesystem::path& file, ShapeStream& shapes,
                                     Progress* progress = nullptr,
                                     const std::map<std::string, std::string>& meta = {});
 
