@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../store/store_test_shapes.h"
 #include "run_cli.h"
 #include "test_data.h"
 #include "test_meshes.h"
@@ -166,7 +167,7 @@ void write_off_with_seg(const fs::path& folder, const std::string& name,
 }  // namespace
 
 // thesis §4.3.1: same-label parts whose triangles intersect are one part; `info` counts parts as
-// `analyze` has them, before and after the analysis.
+// `analyze` has them (from the stored analysis) and, before the analysis, does not count them.
 TEST(CliInfo, PartsPerLabelAreCountedAfterMerging) {
   using partsynth::testing::box_mesh;
   const fs::path dir = scratch_dir();
@@ -177,24 +178,80 @@ TEST(CliInfo, PartsPerLabelAreCountedAfterMerging) {
   ASSERT_EQ(
       run_cli("import " + q(dir / "c") + " -o " + q(dir / "c.psdb") + " --quiet", dir).exit_code,
       0);
-  auto parts_of = [&](const std::string& label) {
+  auto info = [&] {
     auto r = run_cli("info " + q(dir / "c.psdb") + " --json --shapes", dir);
     EXPECT_EQ(r.exit_code, 0) << r.err;
-    const auto j = nlohmann::json::parse(r.out);
-    for (const auto& l : j["labels"])
-      if (l["name"] == label) {
-        EXPECT_EQ(j["per_shape"][0]["parts_per_label"][label], l["parts"]);
-        return l["parts"].get<int>();
-      }
-    ADD_FAILURE() << "no label " << label << " in " << r.out;
-    return -1;
+    return nlohmann::json::parse(r.out);
   };
-  EXPECT_EQ(parts_of("0"), 1);  // not 2: the boxes intersect
-  EXPECT_EQ(parts_of("1"), 1);
+  auto label_of = [](const nlohmann::json& j, const std::string& label) {
+    for (const auto& l : j["labels"])
+      if (l["name"] == label) return l;
+    ADD_FAILURE() << "no label " << label << " in " << j.dump();
+    return nlohmann::json();
+  };
+  // Not analyzed: faces and shapes per label from the stored labels, no part count.
+  const auto before = info();
+  EXPECT_EQ(before["parts_counted"], false);
+  EXPECT_EQ(before["analysis"], "not_analyzed");
+  EXPECT_EQ(label_of(before, "0")["faces"], 24);  // two boxes of 12 triangles
+  EXPECT_EQ(label_of(before, "0")["shapes"], 1);
+  EXPECT_FALSE(label_of(before, "0").contains("parts"));
+  EXPECT_EQ(before["per_shape"][0]["faces_per_label"]["1"], 12);
+  EXPECT_FALSE(before["per_shape"][0].contains("parts_per_label"));
+  const auto text = run_cli("info " + q(dir / "c.psdb"), dir).out;
+  EXPECT_NE(text.find("parts per label: not counted"), std::string::npos) << text;
+
   ASSERT_EQ(run_cli("analyze " + q(dir / "c.psdb") + " --quiet", dir).exit_code, 0);
-  EXPECT_EQ(parts_of("0"), 1);
-  auto r = run_cli("info " + q(dir / "c.psdb") + " --json --shapes", dir);
-  EXPECT_EQ(nlohmann::json::parse(r.out)["per_shape"][0]["graph_parts"], 2);
+  const auto after = info();
+  EXPECT_EQ(after["parts_counted"], true);
+  EXPECT_EQ(after["analysis"], "current");
+  EXPECT_EQ(label_of(after, "0")["parts"], 1);  // not 2: the boxes intersect
+  EXPECT_EQ(label_of(after, "1")["parts"], 1);
+  EXPECT_EQ(after["per_shape"][0]["parts_per_label"]["0"], 1);
+  EXPECT_EQ(after["per_shape"][0]["graph_parts"], 2);
+}
+
+// issue 14 item 2: `info` and `relations` read labels and stored results, never a mesh. With
+// every vertex and face blob destroyed (a mesh read is then a StoreError, as `export` shows) they
+// answer exactly as before, analyzed or not.
+TEST(CliInfo, InfoAndRelationsReadNoMesh) {
+  const fs::path dir = scratch_dir();
+  ASSERT_EQ(
+      run_cli("sample --family chairs --count 4 -o " + q(dir / "c") + " --quiet", dir).exit_code,
+      0);
+  auto destroy_meshes = [](const fs::path& db) {
+    partsynth::store_testing::raw_sql(db.string(),
+                                      "UPDATE shapes SET vertices = x'00', faces = x'00'");
+  };
+  for (const bool analyzed : {false, true}) {
+    SCOPED_TRACE(analyzed ? "analyzed" : "not analyzed");
+    const fs::path db = dir / (analyzed ? "a.psdb" : "n.psdb");
+    ASSERT_EQ(run_cli("import " + q(dir / "c") + " -o " + q(db) + " --quiet", dir).exit_code, 0);
+    if (analyzed) {
+      ASSERT_EQ(run_cli("analyze " + q(db) + " --quiet", dir).exit_code, 0);
+    }
+    const auto json = run_cli("info " + q(db) + " --json --shapes", dir);
+    const auto text = run_cli("info " + q(db) + " --shapes", dir);
+    const auto rel = run_cli("relations " + q(db) + " --json", dir);
+    ASSERT_EQ(json.exit_code, 0) << json.err;
+    EXPECT_EQ(nlohmann::json::parse(json.out)["parts_counted"], analyzed);
+    destroy_meshes(db);
+    const std::string first =
+        nlohmann::json::parse(json.out)["per_shape"][0]["name"].get<std::string>();
+    const auto e =
+        run_cli("export " + q(db) + " --shape " + first + " -o " + q(dir / "x.obj"), dir);
+    EXPECT_EQ(e.exit_code, 4) << "the meshes are unreadable: " << e.err;
+    const auto json2 = run_cli("info " + q(db) + " --json --shapes", dir);
+    EXPECT_EQ(json2.exit_code, 0) << json2.err;
+    EXPECT_EQ(json2.out, json.out);
+    EXPECT_EQ(run_cli("info " + q(db) + " --shapes", dir).out, text.out);
+    const auto rel2 = run_cli("relations " + q(db) + " --json", dir);
+    EXPECT_EQ(rel2.exit_code, rel.exit_code) << rel2.err;
+    EXPECT_EQ(rel2.out, rel.out);
+    if (analyzed) {
+      EXPECT_EQ(rel2.exit_code, 0) << rel2.err;
+    }
+  }
 }
 
 // `import --no-labels`: every face unlabeled although gt/*.seg is there (for `coanalyze`).
@@ -224,4 +281,51 @@ TEST(CliImport, NoLabelsImportsEveryFaceUnlabeled) {
                     dir)
                 .exit_code,
             2);
+}
+
+// `import` of a folder reads and writes one shape at a time; a bad file found after many good
+// ones still leaves nothing: no new database, an existing one unchanged.
+TEST(CliImport, ABadShapeAfterManyGoodOnesLeavesNothing) {
+  const fs::path dir = scratch_dir();
+  ASSERT_EQ(
+      run_cli("sample --family vases --count 40 -o " + q(dir / "v") + " --quiet", dir).exit_code,
+      0);
+  // A manifest listing the 40 shapes and then a truncated mesh (three batches of 16 in).
+  fs::create_directories(dir / "bad");
+  std::ofstream(dir / "bad" / "broken.off") << "OFF\n3 1 0\n0 0 0\n1 0 0\n";
+  nlohmann::json m = nlohmann::json::parse(std::ifstream(dir / "v" / "manifest.json"));
+  for (auto& s : m["shapes"]) {
+    s["mesh"] = (dir / "v" / s["mesh"].get<std::string>()).string();
+    s["labels"] = (dir / "v" / s["labels"].get<std::string>()).string();
+  }
+  m["shapes"].push_back({{"name", "broken"}, {"mesh", (dir / "bad" / "broken.off").string()}});
+  std::ofstream(dir / "bad.json") << m.dump();
+  const fs::path db = dir / "new.psdb";
+  auto r = run_cli("import " + q(dir / "bad.json") + " -o " + q(db), dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("broken.off"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(db));
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".new.psdb.importing"), std::string::npos)
+        << "temporary file left: " << e.path();
+  // Into an existing database (3 shapes): unchanged.
+  const fs::path existing = dir / "old.psdb";
+  ASSERT_EQ(
+      run_cli("sample --family chairs --count 3 -o " + q(dir / "c") + " --quiet", dir).exit_code,
+      0);
+  ASSERT_EQ(run_cli("import " + q(dir / "c") + " -o " + q(existing) + " --quiet", dir).exit_code,
+            0);
+  const auto before = run_cli("info " + q(existing) + " --json --shapes", dir).out;
+  r = run_cli("import " + q(dir / "bad.json") + " -o " + q(existing), dir);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(run_cli("info " + q(existing) + " --json --shapes", dir).out, before);
+  // The good shapes alone import, labels as the whole-collection reader names them.
+  m["shapes"].erase(m["shapes"].size() - 1);
+  std::ofstream(dir / "good.json") << m.dump();
+  r = run_cli("import " + q(dir / "good.json") + " -o " + q(db) + " --json --quiet", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["shapes"], 40);
+  EXPECT_EQ(j["written"], 40);
+  EXPECT_EQ(j["labels"], nlohmann::json({"body", "neck", "base", "handle"}));
 }
