@@ -1,10 +1,12 @@
-// Segment clustering on landmark shapes (landmark_segments.h): the landmark choice, the vote of
-// the nearest landmarks, and a whole clustering through landmarks.
+// Segment clustering on landmark shapes (landmark_segments.h): the landmark choice and its
+// subsets, the vote of the nearest landmarks, the agreement between labelings
+// (labeling_agreement.h), and a whole clustering through landmarks.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "partsynth/coanalysis/clustering/histogram_clustering.h"
+#include "partsynth/coanalysis/clustering/labeling_agreement.h"
 #include "partsynth/coanalysis/clustering/landmark_segments.h"
 #include "partsynth/core/error.h"
 #include "synthetic_collection.h"
@@ -18,6 +20,55 @@ TEST(LandmarkShapes, EvenlyAcrossTheCollection) {
   EXPECT_EQ(landmark_shapes(3, 0), (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(landmark_shapes(6, 6), (std::vector<int>{0, 1, 2, 3, 4, 5}));
   EXPECT_TRUE(landmark_shapes(0, 4).empty());
+}
+
+// Subset t of 2 starts half a stride later: floor((2j + t) · 20 / 8). Subset 0 is the single
+// subset's choice; the subsets are disjoint.
+TEST(LandmarkShapes, SubsetsAreDisjointAndTheFirstIsTheDefault) {
+  EXPECT_EQ(landmark_shapes(20, 4, 0, 2), (std::vector<int>{0, 5, 10, 15}));
+  EXPECT_EQ(landmark_shapes(20, 4, 0, 2), landmark_shapes(20, 4));
+  EXPECT_EQ(landmark_shapes(20, 4, 1, 2), (std::vector<int>{2, 7, 12, 17}));
+  EXPECT_EQ(landmark_shapes(30, 10, 2, 3), (std::vector<int>{2, 5, 8, 11, 14, 17, 20, 23, 26, 29}));
+  EXPECT_EQ(landmark_shapes(3, 5, 1, 3), (std::vector<int>{0, 1, 2}));  // small: every shape
+  EXPECT_THROW(landmark_shapes(20, 4, 2, 2), PreconditionError);
+  EXPECT_THROW(landmark_shapes(20, 4, -1, 2), PreconditionError);
+  EXPECT_THROW(landmark_shapes(20, 4, 0, 0), PreconditionError);
+}
+
+// Agreement under the best renaming: {0,0,1,1} against {0,1,1,1} matches 0→0 and 1→1.
+TEST(LabelingAgreement, BestOneToOneMatchingOfTheLabels) {
+  Eigen::VectorXi a(4), b(4), swapped(4);
+  a << 0, 0, 1, 1;
+  b << 0, 1, 1, 1;
+  swapped << 1, 1, 0, 0;
+  EXPECT_DOUBLE_EQ(labeling_agreement(a, swapped, Eigen::VectorXd::Ones(4)), 1.0);
+  EXPECT_DOUBLE_EQ(labeling_agreement(a, b, Eigen::VectorXd::Ones(4)), 0.75);
+  // Weights 1, 2, 1, 1: overlap(0,0) = 1, (0,1) = 2, (1,1) = 2; 0→0, 1→1 gives 3 of 5, the
+  // other matching 0→1, 1→0 only 2.
+  Eigen::VectorXd w(4);
+  w << 1, 2, 1, 1;
+  EXPECT_DOUBLE_EQ(labeling_agreement(a, b, w), 0.6);
+  // Three labels against two: the third label's nodes cannot agree.
+  Eigen::VectorXi three(4);
+  three << 0, 1, 2, 2;
+  EXPECT_DOUBLE_EQ(labeling_agreement(three, a, Eigen::VectorXd::Ones(4)), 0.75);
+  EXPECT_THROW(labeling_agreement(a, b.head(3), Eigen::VectorXd::Ones(4)), PreconditionError);
+  EXPECT_THROW(labeling_agreement(a, b, Eigen::VectorXd::Zero(4)), PreconditionError);
+  EXPECT_THROW(labeling_agreement(a, -b, Eigen::VectorXd::Ones(4)), PreconditionError);
+}
+
+// Of three labelings two are the same up to renaming; the odd one is not chosen although it
+// comes first, and a tie goes to the smaller index.
+TEST(LabelingAgreement, TheLabelingTheOthersAgreeWithIsChosen) {
+  Eigen::VectorXi odd(6), one(6), renamed(6);
+  odd << 0, 1, 0, 1, 0, 1;
+  one << 0, 0, 1, 1, 2, 2;
+  renamed << 2, 2, 0, 0, 1, 1;
+  const Eigen::VectorXd w = Eigen::VectorXd::Ones(6);
+  EXPECT_EQ(most_agreeing_labeling({odd, one, renamed}, w), 1);
+  EXPECT_EQ(most_agreeing_labeling({one, odd, renamed}, w), 0);
+  EXPECT_EQ(most_agreeing_labeling({odd}, w), 0);
+  EXPECT_THROW(most_agreeing_labeling({}, w), PreconditionError);
 }
 
 // Points on a line; distance |x_i − x_j|. Landmarks 0, 1 (label 0), 10, 11 (label 1) and a
@@ -75,6 +126,17 @@ TEST(HistogramClustering, LandmarkShapesLabelTheWholeCollection) {
       EXPECT_EQ(a[s][f] == a[0][0], b[s][f] == b[0][0]) << "shape " << s << " face " << f;
     }
   EXPECT_NE(left, right);
+  // Three disjoint landmark subsets of 8 shapes each: the same two halves.
+  HistogramClusteringOptions subsets = landmarks;
+  subsets.landmarks.subsets = 3;
+  const auto s3 = make_histogram_clustering(subsets)->cluster(in);
+  ASSERT_EQ(s3.size(), b.size());
+  for (size_t s = 0; s < s3.size(); ++s)
+    for (size_t f = 0; f < s3[s].size(); ++f)
+      EXPECT_EQ(s3[s][f] == s3[0][0], c.truth[s][f] == c.truth[0][0])
+          << "shape " << s << " face " << f;
+  subsets.landmarks.subsets = 0;
+  EXPECT_THROW(make_histogram_clustering(subsets), PreconditionError);
   // More clusters than the landmark shapes have segments: a usage error naming them.
   in.n_clusters = 33;
   landmarks.landmarks.max_shapes = 8;  // 32 landmark segments

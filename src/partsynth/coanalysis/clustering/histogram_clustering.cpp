@@ -4,6 +4,7 @@
 #include <string>
 
 #include "partsynth/coanalysis/clustering/gaussian_affinity.h"
+#include "partsynth/coanalysis/clustering/labeling_agreement.h"
 #include "partsynth/core/error.h"
 
 namespace partsynth {
@@ -45,21 +46,18 @@ SegmentDistances compute_segment_distances(const ClusteringInput& input,
   return sd;
 }
 
-std::vector<std::vector<int>> cluster_segments(const ClusteringInput& input,
-                                               const SegmentDistances& sd,
-                                               const Eigen::MatrixXd& embedding,
-                                               const NodeDistance& distance,
-                                               const HistogramClusteringOptions& options) {
+Eigen::VectorXi landmark_subset_labels(const ClusteringInput& input, const SegmentDistances& sd,
+                                       const Eigen::MatrixXd& embedding,
+                                       const NodeDistance& distance,
+                                       const HistogramClusteringOptions& options, int subset) {
   const int n = static_cast<int>(sd.segments.size());
-  if (n == 0) throw PreconditionError("segment clustering: the collection has no faces");
-  if (!input.auto_clusters && input.n_clusters < 1)
-    throw PreconditionError("segment clustering: the number of clusters must be >= 1");
-  if (!input.auto_clusters && input.n_clusters > n)
-    throw UsageError("cannot make " + std::to_string(input.n_clusters) + " clusters from " +
-                     std::to_string(n) + " segments (ask for fewer clusters or more segments)");
-  // The landmark segments (every segment when the collection is small enough), ascending.
   const int num_shapes = static_cast<int>(input.shapes->size());
-  const std::vector<int> chosen = landmark_shapes(num_shapes, options.landmarks.max_shapes);
+  std::vector<double> shape_area(input.shapes->size(), 0.0);
+  for (const CollectionSegment& seg : sd.segments)
+    shape_area[static_cast<size_t>(seg.shape)] += seg.area;
+  // The landmark segments (every segment when the collection is small enough), ascending.
+  const std::vector<int> chosen = landmark_shapes(num_shapes, options.landmarks.max_shapes,
+                                                  subset, options.landmarks.subsets);
   std::vector<int> shape_slot(static_cast<size_t>(num_shapes), -1);
   for (size_t j = 0; j < chosen.size(); ++j)
     shape_slot[static_cast<size_t>(chosen[j])] = static_cast<int>(j);
@@ -89,24 +87,58 @@ std::vector<std::vector<int>> cluster_segments(const ClusteringInput& input,
   const int kmax = options.ncuts.max_auto_clusters;
   const int count = input.auto_clusters ? std::min(m, kmax + 1) : input.n_clusters;
   const SpectralEmbedding e = laplacian_eigenvectors(affinity, count, options.ncuts);
-  const int k = input.auto_clusters ? eigengap_clusters(e.eigenvalues, m, kmax) : input.n_clusters;
+  const int k =
+      input.auto_clusters ? eigengap_clusters(e.eigenvalues, m, kmax) : input.n_clusters;
   std::vector<SupportNode> support_nodes(static_cast<size_t>(m));
-  std::vector<double> shape_area(input.shapes->size(), 0.0);
-  for (const CollectionSegment& seg : sd.segments)
-    shape_area[static_cast<size_t>(seg.shape)] += seg.area;
   for (int a = 0; a < m; ++a) {
-    const CollectionSegment& seg = sd.segments[static_cast<size_t>(nodes[static_cast<size_t>(a)])];
+    const CollectionSegment& seg =
+        sd.segments[static_cast<size_t>(nodes[static_cast<size_t>(a)])];
     const double total = shape_area[static_cast<size_t>(seg.shape)];
     support_nodes[static_cast<size_t>(a)] = {shape_slot[static_cast<size_t>(seg.shape)],
                                              total > 0 ? seg.area / total : 1.0};
   }
-  const Eigen::VectorXi landmark_labels =
-      supported_clusters(e.eigenvectors.leftCols(k), support_nodes, static_cast<int>(chosen.size()),
-                         k, options.support, options.ncuts.kmeans);
-  const Eigen::VectorXi labels =
-      whole ? landmark_labels
-            : vote_from_landmarks(embedding, distance, nodes, landmark_labels,
-                                  options.landmarks.voters, options.search);
+  const Eigen::VectorXi landmark_labels = supported_clusters(
+      e.eigenvectors.leftCols(k), support_nodes, static_cast<int>(chosen.size()), k,
+      options.support, options.ncuts.kmeans);
+  return whole ? landmark_labels
+               : vote_from_landmarks(embedding, distance, nodes, landmark_labels,
+                                     options.landmarks.voters, options.search);
+}
+
+std::vector<std::vector<int>> cluster_segments(const ClusteringInput& input,
+                                               const SegmentDistances& sd,
+                                               const Eigen::MatrixXd& embedding,
+                                               const NodeDistance& distance,
+                                               const HistogramClusteringOptions& options) {
+  const int n = static_cast<int>(sd.segments.size());
+  if (n == 0) throw PreconditionError("segment clustering: the collection has no faces");
+  if (!input.auto_clusters && input.n_clusters < 1)
+    throw PreconditionError("segment clustering: the number of clusters must be >= 1");
+  if (!input.auto_clusters && input.n_clusters > n)
+    throw UsageError("cannot make " + std::to_string(input.n_clusters) + " clusters from " +
+                     std::to_string(n) + " segments (ask for fewer clusters or more segments)");
+  const int num_shapes = static_cast<int>(input.shapes->size());
+  std::vector<double> shape_area(input.shapes->size(), 0.0);
+  for (const CollectionSegment& seg : sd.segments)
+    shape_area[static_cast<size_t>(seg.shape)] += seg.area;
+  const bool landmarked =
+      options.landmarks.max_shapes > 0 && num_shapes > options.landmarks.max_shapes;
+  const int subsets = landmarked ? std::max(1, options.landmarks.subsets) : 1;
+  std::vector<Eigen::VectorXi> candidates;
+  for (int t = 0; t < subsets; ++t)
+    candidates.push_back(landmark_subset_labels(input, sd, embedding, distance, options, t));
+  int chosen = 0;
+  if (candidates.size() > 1) {
+    // Each shape counts equally: a segment weighs its share of its shape's area.
+    Eigen::VectorXd weights(n);
+    for (int i = 0; i < n; ++i) {
+      const CollectionSegment& seg = sd.segments[static_cast<size_t>(i)];
+      const double total = shape_area[static_cast<size_t>(seg.shape)];
+      weights[i] = total > 0 ? seg.area / total : 1.0;
+    }
+    chosen = most_agreeing_labeling(candidates, weights);
+  }
+  const Eigen::VectorXi& labels = candidates[static_cast<size_t>(chosen)];
   return labels_from_segments(*input.shapes, sd.segments, labels);
 }
 
@@ -117,6 +149,8 @@ class HistogramClustering : public ClusteringAlgorithm {
   explicit HistogramClustering(HistogramClusteringOptions o) : options_(std::move(o)) {
     if (options_.affinity_neighbors < 0)
       throw PreconditionError("histogram clustering: affinity neighbors must be >= 0");
+    if (options_.landmarks.subsets < 1)
+      throw PreconditionError("histogram clustering: landmark subsets must be >= 1");
   }
   std::string name() const override { return "histogram"; }
   bool requires_features() const override { return true; }

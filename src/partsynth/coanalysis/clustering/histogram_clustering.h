@@ -58,12 +58,22 @@ struct SegmentDistances {
 SegmentDistances compute_segment_distances(const ClusteringInput& input,
                                            const HistogramClusteringOptions& options);
 
-/// Per-face labels from the segment distance `distance` (shared by both spectral options),
-/// after validating k: on the segments of the landmark shapes (landmark_segments.h; all shapes
-/// up to options.landmarks.max_shapes), the neighbour graph (nearest_neighbors over `embedding`,
-/// one row per segment), its affinity (local scaling, or eq. 4.3 with affinity_neighbors = 0),
-/// the spectral embedding (normalized_cuts.h; k from the eigengap with input.auto_clusters) and
+/// The label of every segment from the spectral clustering of landmark subset `subset` of
+/// options.landmarks.subsets (landmark_shapes; every segment when the collection has at most
+/// options.landmarks.max_shapes shapes): the neighbour graph (nearest_neighbors over
+/// `embedding`), its affinity (local scaling, or eq. 4.3 with affinity_neighbors = 0), the
+/// spectral embedding (normalized_cuts.h; k from the eigengap with input.auto_clusters) and
 /// supported_clusters on its rows; the other segments take their nearest landmarks' vote.
+Eigen::VectorXi landmark_subset_labels(const ClusteringInput& input, const SegmentDistances& sd,
+                                       const Eigen::MatrixXd& embedding,
+                                       const NodeDistance& distance,
+                                       const HistogramClusteringOptions& options, int subset);
+
+/// Per-face labels from the segment distance `distance` (shared by both spectral options),
+/// after validating k: landmark_subset_labels of subset 0, or — above
+/// options.landmarks.max_shapes shapes with options.landmarks.subsets > 1 — of every subset,
+/// keeping the labeling the others agree with most (most_agreeing_labeling, each segment
+/// weighted by its share of its shape's area, so that every shape counts equally).
 std::vector<std::vector<int>> cluster_segments(const ClusteringInput& input,
                                                const SegmentDistances& sd,
                                                const Eigen::MatrixXd& embedding,
@@ -71,7 +81,7 @@ std::vector<std::vector<int>> cluster_segments(const ClusteringInput& input,
                                                const HistogramClusteringOptions& options);
 
 /// The `histogram` clustering algorithm. @throws PreconditionError when
-/// options.affinity_neighbors < 0.
+/// options.affinity_neighbors < 0 or options.landmarks.subsets < 1.
 std::unique_ptr<ClusteringAlgorithm> make_histogram_clustering(
     const HistogramClusteringOptions& options = {});
 

@@ -5,20 +5,25 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
 #include <nanoflann.hpp>
 
 #include "partsynth/core/error.h"
 
 namespace partsynth {
 
-std::vector<int> landmark_shapes(int num_shapes, int max_shapes) {
+std::vector<int> landmark_shapes(int num_shapes, int max_shapes, int subset, int subsets) {
+  if (subsets < 1 || subset < 0 || subset >= subsets)
+    throw PreconditionError("landmark shapes: subset " + std::to_string(subset) + " of " +
+                            std::to_string(subsets));
   std::vector<int> out;
   if (max_shapes <= 0 || num_shapes <= max_shapes) {
     for (int s = 0; s < num_shapes; ++s) out.push_back(s);
     return out;
   }
+  const long denominator = static_cast<long>(max_shapes) * subsets;
   for (long j = 0; j < max_shapes; ++j)
-    out.push_back(static_cast<int>(j * num_shapes / max_shapes));
+    out.push_back(static_cast<int>((j * subsets + subset) * num_shapes / denominator));
   return out;
 }
 

@@ -21,11 +21,19 @@ struct LandmarkOptions {
   /// landmark shapes (0 = always whole). 1,000 shapes give 8,000 segments at the default 8.
   int max_shapes = 1000;
   int voters = 7;  ///< nearest landmark segments voting for a segment's label
+  /// Disjoint landmark subsets clustered in turn (subset t starts t / subsets of the way into
+  /// the first stride); the collection keeps the labeling the others agree with most
+  /// (most_agreeing_labeling, labeling_agreement.h). 1 = the first subset only.
+  int subsets = 1;
 };
 
-/// The landmark shapes of a collection of `num_shapes`: floor(j · num_shapes / max_shapes) for
-/// j = 0..max_shapes−1, or every shape when num_shapes <= max_shapes (or max_shapes <= 0).
-std::vector<int> landmark_shapes(int num_shapes, int max_shapes);
+/// The landmark shapes of a collection of `num_shapes`: floor((j · subsets + subset) ·
+/// num_shapes / (max_shapes · subsets)) for j = 0..max_shapes−1 — subset 0 is
+/// floor(j · num_shapes / max_shapes) whatever `subsets` —, or every shape when num_shapes <=
+/// max_shapes (or max_shapes <= 0). Subsets 0..subsets−1 are disjoint when num_shapes >=
+/// max_shapes · subsets.
+/// @throws PreconditionError unless 0 <= subset < subsets.
+std::vector<int> landmark_shapes(int num_shapes, int max_shapes, int subset = 0, int subsets = 1);
 
 /// The label of every node from the labels of the `landmarks` (node ids, ascending): a landmark
 /// keeps its own; any other node takes the label with the largest sum of weights
