@@ -7,7 +7,9 @@
 /// whatever the collection's size (10,000 sample chairs: clustering 47 s → 15 s on the loaded
 /// 2-core machine), the vote is O(n log n) in the segments, and in a collection of many thousands
 /// of shapes of one family a segment's 30 graph neighbours still span the part's variety instead
-/// of being 30 of its hundreds of near-copies.
+/// of being 30 of its hundreds of near-copies. The spectral clustering of one landmark subset
+/// can land in a solution the collection does not support; several disjoint subsets are
+/// clustered and the labeling they agree on is kept (LandmarkOptions::subsets).
 #include <vector>
 
 #include <Eigen/Core>
@@ -23,8 +25,13 @@ struct LandmarkOptions {
   int voters = 7;  ///< nearest landmark segments voting for a segment's label
   /// Disjoint landmark subsets clustered in turn (subset t starts t / subsets of the way into
   /// the first stride); the collection keeps the labeling the others agree with most
-  /// (most_agreeing_labeling, labeling_agreement.h). 1 = the first subset only.
-  int subsets = 1;
+  /// (most_agreeing_labeling, labeling_agreement.h). 1 = the first subset only. Which 1,000
+  /// shapes are clustered can decide the result: of 10,000 sample chairs, every 10th shape
+  /// labels the collection 58.5 % right before refinement, the subsets starting at shape 3
+  /// and 6 91.7 % and 89.6 % (docs/BENCHMARKS.md, issue 14). 3 is the fewest subsets in
+  /// which one that disagrees is outvoted; the cost is three spectral steps instead of one,
+  /// only above max_shapes shapes.
+  int subsets = 3;
 };
 
 /// The landmark shapes of a collection of `num_shapes`: floor((j · subsets + subset) ·
