@@ -56,8 +56,8 @@ Eigen::VectorXi landmark_subset_labels(const ClusteringInput& input, const Segme
   for (const CollectionSegment& seg : sd.segments)
     shape_area[static_cast<size_t>(seg.shape)] += seg.area;
   // The landmark segments (every segment when the collection is small enough), ascending.
-  const std::vector<int> chosen = landmark_shapes(num_shapes, options.landmarks.max_shapes,
-                                                  subset, options.landmarks.subsets);
+  const std::vector<int> chosen =
+      landmark_shapes(num_shapes, options.landmarks.max_shapes, subset, options.landmarks.subsets);
   std::vector<int> shape_slot(static_cast<size_t>(num_shapes), -1);
   for (size_t j = 0; j < chosen.size(); ++j)
     shape_slot[static_cast<size_t>(chosen[j])] = static_cast<int>(j);
@@ -87,19 +87,17 @@ Eigen::VectorXi landmark_subset_labels(const ClusteringInput& input, const Segme
   const int kmax = options.ncuts.max_auto_clusters;
   const int count = input.auto_clusters ? std::min(m, kmax + 1) : input.n_clusters;
   const SpectralEmbedding e = laplacian_eigenvectors(affinity, count, options.ncuts);
-  const int k =
-      input.auto_clusters ? eigengap_clusters(e.eigenvalues, m, kmax) : input.n_clusters;
+  const int k = input.auto_clusters ? eigengap_clusters(e.eigenvalues, m, kmax) : input.n_clusters;
   std::vector<SupportNode> support_nodes(static_cast<size_t>(m));
   for (int a = 0; a < m; ++a) {
-    const CollectionSegment& seg =
-        sd.segments[static_cast<size_t>(nodes[static_cast<size_t>(a)])];
+    const CollectionSegment& seg = sd.segments[static_cast<size_t>(nodes[static_cast<size_t>(a)])];
     const double total = shape_area[static_cast<size_t>(seg.shape)];
     support_nodes[static_cast<size_t>(a)] = {shape_slot[static_cast<size_t>(seg.shape)],
                                              total > 0 ? seg.area / total : 1.0};
   }
-  const Eigen::VectorXi landmark_labels = supported_clusters(
-      e.eigenvectors.leftCols(k), support_nodes, static_cast<int>(chosen.size()), k,
-      options.support, options.ncuts.kmeans);
+  const Eigen::VectorXi landmark_labels =
+      supported_clusters(e.eigenvectors.leftCols(k), support_nodes, static_cast<int>(chosen.size()),
+                         k, options.support, options.ncuts.kmeans);
   return whole ? landmark_labels
                : vote_from_landmarks(embedding, distance, nodes, landmark_labels,
                                      options.landmarks.voters, options.search);

@@ -34,8 +34,8 @@ int most_agreeing_labeling(const std::vector<Eigen::VectorXi>& labelings,
                            const Eigen::VectorXd& weights) {
   if (labelings.empty()) throw PreconditionError("labeling agreement: no labelings");
   const size_t r = labelings.size();
-  Eigen::MatrixXd agree = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(r),
-                                                static_cast<Eigen::Index>(r));
+  Eigen::MatrixXd agree =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(r));
   for (size_t i = 0; i < r; ++i)
     for (size_t j = i + 1; j < r; ++j)
       agree(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <string>
 #include <nanoflann.hpp>
+#include <string>
 
 #include "partsynth/core/error.h"
 
