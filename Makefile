@@ -10,6 +10,8 @@ CMAKE_FLAGS ?=
 CMAKE_CONFIGURE = cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPARTSYNTH_WERROR=$(WERROR)
 FUZZ_SECONDS ?= 60
 FUZZ_JOBS ?= 1
+# apt-get through sudo when not root (as tools/install-deps.sh does).
+SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
 .PHONY: all deps deps-demo configure configure-demo build build-demo test demo bench sanitize fuzz lint clean
 
@@ -68,7 +70,7 @@ bench: build
 # fails on any crash.
 fuzz: build
 	@command -v clang++-14 >/dev/null && dpkg -s libfuzzer-14-dev >/dev/null 2>&1 || \
-	  (apt-get update && apt-get install -y clang-14 libfuzzer-14-dev)
+	  ($(SUDO) apt-get update && $(SUDO) apt-get install -y clang-14 libfuzzer-14-dev)
 	@BUILD=$(BUILD) JOBS=$(JOBS) FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_JOBS=$(FUZZ_JOBS) bash tools/fuzz.sh
 
 # clang-format, clang-tidy (naming, bugprone, performance) and ESLint: tools/lint.sh reports, it
